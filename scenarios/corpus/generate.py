@@ -20,7 +20,9 @@ Every description is checked true in the world before it is written (``truth.py`
 relations in the frame the speaker meant, room regions, and the walk of every how route.
 ``frame_ambiguous`` is computed: a projective furniture relation that holds in the meant
 frame and not in the other. ``frame`` is the meant frame of the record's projective
-relation, and "intrinsic" (the model's default) when it states none.
+relation, and "intrinsic" (the model's default) when it states none. ``referents`` lists
+every item the whole description fits (``truth.referents``), and for a frame-ambiguous
+record ``other_frame_referents`` those it fits read in the other frame.
 """
 
 from __future__ import annotations
@@ -262,6 +264,9 @@ class Generator:
         _, furn, room = self.facts(sid)
         wtext, wchunks, _, _ = assemble(parts, TARGET, sentence_case)
         ambiguous, frame, notes = self.frames(meanings, furn)
+        fits = T.referents(meanings, self.w, room)
+        if furn.id not in fits:
+            raise TemplateError(f"{rid}: the description does not fit its own {furn.id}")
         gold = {
             "chunks": chunks,
             "withheld_chunks": wchunks,
@@ -270,9 +275,13 @@ class Generator:
             "object": self.w.scenario(sid).target.object,
             "frame_ambiguous": ambiguous,
             "frame": frame,
+            "referents": fits,
             "object_span": list(span),
             "meaning": meanings,
         }
+        if ambiguous:
+            other = "relative" if frame == "intrinsic" else "intrinsic"
+            gold["other_frame_referents"] = T.referents(meanings, self.w, room, other)
         if route_end is not None:
             gold["route_end"] = route_end.as_list()
         if notes:

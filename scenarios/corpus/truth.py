@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, field
+from typing import Any
 
 from services.planner.occupancy import OccupancyGrid
 from shared.geometry import Box, wrap_angle
@@ -268,6 +269,64 @@ def room_side(world: World, room_id: str) -> str:
     door = world.door_of(room_id)
     b = relative_bearing_deg(start_pose(world), *door.center)
     return "left" if b > 0 else "right"
+
+
+# --- what a whole description picks out ------------------------------------------------
+
+FIGURE_KINDS = ("support", "furniture", "viewer", "region")
+
+
+def figure_holds(
+    meaning: dict[str, Any], figure: Furniture, world: World, frame: str | None = None
+) -> bool:
+    """One chunk's statement about the target furniture holds with ``figure`` in its place.
+
+    ``meaning`` is a corpus ``gold.meaning`` entry; projective furniture relations are judged
+    in ``frame``, by default the one the speaker meant, from the stored viewpoint.
+    """
+    kind = meaning["kind"]
+    if kind == "support":
+        return meaning["name"] in figure.names
+    if kind == "furniture":
+        ground = world.furniture_by_id(meaning["ground"])
+        if ground.id == figure.id:
+            return False
+        if meaning["relation"] == "foot_of":
+            return intrinsic_holds("front", figure, ground)
+        readings = furniture_readings(
+            meaning["relation"], figure, ground, Pose.of(meaning["viewpoint"])
+        )
+        if meaning["relation"] not in PROJECTIVE:
+            return readings["intrinsic"]
+        return readings[frame or meaning["frame"]]
+    if kind == "viewer":
+        return viewer_holds(meaning["relation"], figure, Pose.of(meaning["viewpoint"]))
+    if kind == "region":
+        room = world.room(meaning["room"])
+        return region_holds(meaning["region"], figure, room, Pose.of(meaning["viewpoint"]))
+    raise ValueError(f"not a statement about the target furniture: {kind!r}")
+
+
+def referents(
+    meanings: list[dict[str, Any]], world: World, room_id: str, frame: str | None = None
+) -> list[str]:
+    """Every item of ``room_id`` the whole description fits (ids, in world order).
+
+    The object lies on a table-like item (or one the description names as its support);
+    an item fits when every statement about the target furniture holds for it, projective
+    relations taken in ``frame`` (default: the frame meant). One id: the description's truth
+    conditions pick out its furniture. Several: they fit each of them, and only a graded
+    preference (nearer, more central) or looking can choose.
+    """
+    about = [m for m in meanings if m.get("kind") in FIGURE_KINDS]
+    named = {m["name"] for m in about if m["kind"] == "support"}
+    return [
+        f.id
+        for f in world.furniture
+        if f.room == room_id
+        and (f.table_like or any(n in f.names for n in named))
+        and all(figure_holds(m, f, world, frame) for m in about)
+    ]
 
 
 # --- routes -----------------------------------------------------------------------------

@@ -5,7 +5,22 @@ every furniture item of the gold room at once, and rank the candidates from the 
 entering the room (for a dynamic description, from the pose its moves lead to, walked on
 the known map). Reports the share whose gold target furniture ranks first in the intrinsic
 frame only, in the relative frame only, and with the ambiguity flag handled by trying both
-frames' choices; and whether every frame-ambiguous description is flagged.
+frames' choices; whether the frame-ambiguous descriptions are flagged; and whether the
+reasoner calls a tie where the description fits several items.
+
+The descriptions fall in three classes, from the corpus's truth conditions
+(``scenarios/corpus/truth.py``), never from the reasoner:
+
+- **unambiguous**: not frame-ambiguous, and the whole description fits one item of the room
+  (``gold.referents``). The gold must rank first.
+- **fits several items**: not frame-ambiguous, but every statement holds for several items
+  ("against the back wall" of a room with two tables along it; "you'll find it ahead").
+  First means the reasoner's graded preference agrees with the speaker's item; a tie that
+  includes it is a fair answer (only looking can choose).
+- **frame-ambiguous**: a relation true in the frame meant and false in the other. Among
+  them, *misleading* ones fit another item when read in the other frame
+  (``gold.other_frame_referents``): those must be flagged. Where the other frame fits no
+  item, both frames rightly choose the same one.
 """
 
 from __future__ import annotations
@@ -29,7 +44,6 @@ from shared.geometry import Box
 from shared.schema import Chunk, FurniturePercept, Status
 from shared.world import World, load_world
 
-TIE = 0.85  # an item scoring at least this share of the best one ties with it
 CORPUS = Path(__file__).resolve().parents[2] / "scenarios" / "corpus" / "fetch_corpus.jsonl"
 
 
@@ -79,17 +93,34 @@ def walk(world: World, t: Translation, start: RefPose) -> RefPose:
     return RefPose(x, y, yaw)
 
 
+UNAMBIGUOUS, SEVERAL, FRAME = "unambiguous", "fits several items", "frame-ambiguous"
+
+
+def kind_of(gold: dict) -> str:
+    if gold.get("frame_ambiguous"):
+        return FRAME
+    return UNAMBIGUOUS if len(gold.get("referents") or [gold["furniture"]]) == 1 else SEVERAL
+
+
+def misleading(gold: dict) -> bool:
+    """Read in the other frame, the description fits some item it does not fit as meant."""
+    other = set(gold.get("other_frame_referents") or [])
+    return bool(gold.get("frame_ambiguous")) and bool(other - set(gold.get("referents") or []))
+
+
 @dataclass
 class Outcome:
     id: str
-    ambiguous_gold: bool
+    kind: str  # UNAMBIGUOUS, SEVERAL or FRAME (the corpus's classes)
+    misleading: bool  # frame-ambiguous, and the other frame fits another item
     status: str
     room_ok: bool
-    intrinsic_ok: bool
-    relative_ok: bool
-    flagged: bool
-    both_ok: bool
-    tied_ok: bool = False  # the gold is among the items scoring within TIE of the best
+    intrinsic_ok: bool = False
+    relative_ok: bool = False
+    flagged: bool = False
+    both_ok: bool = False
+    tied_ok: bool = False  # the gold is among the items the reasoner ties with the best
+    tie_called: bool = False  # the reasoner ties several items
 
 
 def evaluate(
@@ -102,11 +133,9 @@ def evaluate(
     else:
         chunks = [_build(Chunk, c, "gold") for c in gold["chunks"]]
     t = translator.translate(chunks)
-    amb = bool(gold.get("frame_ambiguous"))
+    kind, mis = kind_of(gold), misleading(gold)
     if t.status != Status.RUNNING or t.room != gold["room"]:
-        return Outcome(
-            record["id"], amb, t.status, t.room == gold["room"], False, False, False, False
-        )
+        return Outcome(record["id"], kind, mis, t.status, t.room == gold["room"])
     entry = entry_pose(world, t.room)
     current = walk(world, t, entry) if t.instruction_kind == "dynamic" else None
     room = world.room(t.room)
@@ -116,21 +145,19 @@ def evaluate(
     target = gold["furniture"]
     both = target in {top_i, top_r} if g.ambiguous else top_i == target
     frames = ("intrinsic", "relative") if g.ambiguous else ("intrinsic",)
-    tied = any(
-        c.id == target and c.score >= TIE * g.ranked(fr)[0].score
-        for fr in frames
-        for c in g.ranked(fr)
-    )
+    tied = {cid for fr in frames for cid in g.tied(fr)}
     return Outcome(
         record["id"],
-        amb,
+        kind,
+        mis,
         t.status,
         True,
-        top_i == target,
-        top_r == target,
-        g.ambiguous,
-        both,
-        both or tied,
+        intrinsic_ok=top_i == target,
+        relative_ok=top_r == target,
+        flagged=g.ambiguous,
+        both_ok=both,
+        tied_ok=both or target in tied,
+        tie_called=len(tied) > len({top_i, top_r} if g.ambiguous else {top_i}),
     )
 
 
@@ -141,36 +168,38 @@ def report(outcomes: list[Outcome], label: str) -> list[str]:
         k = sum(getattr(o, attr) for o in sel)
         return f"{100.0 * k / len(sel):.1f}% ({k}/{len(sel)})"
 
-    unamb = [o for o in outcomes if not o.ambiguous_gold]
-    amb = [o for o in outcomes if o.ambiguous_gold]
+    classes = [(k, [o for o in outcomes if o.kind == k]) for k in (UNAMBIGUOUS, SEVERAL, FRAME)]
     lines = [
         f"## {label}\n",
         "| descriptions | room right | intrinsic only | relative only | "
-        "both frames when flagged | first or tied | flagged |",
-        "|---|---|---|---|---|---|---|",
+        "both frames when flagged | first or tied | tie called | flagged |",
+        "|---|---|---|---|---|---|---|---|",
     ]
-    for name, sel in (("unambiguous", unamb), ("frame-ambiguous", amb), ("all", outcomes)):
+    misled = [o for o in outcomes if o.misleading]
+    rows = [*classes, ("frame-ambiguous, misleading", misled), ("all", outcomes)]
+    for name, sel in rows:
         lines.append(
             f"| {name} ({len(sel)}) | {share(sel, 'room_ok')} | "
             f"{share(sel, 'intrinsic_ok')} | {share(sel, 'relative_ok')} | "
             f"{share(sel, 'both_ok')} | {share(sel, 'tied_ok')} | "
-            f"{share(sel, 'flagged')} |"
+            f"{share(sel, 'tie_called')} | {share(sel, 'flagged')} |"
         )
     misses = [o for o in outcomes if not o.both_ok]
     if misses:
         lines.append(
             "\nNot first (with both frames tried): "
             + ", ".join(
-                f"{o.id}{' (tied: the description fits another item as well)' if o.tied_ok else ''}"
-                f"{'' if o.room_ok else ' (wrong room)'}"
+                f"{o.id} ({o.kind}"
+                f"{', tied with another item' if o.tied_ok else ''}"
+                f"{'' if o.room_ok else ', wrong room'})"
                 for o in misses
             )
         )
-    unflagged = [o.id for o in amb if not o.flagged]
+    unflagged = [o for o in outcomes if o.kind == FRAME and not o.flagged]
     if unflagged:
         lines.append(
             "\nFrame-ambiguous but not flagged (both frames pick the same item): "
-            + ", ".join(unflagged)
+            + ", ".join(f"{o.id}{' (misleading)' if o.misleading else ''}" for o in unflagged)
         )
     return lines + [""]
 

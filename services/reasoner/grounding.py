@@ -14,7 +14,9 @@ Each node gives every candidate a degree in [0, 1]; a candidate's score is the p
 - ROBOT nodes: the candidate's bearing from the viewpoint (a soft half-plane).
 - ROOM / WALL nodes: where the candidate lies in the room's extent, seen from the entry.
 
-The result flags ``ambiguous`` when the two frames put different items first.
+The result flags ``ambiguous`` when the two frames put different items first (or the pick
+holds in one frame and hardly in the other), and :meth:`Grounding.tied` names the items a
+description fits about equally (a tie only looking can break).
 """
 
 from __future__ import annotations
@@ -40,6 +42,7 @@ UNSEEN_REFERENCE = 0.25  # degree of a relation whose reference has not been per
 ADJACENT_WEIGHT, ADJACENT_M = 0.75, 0.6  # "next to": any close side, below its ends
 ROBOT_NEAR_M = 8.0  # distance scale of the preference for near items in ROBOT relations
 FRAME_RATIO = 2.0  # the best item's scores in the two frames differ this much: ambiguous
+TIE_SHARE = 0.85  # an item scoring at least this share of the best one ties with it
 PIXEL_M = 0.05
 N_DIRECTIONS = 72
 
@@ -73,6 +76,17 @@ class Grounding:
 
     def ranked(self, frame: str) -> list[Candidate]:
         return self.by_frame[frame]
+
+    def tied(self, frame: str = "intrinsic") -> list[str]:
+        """The best item and every item scoring within ``TIE_SHARE`` of it in ``frame``.
+
+        More than one id: the description fits them about equally, and only looking can
+        tell which holds the object.
+        """
+        lst = self.by_frame.get(frame, [])
+        if not lst:
+            return []
+        return [c.id for c in lst if c.score >= TIE_SHARE * lst[0].score]
 
 
 def box_of(f: FurniturePercept) -> Box:
@@ -420,7 +434,7 @@ def to_reply(g: Grounding, robot: str, trial: str, stamp_s: float) -> GroundingR
         trial=trial,
         stamp_s=stamp_s,
         status="ok",
-        message="frames disagree" if g.ambiguous else "",
+        message=_summary(g),
         candidates=cands,
         intrinsic=[c.id for c in g.by_frame["intrinsic"]],
         relative=[c.id for c in g.by_frame["relative"]],
@@ -429,6 +443,14 @@ def to_reply(g: Grounding, robot: str, trial: str, stamp_s: float) -> GroundingR
         references_seen=g.references_seen,
         probe_scores=list(g.probe_scores),
     )
+
+
+def _summary(g: Grounding) -> str:
+    parts = ["frames disagree"] if g.ambiguous else []
+    tied = g.tied("intrinsic")
+    if len(tied) > 1:
+        parts.append("fits about equally: " + ", ".join(tied))
+    return "; ".join(parts)
 
 
 def from_reply(reply: GroundingReply) -> Grounding:

@@ -162,6 +162,16 @@ def meaning_problems(record: dict[str, Any], world: World) -> list[str]:
         out.append(f"frame is {g['frame']!r}, the stated relation is meant {frame!r}")
     if ambiguous and not g.get("note"):
         out.append("a frame-ambiguous record needs a note of the frame meant")
+    if furn is not None:
+        fits = T.referents(meanings, world, room)
+        if g.get("referents") != fits:
+            out.append(f"referents are {g.get('referents')}, the truth conditions fit {fits}")
+        if furn.id not in fits:
+            out.append(f"the description does not fit its own {furn.id}")
+        other = "relative" if frame == "intrinsic" else "intrinsic"
+        want = T.referents(meanings, world, room, other) if ambiguous else None
+        if g.get("other_frame_referents") != want:
+            out.append(f"other_frame_referents are {g.get('other_frame_referents')}, not {want}")
     return out
 
 

@@ -160,6 +160,38 @@ def test_the_grid_holds_the_outer_walls():
     assert not GRID.free(11.9, 4.5) and not GRID.free(9.0, 7.9) and GRID.free(11.6, 4.5)
 
 
+def _meaning(**kw):
+    return {"kind": "furniture", "frame": "intrinsic", "viewpoint": DOOR_VIEW.as_list(), **kw}
+
+
+def test_referents_are_every_item_the_whole_description_fits():
+    behind_couch = _meaning(relation="behind", ground="couch")
+    assert T.referents([behind_couch], W, "living_room") == ["sofa_table"]
+    # read from the door (relative frame), "behind the couch" is beyond it: the coffee table
+    # and, past the couch's east end, the end table
+    assert T.referents([behind_couch], W, "living_room", "relative") == [
+        "coffee_table",
+        "end_table",
+    ]
+    # both nightstands are beside the bed: its truth conditions cannot choose
+    beside_bed = _meaning(relation="next_to", ground="bed", viewpoint=BED_VIEW.as_list())
+    assert T.referents([beside_bed], W, "bedroom") == ["nightstand_north", "nightstand_south"]
+    # a support name narrows the items; a region narrows them further
+    bedside = {"kind": "support", "name": "bedside table"}
+    far_wall = {
+        "kind": "region",
+        "region": "far_wall",
+        "room": "living_room",
+        "viewpoint": DOOR_VIEW.as_list(),
+    }
+    assert T.referents([{"kind": "support", "name": "desk"}], W, "bedroom") == ["desk"]
+    assert set(T.referents([bedside], W, "bedroom")) == {"nightstand_north", "nightstand_south"}
+    assert T.referents([far_wall], W, "living_room") == ["end_table", "side_table"]
+    # moves and room names say nothing about which item: every table-like item fits
+    tables = [f.id for f in W.furniture if f.room == "living_room" and f.table_like]
+    assert T.referents([{"kind": "move"}], W, "living_room") == tables
+
+
 # --- the record checks catch broken records ----------------------------------------------
 
 RECORD = next(r for r in read_jsonl(CORPUS) if r["id"] == "glasses_case-how-path-older-robot")
@@ -227,3 +259,10 @@ def test_every_path_record_names_another_item():
     for r in read_jsonl(CORPUS):
         if r["landmark"] == "path":
             assert any(c["type"] == "FURRP" for c in preorder(r["gold"]["chunks"])), r["id"]
+
+
+def test_checks_catch_wrong_referents():
+    def edit(r):
+        r["gold"]["referents"] = [r["gold"]["furniture"]]
+
+    assert any("the truth conditions fit" in p for p in broken(edit))

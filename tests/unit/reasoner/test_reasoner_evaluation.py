@@ -1,38 +1,67 @@
-"""Grounding with perfect perception over the whole template corpus (issue: every
-unambiguous description's gold furniture ranks first, or ties with an item the description
-fits as well; every frame-ambiguous one is right in one of the two frames)."""
+"""Grounding with perfect perception over the whole template corpus, gold chunks and the
+parser's (issue: every unambiguous description's gold furniture ranks first; every
+frame-ambiguous one is flagged where the other frame points to another item).
+
+The classes come from the corpus's truth conditions, not from the reasoner: see
+``services/reasoner/evaluation.py``."""
 
 import pytest
 
 from scenarios.corpus.records import read_jsonl
 from services.parser.vocabulary import Names
-from services.reasoner.evaluation import CORPUS, evaluate
+from services.reasoner.evaluation import CORPUS, FRAME, SEVERAL, UNAMBIGUOUS, evaluate
 from services.reasoner.translator import Translator
 from shared.world import load_world
 
+RECORDS = read_jsonl(CORPUS)
 
-@pytest.fixture(scope="module")
-def outcomes():
+
+@pytest.fixture(scope="module", params=[False, True], ids=["gold-chunks", "parsed"])
+def outcomes(request):
     world = load_world()
     tr, names = Translator(world), Names.from_world(world)
-    return [evaluate(world, r, tr, names, parsed=False) for r in read_jsonl(CORPUS)]
+    return [evaluate(world, r, tr, names, parsed=request.param) for r in RECORDS]
+
+
+def of(outcomes, kind):
+    sel = [o for o in outcomes if o.kind == kind]
+    assert sel, f"the corpus has no {kind} description"
+    return sel
 
 
 def test_rooms_are_always_right(outcomes):
     assert all(o.room_ok for o in outcomes)
 
 
-def test_unambiguous_gold_first_or_tied(outcomes):
-    misses = [o.id for o in outcomes if not o.ambiguous_gold and not o.tied_ok]
-    assert misses == []
-    first = sum(o.both_ok for o in outcomes if not o.ambiguous_gold)
-    assert first >= 0.9 * sum(not o.ambiguous_gold for o in outcomes)
+def test_every_unambiguous_gold_ranks_first_without_a_tie(outcomes):
+    sel = of(outcomes, UNAMBIGUOUS)
+    assert [o.id for o in sel if not o.both_ok] == []
+    assert [o.id for o in sel if o.tie_called] == []
 
 
-def test_ambiguous_right_in_one_frame_and_mostly_flagged(outcomes):
-    amb = [o for o in outcomes if o.ambiguous_gold]
-    assert amb and all(o.intrinsic_ok or o.relative_ok for o in amb)
+def test_where_a_description_fits_several_items_the_gold_is_first_or_tied(outcomes):
+    sel = of(outcomes, SEVERAL)
+    assert [o.id for o in sel if not o.tied_ok] == []
+    assert sum(o.both_ok for o in sel) >= 0.85 * len(sel)
+    # a miss is always a tie the reasoner calls, never a confident wrong answer
+    assert all(o.tie_called for o in sel if not o.both_ok)
+
+
+def test_misleading_frame_ambiguity_is_always_flagged_and_resolved(outcomes):
+    amb = of(outcomes, FRAME)
+    misled = [o for o in amb if o.misleading]
+    assert misled and all(o.flagged for o in misled)
+    assert all(o.intrinsic_ok or o.relative_ok for o in amb)
     assert all(o.both_ok for o in amb if o.flagged)
-    assert sum(o.flagged for o in amb) >= 0.9 * len(amb)
-    # the flag is not raised everywhere: unambiguous descriptions stay unflagged
-    assert not any(o.flagged for o in outcomes if not o.ambiguous_gold)
+    # unflagged ones are those where both frames pick the gold
+    assert all(o.intrinsic_ok and o.relative_ok for o in amb if not o.flagged)
+    # the flag is not raised everywhere: descriptions without a frame question stay unflagged
+    assert not any(o.flagged for o in outcomes if o.kind != FRAME)
+
+
+def test_the_classes_follow_the_corpus_truth():
+    kinds = {r["id"]: r["gold"] for r in RECORDS}
+    beside_bed = kinds["mug-where-path-older-robot"]  # two nightstands beside the bed
+    assert beside_bed["referents"] == ["nightstand_north", "nightstand_south"]
+    fig1_like = kinds["fork-where-path-older-robot"]
+    assert fig1_like["frame_ambiguous"] and fig1_like["other_frame_referents"]

@@ -59,6 +59,19 @@ def test_next_to_does_not_depend_on_the_frame():
     assert not g.ambiguous and not g.frame_sensitive
 
 
+def test_a_description_that_fits_two_items_is_a_tie():
+    bedroom = percepts_of(WORLD, "bedroom")
+    door = RefPose(4.1, 6.0, math.pi)
+    beside_bed = [
+        RdtNode(reference="FURNITURE", direction="side", target="table", reference_object="bed")
+    ]
+    g = ground("table", beside_bed, bedroom, door, WORLD.room("bedroom").bounds)
+    assert set(g.tied()) == {"nightstand_north", "nightstand_south"}
+    assert "fits about equally" in to_reply(g, "r", "t", 0.0).message
+    # a relation that picks one item is no tie
+    assert rank("side").tied() == ["end_table"]
+
+
 def test_robot_and_room_references():
     right = ground(
         "table",
