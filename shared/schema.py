@@ -101,6 +101,9 @@ class Chunk:
     start: int
     end: int
     children: list[Chunk] = field(default_factory=list)
+    # the words the parser read, lower case: spelling corrected, fillers and false starts
+    # dropped ("behinnd uh the coich" -> "behind the couch"); "" when not known (gold chunks)
+    norm: str = ""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -146,6 +149,7 @@ class RdtChain(Message):
     nodes: list[RdtNode]
     target: str = "table"  # the target furniture's name (FURTP), "table" when none is named
     sources: list[str] = field(default_factory=list)  # phrases the result came from
+    notes: list[str] = field(default_factory=list)  # phrases read loosely or ignored, and why
 
 
 # --- motion -----------------------------------------------------------------------------

@@ -236,7 +236,12 @@ def _is_support(words: list[str]) -> bool:
 def _nest(phrases: list[Phrase], text: str) -> list[Chunk]:
     def chunk(p: Phrase, children: list[Chunk]) -> Chunk:
         return Chunk(
-            type=p.kind, text=text[p.start : p.end], start=p.start, end=p.end, children=children
+            type=p.kind,
+            text=text[p.start : p.end],
+            start=p.start,
+            end=p.end,
+            children=children,
+            norm=" ".join(t.norm for t in p.toks if not t.punct),
         )
 
     ormtp = next((p for p in phrases if p.kind == "ORMTP"), None)

@@ -37,6 +37,7 @@ def main(argv: list[str] | None = None) -> int:
             "object": t.object if t else "",
             "nodes": [to_dict(n) for n in t.nodes] if t else [],
             "sources": t.sources if t else [],
+            "notes": t.notes if t else [],
         }
         print(json.dumps(out, indent=1))
         return 0 if t and t.status == Status.RUNNING else 1

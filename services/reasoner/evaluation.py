@@ -44,7 +44,9 @@ from shared.geometry import Box
 from shared.schema import Chunk, FurniturePercept, Status
 from shared.world import World, load_world
 
-CORPUS = Path(__file__).resolve().parents[2] / "scenarios" / "corpus" / "fetch_corpus.jsonl"
+CORPUS_DIR = Path(__file__).resolve().parents[2] / "scenarios" / "corpus"
+CORPUS = CORPUS_DIR / "fetch_corpus.jsonl"
+NOISY = CORPUS_DIR / "fetch_corpus_noisy.jsonl"  # one noisy variant per record, same gold
 
 
 def percepts_of(world: World, room_id: str) -> list[FurniturePercept]:
@@ -207,15 +209,26 @@ def report(outcomes: list[Outcome], label: str) -> list[str]:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m services.reasoner.evaluation", description=__doc__)
     p.add_argument("--corpus", type=Path, default=CORPUS)
+    p.add_argument(
+        "--noisy", type=Path, default=NOISY, help="noisy variants, chunked by the parser"
+    )
     p.add_argument("--json", type=Path, default=None, help="also write the outcomes here")
     args = p.parse_args(argv)
     world = load_world()
     translator, names = Translator(world), Names.from_world(world)
     records = read_jsonl(args.corpus)
+    noisy = read_jsonl(args.noisy) if args.noisy and args.noisy.exists() else []
     lines = ["# Grounding with perfect perception of the gold room's furniture\n"]
     out = {}
-    for parsed, label in ((False, "gold chunks"), (True, "chunks from the parser")):
-        outcomes = [evaluate(world, r, translator, names, parsed) for r in records]
+    runs = [
+        (records, False, "gold chunks"),
+        (records, True, "chunks from the parser"),
+        (noisy, True, "noisy texts, chunks from the parser"),
+    ]
+    for recs, parsed, label in runs:
+        if not recs:
+            continue
+        outcomes = [evaluate(world, r, translator, names, parsed) for r in recs]
         out[label] = [o.__dict__ for o in outcomes]
         lines += report(outcomes, label)
     print("\n".join(lines))

@@ -33,6 +33,7 @@ class Translation:
     nodes: list[RdtNode] = field(default_factory=list)
     sources: list[str] = field(default_factory=list)
     target: str = DEFAULT_TARGET
+    notes: list[str] = field(default_factory=list)  # phrases read loosely or not at all
 
     def chain(self, robot: str, trial: str, stamp_s: float = 0.0) -> RdtChain:
         """The translation as the message the reasoner publishes."""
@@ -48,7 +49,14 @@ class Translation:
             nodes=self.nodes,
             target=self.target,
             sources=self.sources,
+            notes=self.notes,
         )
+
+
+def _read(c: Chunk) -> str:
+    """What the dictionary reads: the parser's cleaned words (spelling corrected, fillers
+    dropped) when it sent them, else the chunk's text."""
+    return c.norm or c.text
 
 
 def preorder(chunks: list[Chunk]) -> list[Chunk]:
@@ -134,20 +142,20 @@ class Translator:
         if not seq:
             return Translation(Status.UNPARSEABLE, "no chunks to translate")
         sources = [f"{c.type}: {c.text}" for c in seq]
-        motions = [c for c in seq if c.type in MOTION_CHUNKS and self._is_motion(c.text)]
+        motions = [c for c in seq if c.type in MOTION_CHUNKS and self._is_motion(_read(c))]
         kind = "dynamic" if motions else "static"
 
         obj = ""
         for c in seq:
             if c.type == "OBTP":
-                found = self._find(c.text, self.object_names)
+                found = self._find(_read(c), self.object_names)
                 obj = found[0] if found else ""
                 break
 
         target = DEFAULT_TARGET
         for c in seq:
             if c.type == "FURTP":
-                names = self.furniture_in(c.text)
+                names = self.furniture_in(_read(c))
                 target = names[0] if names else DEFAULT_TARGET
                 break
 
@@ -157,6 +165,38 @@ class Translator:
             if kind == "dynamic"
             else self._static_nodes(seq, target)
         )
+        notes = self._notes(seq, nodes)
+        result = self._checked(kind, room, why, obj, nodes, sources, target)
+        result.notes = notes
+        if notes and result.status == Status.RUNNING:
+            result.message += "; " + "; ".join(notes)
+        return result
+
+    def _notes(self, seq: list[Chunk], nodes: list[RdtNode]) -> list[str]:
+        """What a person should know about phrases the dictionary could not fully read."""
+        used = {n.phrase for n in nodes}
+        out = []
+        for c in seq:
+            if c.type == "FURRP":
+                if not self.furniture_in(_read(c)):
+                    out.append(f"'{c.text}' names no furniture of this home: ignored")
+                elif not self.d.furniture_relation(_read(c)):
+                    out.append(f"'{c.text}': relation not in the dictionary, read as near it")
+            elif c.type == "IRMRP" and c.text not in used:
+                out.append(f"'{c.text}' not understood: ignored")
+        return out
+
+    def _checked(
+        self,
+        kind: str,
+        room: str,
+        why: str,
+        obj: str,
+        nodes: list[RdtNode],
+        sources: list[str],
+        target: str,
+    ) -> Translation:
+        """The translation, or why it cannot be grounded in this home."""
         if not room:
             return Translation(
                 Status.UNGROUNDED,
@@ -214,7 +254,7 @@ class Translator:
         r = self.world.robot
         start = self.world.room_at(r.start_x_m, r.start_y_m)
         named_rooms = [
-            (room, c) for c in seq if c.type == "ORMTP" for room in self.rooms_in(c.text)
+            (room, c) for c in seq if c.type == "ORMTP" for room in self.rooms_in(_read(c))
         ]
         # the room the robot starts in is the way ("down the hall"), not the goal
         goals = [(room, c) for room, c in named_rooms if start is None or room != start.id]
@@ -222,14 +262,16 @@ class Translator:
             return room, f"named in '{c.text}'"
         for c in seq:
             if c.type == "ORMRP":
-                side = self.d.direction(c.text)
-                ordinal = self.d.door_ordinal(c.text)  # "the second door", "past the first"
+                side = self.d.direction(_read(c))
+                ordinal = self.d.door_ordinal(_read(c))  # "the second door", "past the first"
                 if side in ("left", "right") or ordinal > 0:
                     side = side if side in ("left", "right") else ""
                     room = self.room_on_side(side, ordinal)
                     where = f"door {ordinal + 1} on the {side or 'way'}"
                     return room, f"{where}: '{c.text}'"
-        named = [n for c in seq if c.type in ("FURTP", "FURRP") for n in self.furniture_in(c.text)]
+        named = [
+            n for c in seq if c.type in ("FURTP", "FURRP") for n in self.furniture_in(_read(c))
+        ]
         candidates = None
         for n in named:
             rooms = self.rooms_holding(n)
@@ -239,8 +281,8 @@ class Translator:
         return "", ""
 
     def _furniture_node(self, c: Chunk, target: str) -> RdtNode | None:
-        rel = self.d.furniture_relation(c.text)
-        refs = self.furniture_in(c.text)
+        rel = self.d.furniture_relation(_read(c))
+        refs = self.furniture_in(_read(c))
         if not refs:
             return None
         direction = rel[0] if rel else "side"
@@ -256,9 +298,9 @@ class Translator:
 
     def _region_nodes(self, c: Chunk, target: str) -> list[RdtNode]:
         """One node per direction a region phrase names ("the back right corner": two)."""
-        reference = self.d.region_reference(c.text)
-        directions = self.d.directions_in(c.text)
-        if reference == "WALL" and not directions and "side" in words(c.text):
+        reference = self.d.region_reference(_read(c))
+        directions = self.d.directions_in(_read(c))
+        if reference == "WALL" and not directions and "side" in words(_read(c)):
             directions = ["side"]  # "against the side wall": either side wall (Table II)
         return [
             RdtNode(
@@ -275,13 +317,13 @@ class Translator:
     def _dynamic_nodes(self, seq: list[Chunk], target: str) -> list[RdtNode]:
         nodes: list[RdtNode] = []
         for c in seq:
-            if c.type == "IRMRP" and self._is_motion(c.text):
-                ws = words(c.text)
-                direction = self.d.direction(c.text) or "front"
+            if c.type == "IRMRP" and self._is_motion(_read(c)):
+                ws = words(_read(c))
+                direction = self.d.direction(_read(c)) or "front"
                 turn = direction in ("left", "right") and (
                     ws[0] in self.d.turn_verbs or "turn" in ws
                 )
-                metres, until = (-1.0, "") if turn else self.d.distance(c.text)
+                metres, until = (-1.0, "") if turn else self.d.distance(_read(c))
                 nodes.append(
                     RdtNode(
                         reference="NONE",

@@ -1,26 +1,29 @@
-"""Grounding with perfect perception over the whole template corpus, gold chunks and the
-parser's (issue: every unambiguous description's gold furniture ranks first; every
-frame-ambiguous one is flagged where the other frame points to another item).
-
-The classes come from the corpus's truth conditions, not from the reasoner: see
-``services/reasoner/evaluation.py``."""
+"""Grounding with perfect perception over the whole template corpus: gold chunks, the
+parser's chunks, and the noisy variants through the parser (issue: every unambiguous
+description's gold furniture ranks first; every frame-ambiguous one is flagged where the
+other frame points to another item)."""
 
 import pytest
 
 from scenarios.corpus.records import read_jsonl
 from services.parser.vocabulary import Names
-from services.reasoner.evaluation import CORPUS, FRAME, SEVERAL, UNAMBIGUOUS, evaluate
+from services.reasoner.evaluation import CORPUS, FRAME, NOISY, SEVERAL, UNAMBIGUOUS, evaluate
 from services.reasoner.translator import Translator
 from shared.world import load_world
 
 RECORDS = read_jsonl(CORPUS)
 
 
-@pytest.fixture(scope="module", params=[False, True], ids=["gold-chunks", "parsed"])
+@pytest.fixture(
+    scope="module",
+    params=[(CORPUS, False), (CORPUS, True), (NOISY, True)],
+    ids=["gold-chunks", "parsed", "noisy-parsed"],
+)
 def outcomes(request):
     world = load_world()
     tr, names = Translator(world), Names.from_world(world)
-    return [evaluate(world, r, tr, names, parsed=request.param) for r in RECORDS]
+    path, parsed = request.param
+    return [evaluate(world, r, tr, names, parsed=parsed) for r in read_jsonl(path)]
 
 
 def of(outcomes, kind):

@@ -117,3 +117,20 @@ def test_side_wall_is_a_wall_reference_on_either_side():
 def test_doors_counted_along_the_way(text, room):
     t = translate(text)
     assert t.status == "running" and t.room == room, t.message
+
+
+def test_phrases_read_loosely_or_ignored_are_noted():
+    t = translate("the mug is in the bedroom on the table kitty-corner from the bed")
+    assert t.status == Status.RUNNING
+    assert t.nodes[-1].direction == "side" and t.nodes[-1].reference_object == "bed"
+    assert any("relation not in the dictionary" in n for n in t.notes)
+    assert "read as near" in t.message and t.chain("r", "t").notes == t.notes
+    # a chunk the dictionary cannot read at all is ignored, and said so
+    weird = T.translate(
+        [
+            Chunk(type="ORMTP", text="the bedroom", start=0, end=11),
+            Chunk(type="IRMRP", text="zzz", start=12, end=15),
+        ]
+    )
+    assert weird.status == Status.RUNNING and weird.notes == ["'zzz' not understood: ignored"]
+    assert translate("The fork is in the living room on the table behind the couch.").notes == []
