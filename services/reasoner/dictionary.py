@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
@@ -34,6 +34,8 @@ class Dictionary:
     turn_verbs: frozenset[str]
     move_verbs: frozenset[str]
     distances: list[tuple[tuple[str, ...], float, str]]  # (words, metres, until)
+    # a region phrase that names no direction: word -> the direction it stands for
+    undirected_regions: dict[str, str] = field(default_factory=dict)
 
     @classmethod
     def load(cls, path: Path = DEFAULT_PHRASES) -> Dictionary:
@@ -51,7 +53,13 @@ class Dictionary:
         ]
         dist.sort(key=lambda x: -len(x[0]))
         return cls(
-            rel, dirs, regions, frozenset(data["turn_verbs"]), frozenset(data["move_verbs"]), dist
+            rel,
+            dirs,
+            regions,
+            frozenset(data["turn_verbs"]),
+            frozenset(data["move_verbs"]),
+            dist,
+            dict(data.get("undirected_regions") or {}),
         )
 
     def furniture_relation(self, text: str) -> tuple[str, str] | None:
@@ -63,6 +71,14 @@ class Dictionary:
             if i >= 0 and (best is None or i < best[0]):
                 best = (i, direction, " ".join(phrase))
         return (best[1], best[2]) if best else None
+
+    def region_directions(self, text: str) -> list[str]:
+        """The directions of a region phrase ("the back right corner": back, right), or the
+        one its words stand for when it names none ("in the corner": any corner)."""
+        found = self.directions_in(text)
+        if found:
+            return found
+        return [d for w in words(text) if (d := self.undirected_regions.get(w))][:1]
 
     def direction(self, text: str) -> str:
         """The first direction word in ``text`` ('' when none)."""

@@ -285,6 +285,8 @@ def region_degree(direction: str, depth, lateral, wall: bool):
         "left": lateral,
         "right": 1.0 - lateral,
         "side": np.maximum(lateral, 1.0 - lateral),
+        # any corner: near a side wall and near an end wall at once
+        "corner": np.minimum(np.maximum(depth, 1.0 - depth), np.maximum(lateral, 1.0 - lateral)),
     }.get(direction)
     if t is None:
         if direction == "middle":

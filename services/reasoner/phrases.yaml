@@ -20,7 +20,8 @@ furniture_relations:
           "at the right of", "right side of"]
   side: ["next to", "beside", "besides", "by", "near", "close to", "nearby", "alongside",
          "at the side of", "at the end of", "at either end of", "against", "right by",
-         "right next to", "by the side of", "adjacent to", "with"]
+         "right next to", "by the side of", "adjacent to", "with", "closer to", "closest to",
+         "nearer to", "nearer", "nearest to", "nearest", "up against", "up next to"]
   between: ["between", "in between"]
 
 # Words giving a direction in IRMRP / ORMRP / motion chunks.
@@ -38,6 +39,10 @@ region_references:
   - {reference: ROOM, words: ["room", "corner", "halfway", "middle", "center", "centre",
                               "back", "far", "end"]}
   - {reference: ROBOT, words: []}   # "to the right side", "on the left": the speaker's view
+
+# A region phrase naming no direction: the word that stands for one ("against the side
+# wall": either side wall; "in the corner": any of the room's corners).
+undirected_regions: {side: side, corner: corner, corners: corner}
 
 # Motion chunks (dynamic descriptions): verbs of turning vs moving.
 turn_verbs: ["turn", "take", "make", "hang", "veer", "bear", "go"]

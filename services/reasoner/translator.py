@@ -299,9 +299,11 @@ class Translator:
     def _region_nodes(self, c: Chunk, target: str) -> list[RdtNode]:
         """One node per direction a region phrase names ("the back right corner": two)."""
         reference = self.d.region_reference(_read(c))
-        directions = self.d.directions_in(_read(c))
-        if reference == "WALL" and not directions and "side" in words(_read(c)):
-            directions = ["side"]  # "against the side wall": either side wall (Table II)
+        directions = (
+            self.d.region_directions(_read(c))
+            if reference in ("ROOM", "WALL")
+            else self.d.directions_in(_read(c))
+        )
         return [
             RdtNode(
                 reference=reference, direction=d, target=target, phrase=c.text, chunk_type=c.type

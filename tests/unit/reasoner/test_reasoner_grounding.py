@@ -130,3 +130,12 @@ def test_wire_form_round_trip():
         assert [c.score for c in back.ranked(frame)] == pytest.approx(
             [c.score for c in g.ranked(frame)]
         )
+
+
+def test_in_the_corner_prefers_items_in_a_corner():
+    corner = [RdtNode(reference="ROOM", direction="corner", target="table")]
+    g = ground("table", corner, LIVING, ENTRY, ROOM.bounds)
+    # the side table stands in the far left (north-east) corner; the sofa table mid-room
+    scores = {c.id: c.score for c in g.ranked("intrinsic")}
+    assert g.ranked("intrinsic")[0].id == "side_table"
+    assert scores["side_table"] > 2 * scores["sofa_table"]

@@ -134,3 +134,11 @@ def test_phrases_read_loosely_or_ignored_are_noted():
     )
     assert weird.status == Status.RUNNING and weird.notes == ["'zzz' not understood: ignored"]
     assert translate("The fork is in the living room on the table behind the couch.").notes == []
+
+
+def test_in_the_corner_is_any_corner_of_the_room():
+    t = translate("the statue is in the living room on the table in the corner")
+    assert [(n.reference, n.direction) for n in t.nodes] == [("ROOM", "corner")]
+    assert t.notes == []
+    named = translate("the statue is in the living room in the back left corner")
+    assert [(n.reference, n.direction) for n in named.nodes] == [("ROOM", "back"), ("ROOM", "left")]
