@@ -10,6 +10,11 @@ import yaml
 
 DEFAULT_PHRASES = Path(__file__).with_name("phrases.yaml")
 ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "next": 0}
+NUMBERS = {
+    "a": 1.0, "an": 1.0, "one": 1.0, "two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0,
+    "six": 6.0, "seven": 7.0, "eight": 8.0, "nine": 9.0, "ten": 10.0, "half": 0.5,
+}  # fmt: skip  (vague counts, "a couple of steps", "a few feet", are in the phrase table)
+_COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
 _WORD = re.compile(r"[a-z]+(?:-[a-z]+)?")
 
 
@@ -36,6 +41,8 @@ class Dictionary:
     distances: list[tuple[tuple[str, ...], float, str]]  # (words, metres, until)
     # a region phrase that names no direction: word -> the direction it stands for
     undirected_regions: dict[str, str] = field(default_factory=dict)
+    distance_units: dict[str, float] = field(default_factory=dict)  # unit -> metres
+    negations: frozenset[str] = frozenset()
 
     @classmethod
     def load(cls, path: Path = DEFAULT_PHRASES) -> Dictionary:
@@ -60,6 +67,8 @@ class Dictionary:
             frozenset(data["move_verbs"]),
             dist,
             dict(data.get("undirected_regions") or {}),
+            {str(k): float(v) for k, v in (data.get("distance_units") or {}).items()},
+            frozenset(data.get("negations") or ()),
         )
 
     def furniture_relation(self, text: str) -> tuple[str, str] | None:
@@ -117,8 +126,35 @@ class Dictionary:
                 return reference
         return "ROBOT"
 
+    def negated(self, text: str, phrase: str = "") -> bool:
+        """``text`` is under a negation ("not against the wall"), unless the word belongs
+        to the matched relation ``phrase`` itself ("not far from the couch")."""
+        own = set(words(phrase))
+        return any(w in self.negations and w not in own for w in words(text))
+
+    def counted_distance(self, text: str) -> float:
+        """Metres of a counted distance ("about three meters", "2 m", "five steps"), or -1."""
+        toks = _COUNT_TOKEN.findall(text.lower())
+        for i, unit in enumerate(toks):
+            if unit not in self.distance_units or i == 0:
+                continue
+            count = toks[i - 2] if toks[i - 1] == "of" and i >= 2 else toks[i - 1]
+            n = NUMBERS.get(count)
+            if count in ("a", "an") and self.distance_units[unit] < 1.0:
+                continue  # "a step", "a foot": a short move of the phrase table, not counted
+            if n is None:
+                try:
+                    n = float(count)
+                except ValueError:
+                    continue
+            return n * self.distance_units[unit]
+        return -1.0
+
     def distance(self, text: str) -> tuple[float, str]:
         """(metres, until) of a dynamic step: (-1, '') = until the next cue or an obstacle."""
+        counted = self.counted_distance(text)
+        if counted > 0:
+            return counted, ""
         ws = words(text)
         for phrase, metres, until in self.distances:
             if _contains(ws, phrase) >= 0:

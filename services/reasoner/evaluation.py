@@ -125,6 +125,16 @@ class Outcome:
     tie_called: bool = False  # the reasoner ties several items
 
 
+def _strict_top(ranked: list) -> str:
+    """The best candidate's id, or "" when another scores exactly as much (a coin toss the
+    ranking's order would hide)."""
+    if not ranked:
+        return ""
+    if len(ranked) > 1 and ranked[1].score >= ranked[0].score - 1e-9:
+        return ""
+    return ranked[0].id
+
+
 def evaluate(
     world: World, record: dict, translator: Translator, names: Names, parsed: bool
 ) -> Outcome:
@@ -142,8 +152,7 @@ def evaluate(
     current = walk(world, t, entry) if t.instruction_kind == "dynamic" else None
     room = world.room(t.room)
     g = ground(t.target, t.nodes, percepts_of(world, t.room), entry, room.bounds, current)
-    top_i = g.ranked("intrinsic")[0].id if g.ranked("intrinsic") else ""
-    top_r = g.ranked("relative")[0].id if g.ranked("relative") else ""
+    top_i, top_r = _strict_top(g.ranked("intrinsic")), _strict_top(g.ranked("relative"))
     target = gold["furniture"]
     both = target in {top_i, top_r} if g.ambiguous else top_i == target
     frames = ("intrinsic", "relative") if g.ambiguous else ("intrinsic",)

@@ -43,6 +43,7 @@ ADJACENT_WEIGHT, ADJACENT_M = 0.75, 0.6  # "next to": any close side, below its 
 ROBOT_NEAR_M = 8.0  # distance scale of the preference for near items in ROBOT relations
 FRAME_RATIO = 2.0  # the best item's scores in the two frames differ this much: ambiguous
 TIE_SHARE = 0.85  # an item scoring at least this share of the best one ties with it
+WALL_NEAR_M, WALL_FALLOFF_M = 0.6, 0.3  # "against the wall": within reach of it, then less
 PIXEL_M = 0.05
 N_DIRECTIONS = 72
 
@@ -271,20 +272,58 @@ def room_degree(c: FurniturePercept, node: RdtNode, pose: RefPose, room: Box, wa
         v = (c.center_x_m - pose.x_m) * axis[0] + (c.center_y_m - pose.y_m) * axis[1]
         return (v - min(vals)) / max(max(vals) - min(vals), 1e-6)
 
-    return float(region_degree(node.direction, fraction(fwd), fraction(left), wall))
+    def half(axis: tuple[float, float]) -> float:
+        return abs(axis[0]) * c.size_x_m / 2 + abs(axis[1]) * c.size_y_m / 2
+
+    extent = (_extent(room, fwd), _extent(room, left))
+    return float(
+        region_degree(
+            node.direction, fraction(fwd), fraction(left), wall, extent, (half(fwd), half(left))
+        )
+    )
 
 
-def region_degree(direction: str, depth, lateral, wall: bool):
+def _extent(room: Box, axis: tuple[float, float]) -> float:
+    vals = [x * axis[0] + y * axis[1] for x, y in room.corners()]
+    return max(vals) - min(vals)
+
+
+def wall_degree(direction: str, depth, lateral, extent_m, half_m):
+    """How close a footprint is to the wall(s) ``direction`` names, in metres: full within
+    ``WALL_NEAR_M`` of it (against it, or close enough to reach), then falling off over
+    ``WALL_FALLOFF_M``. ``depth``/``lateral`` are centroid fractions as for
+    :func:`region_degree`; ``extent_m`` the room's (depth, width) and ``half_m`` the
+    footprint's half-extents along them. Works on floats and NumPy arrays."""
+    (d_m, w_m), (hd, hw) = extent_m, half_m
+    gaps = {
+        "back": (1.0 - depth) * d_m - hd,
+        "front": depth * d_m - hd,
+        "left": (1.0 - lateral) * w_m - hw,
+        "right": lateral * w_m - hw,
+    }
+    gaps["side"] = np.minimum(gaps["left"], gaps["right"])
+    gaps["any"] = np.minimum(np.minimum(gaps["back"], gaps["front"]), gaps["side"])
+    gap = gaps.get(direction)
+    if gap is None:
+        return 0.5 + 0.0 * depth
+    return np.exp(-np.maximum(gap - WALL_NEAR_M, 0.0) / WALL_FALLOFF_M)
+
+
+def region_degree(direction: str, depth, lateral, wall: bool, extent_m=None, half_m=(0.0, 0.0)):
     """Degree of a room region from the position's depth (0 at the entry, 1 at the far
     side) and lateral fraction (0 on the right, 1 on the left), seen from the entry: a ramp
-    over the far 60% of the room toward that side ("in the back", "on the left side"),
-    steeper for a wall ("against the back wall"). Works on floats and NumPy arrays."""
+    over the far 60% of the room toward that side ("in the back", "on the left side").
+    A wall ("against the back wall") with the room's ``extent_m`` known is measured in
+    metres (:func:`wall_degree`). Works on floats and NumPy arrays."""
+    if wall and extent_m is not None:
+        return wall_degree(direction, depth, lateral, extent_m, half_m)
     t = {
         "back": depth,
         "front": 1.0 - depth,
         "left": lateral,
         "right": 1.0 - lateral,
         "side": np.maximum(lateral, 1.0 - lateral),
+        "any": np.maximum(np.maximum(depth, 1.0 - depth), np.maximum(lateral, 1.0 - lateral)),
         # any corner: near a side wall and near an end wall at once
         "corner": np.minimum(np.maximum(depth, 1.0 - depth), np.maximum(lateral, 1.0 - lateral)),
     }.get(direction)
@@ -393,22 +432,29 @@ def candidate_order(
     """The order to visit candidates in.
 
     Paper mode (the object is withheld, nothing can be confirmed): the intrinsic frame's
-    best, as the paper's robot did. Verified mode: the best of each frame, the nearer one
-    first when the frames disagree, then the remaining candidates by score.
+    best, as the paper's robot did; of items scoring exactly alike, the nearest. Verified
+    mode: the best of each frame and every item tied with one of them (``TIE_SHARE``),
+    nearest first, then the remaining candidates by score.
     """
     intrinsic = g.ranked("intrinsic")
-    if mode != "verified" or not intrinsic:
-        return intrinsic[:1]
-    firsts = [lst[0] for lst in g.by_frame.values() if lst]
-    uniq = list({c.id: c for c in firsts}.values())
-    uniq.sort(
-        key=lambda c: math.hypot(positions[c.id][0] - pose.x_m, positions[c.id][1] - pose.y_m)
-    )
+    if not intrinsic:
+        return []
+
+    def dist(c: Candidate) -> float:
+        x, y = positions.get(c.id, (pose.x_m, pose.y_m))
+        return math.hypot(x - pose.x_m, y - pose.y_m)
+
+    if mode != "verified":
+        best = intrinsic[0].score
+        return [min((c for c in intrinsic if c.score >= best - 1e-9), key=dist)]
+    frames = [fr for fr, lst in g.by_frame.items() if lst and (fr == "intrinsic" or g.ambiguous)]
+    first_ids = {cid for fr in frames for cid in g.tied(fr)}
+    first_ids |= {lst[0].id for lst in g.by_frame.values() if lst}
+    firsts = sorted((c for c in intrinsic if c.id in first_ids), key=dist)
     rest = sorted(
-        (c for c in intrinsic if c.id not in {u.id for u in uniq}),
-        key=lambda c: -max(c.scores.values()),
+        (c for c in intrinsic if c.id not in first_ids), key=lambda c: -max(c.scores.values())
     )
-    return uniq + rest
+    return firsts + rest
 
 
 # --- the wire form of a grounding (the reasoner's queryable) ---------------------------
@@ -590,7 +636,12 @@ def potential(
                 )
         elif node.reference in ("ROOM", "WALL"):
             deg = region_degree(
-                node.direction, fraction(fwd), fraction(left), node.reference == "WALL"
+                node.direction,
+                fraction(fwd),
+                fraction(left),
+                node.reference == "WALL",
+                (_extent(room, fwd), _extent(room, left)),
+                (HYPOTHETICAL_HALF_M, HYPOTHETICAL_HALF_M),
             )
         else:
             continue

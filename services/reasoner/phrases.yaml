@@ -19,6 +19,7 @@ furniture_relations:
   right: ["to the right of", "right of", "on the right of", "on the right side of",
           "at the right of", "right side of"]
   side: ["next to", "beside", "besides", "by", "near", "close to", "nearby", "alongside",
+         "not far from", "not too far from", "no distance from",
          "at the side of", "at the end of", "at either end of", "against", "right by",
          "right next to", "by the side of", "adjacent to", "with", "closer to", "closest to",
          "nearer to", "nearer", "nearest to", "nearest", "up against", "up next to"]
@@ -41,19 +42,30 @@ region_references:
   - {reference: ROBOT, words: []}   # "to the right side", "on the left": the speaker's view
 
 # A region phrase naming no direction: the word that stands for one ("against the side
-# wall": either side wall; "in the corner": any of the room's corners).
-undirected_regions: {side: side, corner: corner, corners: corner}
+# wall": either side wall; "in the corner": any of the room's corners; "against the wall":
+# any wall).
+undirected_regions: {side: side, corner: corner, corners: corner, wall: any, walls: any}
 
 # Motion chunks (dynamic descriptions): verbs of turning vs moving.
 turn_verbs: ["turn", "take", "make", "hang", "veer", "bear", "go"]
 move_verbs: ["go", "walk", "move", "head", "continue", "keep", "proceed", "drive", "step",
              "come", "travel", "pass", "cross", "enter", "roll", "follow"]
 
+# Counted distances ("about three meters", "2 m", "five steps"): metres per unit.
+distance_units: {meter: 1.0, meters: 1.0, metre: 1.0, metres: 1.0, m: 1.0, foot: 0.3,
+                 feet: 0.3, ft: 0.3, yard: 0.9, yards: 0.9, step: 0.6, steps: 0.6,
+                 pace: 0.6, paces: 0.6}
+
+# Words that negate the phrase after them ("not against the wall"): such a phrase states no
+# constraint and is ignored, unless a relation phrase itself holds the word ("not far from").
+negations: ["not", "never", "nowhere", "isn", "aren", "wasn"]  # words split "isn't" to isn, t
+
 # Distance cues for a dynamic step: metres (negative = until the next cue or an obstacle),
 # or `until`: middle (of the room), wall (the structure, not furniture, stops you).
 distances:
   - {words: ["a little", "a bit", "a few steps", "a couple of steps", "a step", "slightly",
-             "a few feet", "a couple of feet"], metres: 1.0}
+             "a few feet", "a couple of feet", "step in", "step inside", "step through",
+             "just inside", "just in"], metres: 1.0}
   - {words: ["halfway", "to the middle", "to the center", "to the centre", "into the middle",
              "into the center", "middle of the room", "center of the room"],
      metres: -1.0, until: middle}

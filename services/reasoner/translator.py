@@ -177,10 +177,13 @@ class Translator:
         used = {n.phrase for n in nodes}
         out = []
         for c in seq:
-            if c.type == "FURRP":
+            rel = self.d.furniture_relation(_read(c)) if c.type == "FURRP" else None
+            if c.type in ("FURRP", "IRMRP") and self.d.negated(_read(c), rel[1] if rel else ""):
+                out.append(f"'{c.text}' is negated: it states no constraint, ignored")
+            elif c.type == "FURRP":
                 if not self.furniture_in(_read(c)):
                     out.append(f"'{c.text}' names no furniture of this home: ignored")
-                elif not self.d.furniture_relation(_read(c)):
+                elif not rel:
                     out.append(f"'{c.text}': relation not in the dictionary, read as near it")
             elif c.type == "IRMRP" and c.text not in used:
                 out.append(f"'{c.text}' not understood: ignored")
@@ -283,7 +286,7 @@ class Translator:
     def _furniture_node(self, c: Chunk, target: str) -> RdtNode | None:
         rel = self.d.furniture_relation(_read(c))
         refs = self.furniture_in(_read(c))
-        if not refs:
+        if not refs or self.d.negated(_read(c), rel[1] if rel else ""):
             return None
         direction = rel[0] if rel else "side"
         return RdtNode(
@@ -298,6 +301,8 @@ class Translator:
 
     def _region_nodes(self, c: Chunk, target: str) -> list[RdtNode]:
         """One node per direction a region phrase names ("the back right corner": two)."""
+        if self.d.negated(_read(c)):
+            return []
         reference = self.d.region_reference(_read(c))
         directions = (
             self.d.region_directions(_read(c))

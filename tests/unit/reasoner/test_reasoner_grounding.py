@@ -121,6 +121,19 @@ def test_candidate_order_per_mode():
     assert set(verified) == {p.id for p in LIVING if p.table_like}
 
 
+def test_tied_candidates_are_visited_nearest_first():
+    bedroom = percepts_of(WORLD, "bedroom")
+    door = RefPose(4.1, 6.0, math.pi)
+    far_wall = [RdtNode(reference="WALL", direction="back", target="table")]
+    g = ground("table", far_wall, bedroom, door, WORLD.room("bedroom").bounds)
+    assert set(g.tied()) == {"nightstand_north", "nightstand_south"}
+    pos = {p.id: (p.center_x_m, p.center_y_m) for p in bedroom}
+    for mode in ("paper", "verified"):
+        assert candidate_order(g, mode, door, pos)[0].id == "nightstand_north"  # the nearer
+    away = RefPose(1.0, 1.8, math.pi / 2)  # standing by the south nightstand
+    assert candidate_order(g, "paper", away, pos)[0].id == "nightstand_south"
+
+
 def test_wire_form_round_trip():
     g = rank("front")
     back = from_reply(to_reply(g, "r1", "t", 0.0))
@@ -139,3 +152,11 @@ def test_in_the_corner_prefers_items_in_a_corner():
     scores = {c.id: c.score for c in g.ranked("intrinsic")}
     assert g.ranked("intrinsic")[0].id == "side_table"
     assert scores["side_table"] > 2 * scores["sofa_table"]
+
+
+def test_against_the_wall_is_any_wall():
+    wall = [RdtNode(reference="WALL", direction="any", target="table")]
+    g = ground("table", wall, LIVING, ENTRY, ROOM.bounds)
+    order = [c.id for c in g.ranked("intrinsic")]
+    # the side and end tables stand by the east wall; the coffee and sofa tables mid-room
+    assert set(order[:2]) == {"side_table", "end_table"}

@@ -142,3 +142,36 @@ def test_in_the_corner_is_any_corner_of_the_room():
     assert t.notes == []
     named = translate("the statue is in the living room in the back left corner")
     assert [(n.reference, n.direction) for n in named.nodes] == [("ROOM", "back"), ("ROOM", "left")]
+
+
+@pytest.mark.parametrize(
+    "phrase,metres",
+    [
+        ("go forward about three meters", 3.0),
+        ("walk 2 m", 2.0),
+        ("take five steps forward", 3.0),
+        ("walk two feet", 0.6),
+        ("go 1.5 metres ahead", 1.5),
+        ("step in", 1.0),
+        ("take a step forward", 1.0),
+        ("go forward", -1.0),
+    ],
+)
+def test_counted_and_short_distances(phrase, metres):
+    assert T.d.distance(phrase)[0] == pytest.approx(metres)
+
+
+def test_a_negated_phrase_states_no_constraint():
+    t = T.translate(
+        [
+            Chunk(type="ORMTP", text="the bedroom", start=0, end=11),
+            Chunk(type="IRMRP", text="not against the wall", start=12, end=33),
+            Chunk(type="FURRP", text="not by the bed", start=34, end=48),
+        ]
+    )
+    assert t.status == Status.RUNNING and t.nodes == []
+    assert len([n for n in t.notes if "negated" in n]) == 2
+    near = translate("the mug is in the bedroom on the table not far from the bed")
+    assert [(n.reference, n.direction, n.reference_object) for n in near.nodes] == [
+        ("FURNITURE", "side", "bed")
+    ]
