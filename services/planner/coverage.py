@@ -4,7 +4,9 @@ Cells of ``cell_m`` over the room; a cell counts as seen once an item of table h
 there (``probe_height_m``) would have been in the viewing cone, within furniture
 recognition range, and hidden neither by a wall (the known structure) nor by furniture the
 robot has perceived (2.5-D: the sight line passes below that furniture's top). Cells under
-perceived furniture are seen (nothing else can stand there). Each cell may carry a weight
+perceived furniture, or closer to it than a small table's half-size, are seen: no other
+table's centre can be there (the 10 cm gap between a couch and the table behind it hides
+nothing). Each cell may carry a weight
 (how promising it is, from the grounding); headings and lookouts are chosen to show the
 most weight not yet seen.
 """
@@ -39,6 +41,7 @@ class Coverage:
         self.walls = np.array([[p[0], p[1], q[0], q[1]] for p, q in walls], float)
         # no table's centre can be this close to a wall: nothing to look for there
         self.seen = self._wall_distance(self.pts) < min_item_half_m
+        self.min_item_half_m = min_item_half_m
         self.boxes: list[tuple[Box, float]] = []
 
     def _wall_distance(self, pts: np.ndarray) -> np.ndarray:
@@ -53,13 +56,14 @@ class Coverage:
     def add_furniture(self, box: Box, height_m: float) -> None:
         """A perceived item: it can hide what is behind it, and its footprint is known."""
         self.boxes.append((box, height_m))
-        under = (
-            (self.pts[:, 0] >= box.xmin)
-            & (self.pts[:, 0] <= box.xmax)
-            & (self.pts[:, 1] >= box.ymin)
-            & (self.pts[:, 1] <= box.ymax)
+        m = self.min_item_half_m
+        taken = (
+            (self.pts[:, 0] >= box.xmin - m)
+            & (self.pts[:, 0] <= box.xmax + m)
+            & (self.pts[:, 1] >= box.ymin - m)
+            & (self.pts[:, 1] <= box.ymax + m)
         )
-        self.seen |= under
+        self.seen |= taken
 
     def _visible(self, x: float, y: float, pts: np.ndarray) -> np.ndarray:
         """Points whose sight line from (x, y) crosses no wall and passes over every
