@@ -25,7 +25,7 @@ from services.planner import control
 from services.planner.coverage import Coverage
 from services.planner.moves import LOOK_AHEAD_M, predict_pose, step_limit_m
 from services.planner.occupancy import OccupancyGrid
-from services.planner.viewpoints import viewpoints
+from services.planner.viewpoints import sees_top, viewpoints
 from services.reasoner.grounding import (
     Candidate,
     Grounding,
@@ -61,6 +61,9 @@ PROMISE_MARGIN = 1.3  # an unseen place must promise this much more than the bes
 MIN_PROMISING_CELLS = 3  # fewer unseen promising cells than this cannot hide a table
 SHORTCUT = 0.3  # a route's goal seen with this score ends the moves early
 SWEEP_MPS = 0.2  # walking speed while looking around
+TURN_COST_M = 0.4  # choosing a viewpoint: a radian of turning costs as much as 0.4 m
+BACK_OFF_M, BACK_OFF_MPS = 0.8, 0.25  # the most the robot steps back to see a top, and how fast
+BACK_OFF_RAD = 0.6  # ... when the top is within this bearing of its heading
 OPEN_SPACE_M = 0.8  # clearance from anything known above which sharp turns are arcs
 TIGHT_M = 0.5  # clearance below which the robot turns on the spot before driving on
 
@@ -436,12 +439,24 @@ class FetchBehaviour:
             return False
         x, y, yaw = self.pose
         cx, cy = top.center
+        backed = yield from self._back_off(top, f.height_m, boxes)
+        if backed:
+            self._set(behaviour="face", detail=f"turning the viewing cone on {f.id}")
+            yield from self._face(math.atan2(cy - self.pose[1], cx - self.pose[0]))
+            return True
 
         def cost(spot):
+            """Metres to drive plus the turning it takes (``TURN_COST_M`` per radian):
+            toward the spot, then at it toward the furniture; a spot next to the robot is
+            a turn on the spot."""
             (sx, sy), _ = spot
-            travel = math.atan2(sy - y, sx - x)
+            d = math.hypot(sx - x, sy - y)
             facing = math.atan2(cy - sy, cx - sx)
-            return math.hypot(sx - x, sy - y) + 0.4 * abs(wrap_angle(facing - travel))
+            if d < 0.2:
+                return d + TURN_COST_M * abs(wrap_angle(facing - yaw))
+            travel = math.atan2(sy - y, sx - x)
+            turns = abs(wrap_angle(travel - yaw)) + abs(wrap_angle(facing - travel))
+            return d + TURN_COST_M * turns
 
         spots.sort(key=cost)
         for (gx, gy), _ in spots[:6]:
@@ -456,6 +471,36 @@ class FetchBehaviour:
         self._set(behaviour="face", detail=f"turning the viewing cone on {f.id}")
         yield from self._face(math.atan2(cy - self.pose[1], cx - self.pose[0]))
         return True
+
+    def _back_off(self, top: Box, height_m: float, boxes) -> Generator[Command, None, bool]:
+        """Too close to a top the robot already faces: step straight back until it is in
+        view (a person steps back rather than turning around to walk to a spot behind).
+        False, without moving, when backing up cannot give a view."""
+        x, y, yaw = self.pose
+        cx, cy = top.center
+        if abs(wrap_angle(math.atan2(cy - y, cx - x) - yaw)) > BACK_OFF_RAD:
+            return False
+        walls = list(self.world.walls)
+        if sees_top((x, y), top, height_m, self.r.sensor, walls, boxes):
+            return True  # already in view: only the facing is left
+        goal = None
+        for k in range(1, int(BACK_OFF_M / 0.05) + 1):
+            d = 0.05 * k
+            p = (x - d * math.cos(yaw), y - d * math.sin(yaw))
+            if not self.grid.free(*p) or not self.grid.segment_free((x, y), p):
+                return False
+            if sees_top(p, top, height_m, self.r.sensor, walls, boxes):
+                goal = p
+                break
+        if goal is None:
+            return False
+        self._set(behaviour="back_off", detail="stepping back to bring the top into view")
+        want = math.hypot(goal[0] - x, goal[1] - y)
+        for _ in range(NO_PROGRESS_TICKS):  # bounded: a bump not on the map stops it
+            if math.hypot(self.pose[0] - x, self.pose[1] - y) >= want:
+                return True
+            yield (-BACK_OFF_MPS, 0.0)
+        return False
 
     # --- lower tier --------------------------------------------------------------------
     def _face(self, goal_yaw: float, until=None) -> Generator[Command, None, None]:

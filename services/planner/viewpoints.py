@@ -72,6 +72,48 @@ def viewpoints(
     return out
 
 
+def sees_top(
+    xy: Point,
+    top: Box,
+    top_height_m: float,
+    sensor: SensorSpec,
+    walls,
+    boxes,
+    margin_m: float = 0.12,
+) -> bool:
+    """From ``xy``, facing its centre, all of the top is in view: its nearest edge far enough
+    for the vertical field of view and the minimum range, its farthest corner within
+    small-object recognition range, its width inside the horizontal field of view, and
+    nothing hides its centre. Stricter than the spots :func:`viewpoints` offers, since it
+    judges where the robot already is and the object may lie anywhere on the top."""
+    tan_v = math.tan(math.radians(sensor.vertical_fov_deg) / 2)
+    drop = sensor.height_m - top_height_m
+    near = max(sensor.min_range_m + margin_m, abs(drop) / tan_v + margin_m)
+    far = sensor.small_object_recognition_range_m - margin_m
+    cx, cy = top.center
+    nx = min(max(xy[0], top.xmin), top.xmax)
+    ny = min(max(xy[1], top.ymin), top.ymax)
+    if math.hypot(xy[0] - nx, xy[1] - ny) < near:
+        return False
+    corners = [
+        (top.xmin, top.ymin),
+        (top.xmin, top.ymax),
+        (top.xmax, top.ymin),
+        (top.xmax, top.ymax),
+    ]
+    if max(math.hypot(math.hypot(xy[0] - px, xy[1] - py), drop) for px, py in corners) > far:
+        return False
+    mid = math.atan2(cy - xy[1], cx - xy[0])
+    spread = max(
+        abs(math.remainder(math.atan2(py - xy[1], px - xy[0]) - mid, math.tau))
+        for px, py in corners
+    )
+    if spread > math.radians(sensor.horizontal_fov_deg) / 2 - math.radians(3):
+        return False
+    others = [(b, h) for b, h in boxes if b != top]
+    return sight_clear(xy, sensor.height_m, (cx, cy, top_height_m), walls, others)
+
+
 def _exit_distance(box: Box, ux: float, uy: float) -> float:
     """Distance from the box centre to its boundary along unit direction (ux, uy)."""
     hx, hy = (box.xmax - box.xmin) / 2, (box.ymax - box.ymin) / 2

@@ -58,7 +58,7 @@ distance_units: {meter: 1.0, meters: 1.0, metre: 1.0, metres: 1.0, m: 1.0, foot:
 
 # Words that negate the phrase after them ("not against the wall"): such a phrase states no
 # constraint and is ignored, unless a relation phrase itself holds the word ("not far from").
-negations: ["not", "never", "nowhere", "isn", "aren", "wasn"]  # words split "isn't" to isn, t
+negations: ["not", "never", "nowhere", "isn", "aren", "wasn", "don", "doesn", "didn"]  # words split "isn't" to isn, t
 
 # Distance cues for a dynamic step: metres (negative = until the next cue or an obstacle),
 # or `until`: middle (of the room), wall (the structure, not furniture, stops you).
