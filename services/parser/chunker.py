@@ -1,26 +1,32 @@
 """Raw text to the nested chunk tree of the paper's Table I, with character spans.
 
-Pipeline (``tokens``, ``phrases``, then this module): tokenise (contractions split, spans
-kept) -> correct mild misspellings, drop fillers and false starts -> find mentions of rooms,
-furniture and objects (longest match over the world's names) -> split into clauses
-(sentences, conjunctions that start a new move, an imperative or a subject that starts a
-clause without one; perspective clauses set apart) and clauses into phrases (each opened by
-a preposition or relation word) -> label each phrase with a chunk type -> nest references
-under the targets they qualify.
+Pipeline (``tokens``, ``phrases``, ``joins``, ``targets``, then this module): tokenise
+(contractions split, spans kept) -> correct mild misspellings, drop fillers and false starts
+-> find mentions of rooms, furniture and objects (longest match over the world's names) ->
+split into clauses (sentences, conjunctions that start a new move, an imperative or a
+subject that starts a clause without one; perspective clauses set apart) and clauses into
+phrases (each opened by a preposition or relation word; a negation's scope is one phrase)
+-> join a move's words, a path and its side, an appositive -> label each phrase with a
+chunk type, choose the target furniture -> nest references under the targets they qualify.
 
 Conventions (also those of the gold corpus): a copula and the preposition right after it
 belong to the object phrase ("the fork is in"); a motion clause's verb, direction and path
 words form one chunk ("take a right through the door"); moves up to entering a room are
 outside-room references (ORMRP), later ones inside-room references (IRMRP); a direction
 right after the room ("the living room on the right", "the living room through the door on
-the right") is ORMRP. A perspective clause ("when you walk in") is no chunk and no move.
-The chunker never raises.
+the right") is ORMRP, unless an arrival clause follows it ("the bedroom, on the left as you
+come in": the view inside, IRMRP). A perspective clause ("when you walk in") is no chunk and
+no move. A move to a furniture item ("walk towards the dresser") is a move, not the target;
+the target furniture is chosen in ``targets``. A negated phrase ("not the big table") is kept
+with its negation word, only ever as a reference (FURRP, IRMRP or OBRP) that the reasoner
+reads as no constraint; a negated room or move is dropped. The chunker never raises.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+from services.parser import joins, targets
 from services.parser import vocabulary as V
 from services.parser.phrases import Clause, Phrase, clauses, phrases
 from services.parser.tokens import Tok, clean, mark_mentions, tokenize
@@ -52,19 +58,23 @@ def _label(cls: list[Clause]) -> list[Phrase]:
     entered = False  # the description has moved the addressee into a room
     turned = False
     arrived = False  # a perspective clause ("when you walk in") since the room was named
-    for clause in cls:
+    item: Phrase | None = None  # the last furniture item a pronoun may refer back to
+    referent: Phrase | None = None  # the item the object is said to be on ("on it")
+    for ci, clause in enumerate(cls):
         if clause.perspective:
             arrived = True
-            entered = entered or any(t.norm in V.ENTERING | {"in"} for t in clause.toks)
+            entered = entered or _enters(clause)
             continue
         ps = phrases(clause.toks)
         if _is_motion(clause.toks):
-            ps = _merge_motion(ps)
-        ps = _join_paths(ps)
+            ps = joins.merge_motion(ps)
+        ps = joins.join_appositives(joins.join_paths(ps))
         for k, p in enumerate(ps):
             kinds = [m[0] for m in p.mentions]
             words = p.words()
-            if "object" in kinds:
+            if p.negated:
+                p.kind = _negated_kind(p)
+            elif "object" in kinds:
                 p.kind = "OBTP"
                 _absorb_copula(p, ps, k)
             elif "room" in kinds and words[0] in V.PASSING:
@@ -72,9 +82,10 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             elif "room" in kinds:
                 p.kind = "ORMTP"
                 entered, arrived = True, False
-            elif "furniture" in kinds:
-                p.kind = "FURTP" if _is_support([p.lost, *words] if p.lost else words) else "FURRP"
-            elif p.motion:
+            elif "furniture" in kinds and not p.motion:
+                support = targets.is_support([p.lost, *words] if p.lost else words)
+                p.kind = "FURTP" if support else "FURRP"
+            elif p.motion:  # a move, also one to a furniture item ("walk towards the dresser")
                 is_turn = any(w in ("left", "right") for w in words)
                 enters = any(w in V.ENTERING for w in words)
                 p.kind = "IRMRP" if entered else "ORMRP"
@@ -94,103 +105,53 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             if p.toks[0].repair and labelled and labelled[-1].kind == p.kind:
                 labelled.pop()  # "by the window, I mean by the armchair"
             labelled.append(p)
-    # The target furniture is the support phrase; without one, the first furniture named.
-    furn = [p for p in labelled if p.kind in ("FURTP", "FURRP")]
-    if furn and not any(p.kind == "FURTP" for p in furn):
-        furn[0].kind = "FURTP"
-    seen_target = False
-    for p in furn:
-        if p.kind == "FURTP":
-            if seen_target:
-                p.kind = "FURRP"
-            seen_target = True
+            if targets.antecedent(p):
+                item = p
+        side = ps[-1] if ps and ps[-1].kind == "ORMRP" and not ps[-1].motion else None
+        if side is not None and joins.is_side(side) and _arrival_follows(cls, ci):
+            side.kind = "IRMRP"  # "the bedroom, on the left as you come in": the view inside
+        back = targets.refers_back(clause.toks)
+        if item is not None and (back == "it" or (back == "there" and targets.existential(item))):
+            referent = item
+    targets.choose(labelled, referent)
     return labelled
 
 
-def _is_side(p: Phrase) -> bool:
-    """A side phrase: "on your right", "to the left", "on the left-hand side"."""
-    words = p.words()
-    return (
-        not p.mentions
-        and bool(words)
-        and words[0] in ("on", "to")
-        and len(words) <= 5
-        and any(w in ("left", "right") for w in words)
-    )
+def _enters(clause: Clause) -> bool:
+    """A perspective clause of entering: "as you come in", "when you walk through the door"."""
+    return any(t.norm in V.ENTERING | {"in"} for t in clause.toks)
 
 
-def _bare(p: Phrase) -> bool:
-    """A move of a verb alone ("go", "keep going"): it joins the landmark it governs
-    ("face the window" has its own object, "go down the hall" its path)."""
-    words = p.words()
-    return not p.has_direction() and not any(
-        w in V.PHRASE_STARTERS or w in V.DETERMINERS for w in words[1:]
-    )
+def _arrival_follows(cls: list[Clause], ci: int) -> bool:
+    """Whether an arrival clause qualifies the end of clause ``ci``: right after it ("on the
+    left as you come in", "on your right when you walk in, out in the room"), or after a
+    comma when it ends the sentence ("on the left, as you walk in."). After a sentence mark,
+    or when it runs on into the next clause ("on your left when you walk in look right";
+    "..., when you walk in, look right"), it leads into what follows."""
+    if ci + 1 >= len(cls) or not cls[ci + 1].perspective or not _enters(cls[ci + 1]):
+        return False
+    after = cls[ci + 2].after if ci + 2 < len(cls) else "."
+    if cls[ci + 1].after == "":
+        return after != ""
+    return cls[ci + 1].after == "," and after == "."
 
 
-def _merge_motion(ps: list[Phrase]) -> list[Phrase]:
-    """A move's verb, direction and path words form one phrase; mentions stay apart.
-
-    A bare verb ("go", "head") joins the mention phrase after it: "go into the bedroom" is
-    one room phrase, "walk past the couch" one furniture phrase. After the first landmark,
-    or a side phrase after a move that has its direction ("look at the back of the room" +
-    "on your right"), the phrases are static again.
-    """
-    out: list[Phrase] = []
-    for k, p in enumerate(ps):
-        if out and not out[-1].motion and any(not q.motion for q in out):
-            out.extend(ps[k:])
-            break
-        prev = out[-1] if out else None
-        if not p.mentions:
-            if prev is not None and prev.motion:
-                if _is_side(p) and prev.has_direction():
-                    out.extend(ps[k:])
-                    break
-                prev.toks.extend(p.toks)
-            else:
-                p.motion = True
-                out.append(p)
-            continue
-        if prev is not None and prev.motion and _bare(prev) and not p.after_comma:
-            prev.toks.extend(p.toks)
-            prev.mentions, prev.motion = p.mentions, False
-        else:
-            out.append(p)
-    return out
-
-
-def _join_paths(ps: list[Phrase]) -> list[Phrase]:
-    """A path phrase without a direction joins the direction phrase after it: "through the
-    door" + "on the right" is one reference ("the living room through the door on the
-    right")."""
-    out: list[Phrase] = []
-    for p in ps:
-        prev = out[-1] if out else None
-        if (
-            prev is not None
-            and not prev.motion
-            and not prev.mentions
-            and not prev.has_direction()
-            and _is_path(prev)
-            and not p.mentions
-            and not p.motion
-            and p.has_direction()
-        ):
-            prev.toks.extend(p.toks)
-            prev.path = True
-            continue
-        out.append(p)
-    return out
-
-
-def _is_path(p: Phrase) -> bool:
-    """A way: "through the door", "down the hall", "the second door" (no locative
-    preposition: "by the door" is a place)."""
-    words = p.words()
-    if words[0] in V.PATH_PREPOSITIONS:
-        return True
-    return any(w in V.DOORS for w in words) and not any(w in V.PHRASE_STARTERS for w in words)
+def _negated_kind(p: Phrase) -> str:
+    """A negated phrase is only a reference, kept with its negation word ("not the big
+    table": FURRP; "not right up against a wall": IRMRP; "not the one with the lamp": OBRP),
+    so that it never becomes a target, a room side or a move; a negated room or move ("not
+    the den", "don't turn left") is dropped."""
+    kinds = {m[0] for m in p.mentions}
+    words = [t.norm for t in p.toks if not t.in_mention]
+    if "room" in kinds or any(w in V.MOTION_VERBS for w in words):
+        return ""
+    if "furniture" in kinds:
+        return "FURRP"
+    if "object" in kinds:
+        return "OBRP"
+    if p.has_direction() or any(w in V.ROOM_REGION_WORDS for w in words):
+        return "IRMRP"
+    return ""
 
 
 def _absorb_copula(p: Phrase, ps: list[Phrase], k: int) -> None:
@@ -216,21 +177,6 @@ def _absorb_copula(p: Phrase, ps: list[Phrase], k: int) -> None:
         nxt.lost = first.norm  # "the vase is behind" + "the sofa": still a relation
         if not nxt.toks:
             ps.pop(k + 1)
-
-
-def _is_support(words: list[str]) -> bool:
-    """Whether a furniture phrase names what the object is on ("on the table", "on top of
-    the desk", "look on the round table"), not a relation to it ("at the foot of the bed")."""
-    head = []
-    for w in words:
-        if w in V.DETERMINERS:
-            break
-        head.append(w)
-    while head and (head[0] in V.MOTION_VERBS or head[0] in V.FIND_VERBS):
-        head.pop(0)  # "look on the table", "find it on the desk"
-    if not head or head == ["in"]:
-        return True
-    return head[0] in V.SUPPORT_PREPOSITIONS and not (set(head) & V.RELATION_WORDS)
 
 
 def _nest(phrases: list[Phrase], text: str) -> list[Chunk]:

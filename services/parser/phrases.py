@@ -6,7 +6,9 @@ A clause ends at a sentence mark, at a conjunction that starts a new move ("and 
 find ..."). A clause about the addressee's own arrival ("when you walk in", "once you get
 there") is a perspective clause: no chunk, no move. Phrases are opened by prepositions and
 relation words, by a new noun phrase after a complete one ("to the right" + "the fork"),
-and closed by commas.
+and closed by commas. A negation ("not the big table", "isn't on the desk") makes one
+phrase of its scope, up to a comma, "but", "and" or the clause's end: nothing joins across
+it, and it is only ever a reference (``chunker._negated_kind``).
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ class Clause:
     toks: list[Tok]
     subordinate: bool = False  # opened by "when/if/once ... you"
     perspective: bool = False  # "when you walk in": not a chunk
+    after: str = ""  # the mark before it: "." (or the text's start), "," or "" (none)
 
 
 @dataclass
@@ -33,6 +36,8 @@ class Phrase:
     after_comma: bool = False
     lost: str = ""  # its preposition, taken by the copula of the object phrase before it
     path: bool = False  # a path phrase joined to its direction ("through the door on the right")
+    after_and: bool = False  # opened after "and" ("go up the hall and in the door")
+    negated: bool = False  # the scope of a negation ("not right up against a wall")
 
     @property
     def start(self) -> int:
@@ -149,14 +154,21 @@ def _opens_statement(toks: list[Tok], i: int) -> bool:
     return False
 
 
+def _mark_before(toks: list[Tok], i: int) -> str:
+    """The mark before ``toks[i]``: "." at a sentence mark or the start, "," or ""."""
+    if i == 0 or (toks[i - 1].punct and toks[i - 1].norm in CLOSE_PUNCT):
+        return "."
+    return "," if toks[i - 1].punct else ""
+
+
 def clauses(toks: list[Tok]) -> list[Clause]:
-    out: list[Clause] = [Clause([])]
+    out: list[Clause] = [Clause([], after=".")]
     between = False
     i = 0
     while i < len(toks):
         t = toks[i]
         if t.punct and t.norm in CLOSE_PUNCT:
-            out.append(Clause([]))
+            out.append(Clause([], after="."))
             between = False
             i += 1
             continue
@@ -164,7 +176,7 @@ def clauses(toks: list[Tok]) -> list[Clause]:
             between = True
         n = _subordinator(toks, i)
         if n:
-            out.append(Clause([], subordinate=True))
+            out.append(Clause([], subordinate=True, after=_mark_before(toks, i)))
             i += n
             continue
         nxt = _word(toks, i + 1)
@@ -179,7 +191,7 @@ def clauses(toks: list[Tok]) -> list[Clause]:
             i += 1
             continue
         if t.punct and t.norm == "," and nxt in V.MOTION_VERBS:
-            out.append(Clause([]))
+            out.append(Clause([], after=","))
             i += 1
             continue
         if out[-1].toks and (_opens_move(toks, i) or _opens_subject(toks, i)):
@@ -206,9 +218,11 @@ def _perspective(c: Clause) -> list[Clause]:
     body = toks[i:]
     head = body[0].norm if body else ""
     if head not in V.ARRIVAL_VERBS | V.PERSPECTIVE_PARTICLES:
-        return [Clause(body, subordinate=True)]  # "if you look to your right": a move
+        return [Clause(body, subordinate=True, after=c.after)]  # "if you look right": a move
     j = 0 if head in V.PERSPECTIVE_PARTICLES else 1
     while j < len(body) and body[j].norm in V.PERSPECTIVE_PARTICLES and not body[j].mention:
+        if _existential(body, j):
+            break  # "before you get there" + "there's a small table"
         j += 1
     nxt = body[j] if j < len(body) else None
     if nxt is not None and _subject_of_next(body, j):
@@ -221,11 +235,20 @@ def _perspective(c: Clause) -> list[Clause]:
             or last in V.DETERMINERS
             or last in ("to", "into", "through")
         ):
-            return [Clause(body, subordinate=True)]  # "if you go into the living room"
+            return [Clause(body, subordinate=True, after=c.after)]  # "if you go into the den"
     rest = body[j:]
+    mark = ""
     while rest and rest[0].punct:
-        rest = rest[1:]
-    return [Clause(body[:j], subordinate=True, perspective=True), Clause(rest)]
+        mark, rest = ",", rest[1:]
+    return [
+        Clause(body[:j], subordinate=True, perspective=True, after=c.after),
+        Clause(rest, after=mark),
+    ]
+
+
+def _existential(toks: list[Tok], i: int) -> bool:
+    """ "there" + a copula at ``i``: "there's a table", "there are shelves"."""
+    return _word(toks, i) == "there" and _word(toks, i + 1) in V.EXISTENTIAL_VERBS
 
 
 def _subject_of_next(body: list[Tok], j: int) -> bool:
@@ -244,12 +267,13 @@ def phrases(clause: list[Tok]) -> list[Phrase]:
     out: list[Phrase] = []
     cur: list[Tok] = []
     comma = False
+    conj = False
 
     def close() -> None:
-        nonlocal cur, comma
+        nonlocal cur, comma, conj
         if cur:
-            out.append(Phrase(cur, after_comma=comma))
-            comma = False
+            out.append(Phrase(cur, after_comma=comma, after_and=conj))
+            comma = conj = False
         cur = []
 
     i = 0
@@ -259,6 +283,13 @@ def phrases(clause: list[Tok]) -> list[Phrase]:
             close()
             comma = True
             i += 1
+            continue
+        n = _negation(clause, i)
+        if n:
+            close()
+            out.append(Phrase(clause[i : i + n], after_comma=comma, negated=True))
+            comma = conj = False
+            i += n
             continue
         has_mention = any(c.mention for c in cur)
         content = [c.norm for c in cur if c.norm not in V.DETERMINERS]
@@ -280,6 +311,7 @@ def phrases(clause: list[Tok]) -> list[Phrase]:
         only_starters = all(c.norm in V.PHRASE_STARTERS for c in cur)  # "in between", "over by"
         if t.norm == "and" and not any(c.norm == "between" for c in cur):
             close()
+            conj = True
             i += 1
             continue
         adjective = prev in V.DETERMINERS  # "the near side", "the far end", "the back wall"
@@ -291,6 +323,30 @@ def phrases(clause: list[Tok]) -> list[Phrase]:
     for p in out:
         p.mentions = [t.mention for t in p.toks if t.mention]
     return out
+
+
+def _negation(clause: list[Tok], i: int) -> int:
+    """Length of the negated phrase at ``i``: "not" (or "never", "nowhere") or an auxiliary
+    with "n't" ("isn't"), and the words after it up to a comma, a self-repair, "but",
+    "and" (not in "between the bed and ...") or the clause's end; 0 if none. A "not" before
+    a comma ("no, not, the one in the back") negates nothing after it."""
+    t = clause[i]
+    if t.punct or t.in_mention:
+        return 0
+    head = 2 if _word(clause, i + 1) == "'t" and t.norm not in V.NEGATIONS else 1
+    if head == 1 and t.norm not in V.NEGATIONS - {"'t"}:
+        return 0
+    j = i + head
+    if not _word(clause, j):
+        return 0
+    between = False
+    while j < len(clause):
+        w = clause[j]
+        if w.punct or w.repair or (w.norm in V.NEGATION_ENDS and not w.in_mention and not between):
+            break
+        between = between or w.norm == "between"
+        j += 1
+    return j - i
 
 
 def _ends_noun_phrase(cur: list[Tok]) -> bool:

@@ -377,8 +377,22 @@ def _disambiguate(toks: list[Tok]) -> list[Tok]:
             and not toks[k - 1].punct
         ):
             continue
+        if t.norm == "right" and _intensifies_up(toks, k):
+            continue
         out.append(t)
     return out
+
+
+def _intensifies_up(toks: list[Tok], k: int) -> bool:
+    """ "right up against the wall", "right up next to the bed", "walk right up to it": before
+    "up" and a preposition "right" is an intensifier, wherever it stands (after a comma, a
+    motion verb or "not"), but not as a side ("on the right up against the wall") or the
+    direction of a turn ("turn right up to the door" reads as a turn)."""
+    after = [t.norm for t in toks[k + 1 : k + 3]]
+    if len(after) < 2 or after[0] != "up" or after[1] not in V.INTENSIFIED_AFTER_UP:
+        return False
+    prev = toks[k - 1] if k else None
+    return prev is None or prev.punct or prev.norm not in V.DETERMINERS | V.TURNING | {"hand"}
 
 
 # --- names -----------------------------------------------------------------------------------

@@ -330,6 +330,34 @@ INTENSIFIED = _words(
     "behind in next beside by under on at across past near above below against between there "
     "here inside opposite"
 )
+# "right up against the wall", "walk right up to the bed": before "up" and one of these,
+# "right" intensifies too, unless it is the side a verb of turning takes ("turn right up the
+# hall" has no preposition after "up").
+INTENSIFIED_AFTER_UP = INTENSIFIED | _words("to close")
+TURNING = _words("turn hang bear veer take make")
+# Words that negate the phrase after them ("not the big table", "isn't on the desk"): the
+# phrase, up to a comma or one of NEGATION_ENDS, is a reference that states no constraint.
+NEGATIONS = _words("not never nowhere 't")
+NEGATION_ENDS = _words("but and rather instead")
+# "there is" + a furniture item introduces it ("there's a small table by the bed").
+EXISTENTIAL_VERBS = _words("'s is are was were")
+# The object is placed on a furniture item named before: "the cup's on it", "the mug is on
+# that", "it's sitting on top", "the vase is there".
+ANAPHORS = _words("it that this them one")
+ANAPHORIC_PLACES = _words("there here")
+ON_WORDS = _words("on upon onto atop")
+TAKEN_FROM = _words("off from")  # "grab the vase off it"
+# Words that cannot stand between a determiner and a furniture name that restates the item
+# before it ("the chair, the desk chair"): "the one closer to the desk" is a relation.
+NOT_ADJECTIVES = (
+    PHRASE_STARTERS
+    | set(CONTINUERS)
+    | RELATION_WORDS
+    | COPULAS
+    | MOTION_VERBS
+    | FIND_VERBS
+    | _words("one ones closer nearer further farther")
+)
 SPLIT_CONTRACTIONS = {  # typed without the apostrophe
     "youll": ("you", "'ll"),
     "youre": ("you", "'re"),

@@ -1,0 +1,123 @@
+"""The target furniture: which furniture phrase is the FURTP, the item the object is on.
+
+In order of preference:
+
+1. the item a pronoun of support refers back to: "there's a small table by the bed, the
+   glasses are on it", "walk over to the end table, it's sitting on top" (the last item
+   introduced, by "there is", a verb of seeing, a move to it or a support phrase, before
+   "on it", "on that", "on top"; "there" refers back only to an item introduced by "there
+   is", as it may point at a region: "go to the far corner, past the couch; it's there");
+2. the first support phrase ("on the little table", "look on the round table");
+3. an item introduced by "there is" ("there's a table by the window": no other support);
+4. the first furniture named that is not the landmark of a move ("walk towards the dresser"
+   is a move, never the target unless a pronoun of support refers back to it).
+
+Every other furniture phrase is a reference (FURRP); a negated one always is.
+"""
+
+from __future__ import annotations
+
+from services.parser import vocabulary as V
+from services.parser.phrases import Phrase
+from services.parser.tokens import Tok
+
+
+def head(words: list[str]) -> list[str]:
+    """The words of a phrase before its noun phrase: "next to" of "next to the bed"."""
+    out = []
+    for w in words:
+        if w in V.DETERMINERS:
+            break
+        out.append(w)
+    return out
+
+
+def is_support(words: list[str]) -> bool:
+    """Whether a furniture phrase names what the object is on ("on the table", "on top of
+    the desk", "look on the round table"), not a relation to it ("at the foot of the bed")."""
+    h = head(words)
+    while h and (h[0] in V.MOTION_VERBS or h[0] in V.FIND_VERBS):
+        h.pop(0)  # "look on the table", "find it on the desk"
+    if not h or h == ["in"]:
+        return True
+    return h[0] in V.SUPPORT_PREPOSITIONS and not (set(h) & V.RELATION_WORDS)
+
+
+def introduced(p: Phrase) -> bool:
+    """An item introduced by "there is" or a verb of seeing, with no preposition: "there's a
+    small table", "there are shelves", "you'll see a table"."""
+    h = head(p.words())
+    if not h or set(h) & (V.PHRASE_STARTERS | V.RELATION_WORDS):
+        return False
+    return existential(p) or bool(set(h) & (V.FIND_VERBS - V.MOTION_VERBS))
+
+
+def existential(p: Phrase) -> bool:
+    """ "there's a small table", "there are shelves" ("theres" is split to there + 's)."""
+    words = p.words()
+    return len(words) > 2 and words[0] == "there" and words[1] in V.EXISTENTIAL_VERBS
+
+
+def landmark(p: Phrase) -> bool:
+    """A move to a furniture item: "walk towards the dresser", "go past the desk chair"."""
+    return p.motion and any(m[0] == "furniture" for m in p.mentions)
+
+
+def antecedent(p: Phrase) -> bool:
+    """A phrase a pronoun of support may refer back to: an item introduced, moved to or
+    named as a support; not a relation ("by the bed" qualifies the item before it)."""
+    if p.negated or not any(m[0] == "furniture" for m in p.mentions):
+        return False
+    return landmark(p) or introduced(p) or (p.kind == "FURTP" and is_support(p.words()))
+
+
+def refers_back(toks: list[Tok]) -> str:
+    """How a clause puts the object on an item named before: "it" for a pronoun of support
+    after a copula or the object ("the cup's on it", "the monitor's on that", "it's sitting
+    on top", "grab the vase off it", "you'll find the mug on top of it"), "there" for "the
+    vase is there", "" if it does not. The pronoun ends its clause or comes before a mark."""
+    n = len(toks)
+
+    def ends(j: int) -> bool:
+        return j >= n or toks[j].punct or toks[j].norm in V.CLAUSE_CONJUNCTIONS
+
+    for c, t in enumerate(toks):
+        after_object = t.in_mention == "object" and (c + 1 >= n or toks[c + 1].in_mention == "")
+        if not after_object and (t.norm not in V.COPULAS or t.in_mention):
+            continue
+        j = c + 1
+        while j < n and toks[j].norm in V.COPULAS | {"just", "still", "over", "up"}:
+            j += 1  # "it's sitting on top", "the mug is just there"
+        w = toks[j].norm if j < n else ""
+        if w in V.ANAPHORIC_PLACES and not after_object and ends(j + 1):
+            return "there"
+        if w not in (V.ON_WORDS | V.TAKEN_FROM if after_object else V.ON_WORDS):
+            continue
+        j += 1
+        top = j < n and toks[j].norm == "top"
+        j += top
+        if top and j < n and toks[j].norm == "of":
+            j += 1
+        pronoun = j < n and toks[j].norm in V.ANAPHORS
+        j += pronoun
+        if (top or pronoun) and ends(j):
+            return "it"
+    return ""
+
+
+def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
+    """Set the FURTP among the labelled phrases (see the module's docstring); ``referent``
+    is the item a pronoun of support refers back to, if any."""
+    furn = [p for p in labelled if p.kind in ("FURTP", "FURRP")]
+    target = referent if referent is not None and referent in labelled else None
+    for rule in (
+        lambda p: p.kind == "FURTP" and not p.negated,
+        lambda p: existential(p) and not p.negated,
+        lambda p: not p.negated,
+    ):
+        if target is None:
+            target = next((p for p in furn if rule(p)), None)
+    for p in furn:
+        p.kind = "FURRP"
+    if target is not None:
+        target.kind, target.motion = "FURTP", False

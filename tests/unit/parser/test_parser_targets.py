@@ -1,0 +1,217 @@
+"""Which furniture phrase is the target (FURTP), on sentences of our own (in no corpus).
+
+An item introduced by "there is" is the target when the object is then said to be on it
+(or when nothing else is); a pronoun of support ("on it", "on that", "on top", "off it")
+refers back to the last item introduced or moved to; a move to a furniture item is a move,
+not the target; a furniture name restated after a comma joins the phrase before it.
+"""
+
+import pytest
+
+from services.parser import vocabulary as V
+from services.parser.chunker import chunk_text
+from shared.world import load_world
+
+NAMES = V.Names.from_world(load_world())
+
+
+def tree(text):
+    out = []
+
+    def walk(cs, depth):
+        for c in cs:
+            out.append((depth, c.type, c.text))
+            walk(c.children, depth + 1)
+
+    r = chunk_text(text, NAMES)
+    assert r.ok, r.message
+    walk(r.chunks, 0)
+    return out
+
+
+def chunks(text):
+    return [(t, x) for _, t, x in tree(text)]
+
+
+def targets(text):
+    return [x for t, x in chunks(text) if t == "FURTP"]
+
+
+def moves(text):
+    """Motion chunks the reasoner would walk: ORMRP/IRMRP opening with a motion verb."""
+    return [
+        x
+        for t, x in chunks(text)
+        if t in ("ORMRP", "IRMRP") and x.split()[0].lower() in V.MOTION_VERBS
+    ]
+
+
+# 1. "there is" introduces the target ----------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text,expect",
+    [
+        (
+            "there's a little table beside the armchair, my glasses are on it",
+            [
+                (0, "FURTP", "there's a little table"),
+                (1, "FURRP", "beside the armchair"),
+                (0, "OBTP", "my glasses are on"),
+            ],
+        ),
+        (
+            "theres a round table near the bed and the vase is on that",
+            [
+                (0, "FURTP", "theres a round table"),
+                (1, "FURRP", "near the bed"),
+                (0, "OBTP", "the vase is on"),
+            ],
+        ),
+        (
+            "there are shelves behind the sofa and the vase is there",
+            [
+                (0, "FURTP", "there are shelves"),
+                (1, "FURRP", "behind the sofa"),
+                (0, "OBTP", "the vase is there"),
+            ],
+        ),
+    ],
+)
+def test_an_item_introduced_by_there_is_is_what_the_object_is_on(text, expect):
+    assert tree(text) == expect
+
+
+@pytest.mark.parametrize(
+    "text,target",
+    [
+        # after a perspective clause ending in "there": the second "there" is existential
+        ("when you get there there is a bookcase, the statue is on it", "there is a bookcase"),
+        ("once you're inside there's a desk, the laptop's sitting on top", "there's a desk"),
+        # a landmark before it ("reach the dresser") stays a reference
+        (
+            "before you reach the bed there's a small table, the cup's on it",
+            "there's a small table",
+        ),
+    ],
+)
+def test_the_item_introduced_after_a_clause_about_the_addressee(text, target):
+    assert targets(text) == [target]
+
+
+def test_an_item_introduced_is_the_target_when_nothing_else_is():
+    assert chunks("in the den there's a bookcase by the tv") == [
+        ("ORMTP", "in the den"),
+        ("FURTP", "there's a bookcase"),
+        ("FURRP", "by the tv"),
+    ]
+
+
+def test_an_item_introduced_stays_a_reference_beside_a_named_support():
+    got = tree("there's a couch by the window and the fork is on the table in front of it")
+    assert (0, "FURTP", "the table") in got
+    assert (1, "FURRP", "there's a couch") in got
+
+
+# 2. a move to a furniture item is a move, not the target --------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text,move,target",
+    [
+        (
+            "head towards the bookcase and the mug is on the coffee table",
+            "head towards the bookcase",
+            "the coffee table",
+        ),
+        (
+            "go into the living room, walk round the back of the couch and the remote control "
+            "is on the side table",
+            "walk round the back of the couch",
+            "the side table",
+        ),
+        (
+            "walk past the dresser and the monitor's on the round table",
+            "walk past the dresser",
+            "the round table",
+        ),
+        (
+            "turn left at the bed, the cup's on the nightstand",
+            "turn left at the bed",
+            "the nightstand",
+        ),
+        (
+            "keep walking over to the armchair, the book is on the end table",
+            "keep walking over to the armchair",
+            "the end table",
+        ),
+    ],
+)
+def test_a_move_to_a_furniture_item_is_a_move(text, move, target):
+    assert move in moves(text)
+    assert targets(text) == [target]
+    # a move is top level, never nested under the target
+    assert all(d == 0 for d, t, x in tree(text) if x == move)
+
+
+def test_a_move_inside_the_room_is_an_inside_reference():
+    assert ("IRMRP", "walk round the back of the couch") in chunks(
+        "go into the living room and walk round the back of the couch, the fork's on the table"
+    )
+    assert ("ORMRP", "head towards the bookcase") in chunks(
+        "head towards the bookcase and the mug is on the coffee table"
+    )
+
+
+def test_an_untyped_apostrophe_after_a_move_still_gives_the_object_and_its_support():
+    assert chunks("walk past the dresser and the monitors on the round table") == [
+        ("ORMRP", "walk past the dresser"),
+        ("OBTP", "the monitors on"),
+        ("FURTP", "the round table"),
+    ]
+
+
+def test_looking_on_an_item_is_still_the_support():
+    assert targets("go into the bedroom and look on the little table") == [
+        "look on the little table"
+    ]
+
+
+def test_path_words_after_the_landmark_stay_in_the_move():
+    assert moves("walk past the couch through the door") == ["walk past the couch through the door"]
+
+
+@pytest.mark.parametrize(
+    "text,target",
+    [
+        ("go over to the dresser, the book is on top of it", "go over to the dresser"),
+        ("walk up to the desk and grab the laptop off it", "walk up to the desk"),
+        ("head to the bookcase and you'll find the vase on it", "head to the bookcase"),
+    ],
+)
+def test_a_pronoun_of_support_makes_the_item_moved_to_the_target(text, target):
+    assert targets(text) == [target]
+    assert not moves(text)
+
+
+def test_there_does_not_refer_back_to_an_item_moved_past():
+    # "there" may point at a region ("the far corner"): the couch stays a landmark
+    text = "walk past the couch to the far corner, the statue is there"
+    assert targets(text) == []
+    assert "walk past the couch" in moves(text)
+
+
+# a furniture name restated after a comma -----------------------------------------------------
+
+
+def test_a_furniture_name_restated_after_a_comma_joins_the_phrase_before():
+    assert chunks("head past the couch, the big sofa, and the figurine is on the end table") == [
+        ("ORMRP", "head past the couch, the big sofa"),
+        ("OBTP", "the figurine is on"),
+        ("FURTP", "the end table"),
+    ]
+    assert targets("the mug is on the table, the round table") == ["the table, the round table"]
+    # a relation after a comma is no restatement
+    assert ("FURRP", "the one closer to the desk") in chunks(
+        "the cup's on the nightstand by the bed, the one closer to the desk"
+    )
