@@ -23,7 +23,7 @@ import numpy as np
 
 from services.planner import control
 from services.planner.coverage import Coverage
-from services.planner.moves import LOOK_AHEAD_M, predict_pose, step_limit_m
+from services.planner.moves import LOOK_AHEAD_M, predict_pose, step_limit_m, toward_heading
 from services.planner.occupancy import OccupancyGrid
 from services.planner.viewpoints import sees_top, viewpoints
 from services.reasoner.grounding import (
@@ -33,6 +33,7 @@ from services.reasoner.grounding import (
     box_of,
     candidate_order,
     ground,
+    matches,
 )
 from shared.geometry import Box, wrap_angle
 from shared.schema import (
@@ -215,7 +216,11 @@ class FetchBehaviour:
         if chain.instruction_kind == "dynamic":
             # A person shortcuts a route once they see where it leads: when what is seen
             # already grounds the description from the pose the moves would reach, go there.
+            landmarks = [n.reference_object for n in chain.nodes if n.direction == "toward"]
+
             def seen_the_goal() -> bool:
+                if any(self._locate(name) is None for name in landmarks):
+                    return False  # where the moves lead is not known yet
                 predicted = self._predicted(room, entry)
                 g = self._grounded(room, target, entry, predicted)
                 sure, _ = self._promise(g, set(), room)
@@ -318,6 +323,9 @@ class FetchBehaviour:
             if node.direction in ("left", "right"):
                 self._set(behaviour="turn", detail=node.phrase, node=i)
                 move = self._turn(math.pi / 2 if node.direction == "left" else -math.pi / 2)
+            elif node.direction == "toward":
+                self._set(behaviour="move_toward", detail=node.phrase, node=i)
+                move = self._toward(node, room)
             else:
                 self._set(behaviour="move_forward", detail=node.phrase, node=i)
                 move = self._forward(node, room)
@@ -333,17 +341,58 @@ class FetchBehaviour:
         if self._prediction is None or self._prediction[0] != self.map_version:
             pose = RefPose(
                 *predict_pose(
-                    self.chain.nodes, entry.x_m, entry.y_m, entry.yaw_rad, room, self.grid.free
+                    self.chain.nodes,
+                    entry.x_m,
+                    entry.y_m,
+                    entry.yaw_rad,
+                    room,
+                    self.grid.free,
+                    locate=self._locate,
                 )
             )
             self._prediction = (self.map_version, pose)
         return self._prediction[1]
 
-    def _forward(self, node: RdtNode, room: Room) -> Generator[Command, None, None]:
+    def _locate(self, name: str) -> tuple[float, float] | None:
+        """The centre of the nearest perceived item answering to ``name``."""
+        x, y, _ = self.pose
+        found = [
+            (f.center_x_m, f.center_y_m) for f in self.memory.furniture.values() if matches(f, name)
+        ]
+        return min(found, key=lambda c: math.hypot(c[0] - x, c[1] - y)) if found else None
+
+    def _toward(self, node: RdtNode, room: Room) -> Generator[Command, None, None]:
+        """Face the landmark and walk toward it until near it or blocked. Not seen yet: look
+        around for it, then walk toward the room's middle until it comes into view; skipped if
+        it never does."""
+
+        def found() -> bool:
+            return self._locate(node.reference_object) is not None
+
+        if not found():
+            start = self.pose[2]
+            for k in range(1, 5):  # a look around, a quarter turn at a time
+                yield from self._face(start + k * math.pi / 2, until=found)
+                if found():
+                    break
+        if not found():  # farther than the sensor reaches: toward the room's middle
+            cx, cy = room.bounds.center
+            yield from self._goto((cx, cy), tolerance_m=0.5, until=found)
+        x0, y0, yaw = self.pose
+        heading, limit = toward_heading(node, x0, y0, yaw, self._locate)
+        if limit <= 0.0:
+            return
+        yield from self._face(heading)
+        yield from self._forward(node, room, limit)
+
+    def _forward(
+        self, node: RdtNode, room: Room, limit: float | None = None
+    ) -> Generator[Command, None, None]:
         """Straight ahead as far as the step says (with no distance: until an obstacle or
         the room's end, as a person takes "go forward")."""
         x0, y0, yaw = self.pose
-        limit = step_limit_m(node, x0, y0, yaw, room)
+        if limit is None:
+            limit = step_limit_m(node, x0, y0, yaw, room)
         while math.hypot(self.pose[0] - x0, self.pose[1] - y0) < limit:
             x, y, _ = self.pose
             ahead = (x + LOOK_AHEAD_M * math.cos(yaw), y + LOOK_AHEAD_M * math.sin(yaw))

@@ -1,5 +1,5 @@
-"""How far a dynamic step goes: the reading of "go forward" the planner and the reasoner's
-evaluation share (pure geometry)."""
+"""How far a dynamic step goes: the reading of "go forward" and "walk towards the dresser"
+the planner and the reasoner's evaluation share (pure geometry)."""
 
 from __future__ import annotations
 
@@ -12,6 +12,24 @@ from shared.world import Room
 
 LOOK_AHEAD_M = 0.45  # "go forward" stops when this point ahead is blocked or leaves the room
 OPEN_ENDED_M = 30.0
+TOWARD_STOP_M = 1.2  # "walk towards the dresser" ends this far from its centre, or blocked
+
+Locate = Callable[[str], "tuple[float, float] | None"]  # a furniture name -> its centre
+
+
+def toward_heading(
+    node: RdtNode, x: float, y: float, yaw: float, locate: Locate
+) -> tuple[float, float]:
+    """(heading, metres to go) of a move toward a landmark, or the current heading and 0
+    when the landmark is not known (the move is then skipped)."""
+    at = locate(node.reference_object)
+    if at is None:
+        return yaw, 0.0
+    d = math.hypot(at[0] - x, at[1] - y)
+    limit = max(0.0, d - TOWARD_STOP_M)
+    if node.distance_m > 0:
+        limit = min(limit, node.distance_m)
+    return math.atan2(at[1] - y, at[0] - x), limit
 
 
 def step_limit_m(node: RdtNode, x: float, y: float, yaw: float, room: Room) -> float:
@@ -31,17 +49,23 @@ def predict_pose(
     room: Room,
     free: Callable[[float, float], bool],
     step_m: float = 0.05,
+    locate: Locate = lambda name: None,
 ) -> tuple[float, float, float]:
     """Where a dynamic description's moves lead, walked on a map (``free`` tells which
     points the robot's centre may occupy): turns of 90 degrees, forward steps as far as
-    :func:`step_limit_m` allows or until the point ``LOOK_AHEAD_M`` ahead is blocked."""
+    :func:`step_limit_m` allows or until the point ``LOOK_AHEAD_M`` ahead is blocked, moves
+    toward a landmark ``locate`` knows (:func:`toward_heading`)."""
     for n in nodes:
         if n.reference != "NONE":
             continue
         if n.direction in ("left", "right"):
             yaw = wrap_angle(yaw + (math.pi / 2 if n.direction == "left" else -math.pi / 2))
             continue
-        limit, moved = step_limit_m(n, x, y, yaw, room), 0.0
+        if n.direction == "toward":
+            yaw, limit = toward_heading(n, x, y, yaw, locate)
+        else:
+            limit = step_limit_m(n, x, y, yaw, room)
+        moved = 0.0
         while moved < limit:
             ax, ay = x + LOOK_AHEAD_M * math.cos(yaw), y + LOOK_AHEAD_M * math.sin(yaw)
             if not free(ax, ay) or not room.contains(ax, ay):

@@ -11,8 +11,19 @@ import yaml
 DEFAULT_PHRASES = Path(__file__).with_name("phrases.yaml")
 ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "next": 0}
 NUMBERS = {
-    "a": 1.0, "an": 1.0, "one": 1.0, "two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0,
-    "six": 6.0, "seven": 7.0, "eight": 8.0, "nine": 9.0, "ten": 10.0, "half": 0.5,
+    "a": 1.0,
+    "an": 1.0,
+    "one": 1.0,
+    "two": 2.0,
+    "three": 3.0,
+    "four": 4.0,
+    "five": 5.0,
+    "six": 6.0,
+    "seven": 7.0,
+    "eight": 8.0,
+    "nine": 9.0,
+    "ten": 10.0,
+    "half": 0.5,
 }  # fmt: skip  (vague counts, "a couple of steps", "a few feet", are in the phrase table)
 _COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
 _WORD = re.compile(r"[a-z]+(?:-[a-z]+)?")
@@ -43,6 +54,7 @@ class Dictionary:
     undirected_regions: dict[str, str] = field(default_factory=dict)
     distance_units: dict[str, float] = field(default_factory=dict)  # unit -> metres
     negations: frozenset[str] = frozenset()
+    toward_words: frozenset[str] = frozenset()
 
     @classmethod
     def load(cls, path: Path = DEFAULT_PHRASES) -> Dictionary:
@@ -69,6 +81,7 @@ class Dictionary:
             dict(data.get("undirected_regions") or {}),
             {str(k): float(v) for k, v in (data.get("distance_units") or {}).items()},
             frozenset(data.get("negations") or ()),
+            frozenset(w for p in data.get("toward_words") or () for w in words(p)),
         )
 
     def furniture_relation(self, text: str) -> tuple[str, str] | None:
@@ -125,6 +138,10 @@ class Dictionary:
             if not cue or cue & ws:
                 return reference
         return "ROBOT"
+
+    def toward(self, text: str) -> bool:
+        """A move's words say it goes toward something ("walk over to", "head towards")."""
+        return any(w in self.toward_words for w in words(text))
 
     def negated(self, text: str, phrase: str = "") -> bool:
         """``text`` is under a negation ("not against the wall"), unless the word belongs

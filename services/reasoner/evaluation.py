@@ -37,7 +37,7 @@ from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
 from services.planner.moves import predict_pose
 from services.planner.occupancy import OccupancyGrid
-from services.reasoner.grounding import RefPose, ground
+from services.reasoner.grounding import RefPose, ground, matches
 from services.reasoner.translator import Translation, Translator
 from shared.codec import _build  # noqa: PLC2701 - the codec's dataclass builder
 from shared.geometry import Box
@@ -89,8 +89,14 @@ def walk(world: World, t: Translation, start: RefPose) -> RefPose:
     )
     for f in world.furniture:
         grid.add_box(f.id, f.box)
+    items = percepts_of(world, t.room)
+
+    def locate(name: str) -> tuple[float, float] | None:
+        found = [(f.center_x_m, f.center_y_m) for f in items if matches(f, name)]
+        return found[0] if found else None
+
     x, y, yaw = predict_pose(
-        t.nodes, start.x_m, start.y_m, start.yaw_rad, world.room(t.room), grid.free
+        t.nodes, start.x_m, start.y_m, start.yaw_rad, world.room(t.room), grid.free, locate=locate
     )
     return RefPose(x, y, yaw)
 

@@ -46,6 +46,10 @@ region_references:
 # any wall).
 undirected_regions: {side: side, corner: corner, corners: corner, wall: any, walls: any}
 
+# A move whose words name a furniture item and one of these goes toward it ("walk towards
+# the dresser", "head over to the bed", "go round the couch"): direction ``toward``.
+toward_words: ["towards", "toward", "to", "round", "around", "up to", "over to", "across to"]
+
 # Motion chunks (dynamic descriptions): verbs of turning vs moving.
 turn_verbs: ["turn", "take", "make", "hang", "veer", "bear", "go"]
 move_verbs: ["go", "walk", "move", "head", "continue", "keep", "proceed", "drive", "step",

@@ -21,6 +21,7 @@ from shared.world import World
 
 DEFAULT_TARGET = "table"
 MOTION_CHUNKS = ("ORMRP", "IRMRP")
+ENTERING_WORDS = {"in", "inside", "just", "then", "and", "now", "on", "right"}
 
 
 @dataclass
@@ -246,6 +247,14 @@ class Translator:
             target,
         )
 
+    def _entering(self, ws: list[str]) -> bool:
+        """Only a motion verb and "in"/"inside": entering, which the robot has just done."""
+        return (
+            bool(ws)
+            and ("in" in ws or "inside" in ws)
+            and all(w in self.d.move_verbs | ENTERING_WORDS for w in ws)
+        )
+
     def _is_motion(self, text: str) -> bool:
         ws = words(text)
         return bool(ws) and (
@@ -331,11 +340,16 @@ class Translator:
                     ws[0] in self.d.turn_verbs or "turn" in ws
                 )
                 metres, until = (-1.0, "") if turn else self.d.distance(_read(c))
+                landmark = self.furniture_in(_read(c))
+                toward = not turn and bool(landmark) and self.d.toward(_read(c))
+                if not turn and not landmark and self._entering(ws):
+                    continue  # "step in", "go inside": the entering the planner does anyway
                 nodes.append(
                     RdtNode(
                         reference="NONE",
-                        direction=direction if turn else "front",
+                        direction="toward" if toward else direction if turn else "front",
                         target=target,
+                        reference_object=landmark[0] if toward else "",
                         distance_m=metres,
                         until=until,
                         phrase=c.text,

@@ -49,3 +49,36 @@ def test_the_robot_steps_back_rather_than_turning_around():
         for a, b in zip(trial.odometry, trial.odometry[1:], strict=False)
     )
     assert turned < 0.15 * len(trial.odometry)
+
+
+def test_predicted_moves_toward_a_landmark_stop_short_of_it():
+    from services.planner.moves import TOWARD_STOP_M, predict_pose
+    from shared.schema import RdtNode
+
+    node = RdtNode(reference="NONE", direction="toward", target="table", reference_object="dresser")
+    dresser = WORLD.furniture_by_id("dresser").center_m
+    room = WORLD.room("bedroom")
+    x, y, yaw = predict_pose(
+        [node],
+        4.1,
+        6.0,
+        math.pi,
+        room,
+        lambda x, y: True,
+        locate=lambda name: dresser if name == "dresser" else None,
+    )
+    assert math.hypot(x - dresser[0], y - dresser[1]) == pytest.approx(TOWARD_STOP_M, abs=0.06)
+    assert yaw == pytest.approx(math.atan2(dresser[1] - 6.0, dresser[0] - 4.1))
+    # an unknown landmark: the move is skipped
+    assert predict_pose([node], 4.1, 6.0, math.pi, room, lambda x, y: True) == (4.1, 6.0, math.pi)
+
+
+def test_the_robot_walks_toward_a_landmark_it_has_to_look_for():
+    # the dresser is beyond sensor range from the bedroom door: the robot walks into the room
+    # until it sees it, then toward it, and ends near it
+    text = "go into the bedroom and walk towards the dresser, the monitor is on the table"
+    trial = run_local(WORLD, "monitor", text, "verified")
+    assert trial.success and trial.target_furniture == "bedroom_table"
+    dresser = WORLD.furniture_by_id("dresser").center_m
+    nearest = min(math.hypot(o.x_m - dresser[0], o.y_m - dresser[1]) for o in trial.odometry)
+    assert nearest < 2.5  # it went toward the dresser (the door is 4.9 m from it)

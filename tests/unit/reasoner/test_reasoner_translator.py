@@ -175,3 +175,23 @@ def test_a_negated_phrase_states_no_constraint():
     assert [(n.reference, n.direction, n.reference_object) for n in near.nodes] == [
         ("FURNITURE", "side", "bed")
     ]
+
+
+def test_a_move_toward_furniture_names_its_landmark():
+    t = translate("go in the bedroom and walk towards the dresser, the mug is on the table")
+    assert [(n.reference, n.direction, n.reference_object) for n in t.nodes] == [
+        ("NONE", "toward", "dresser")
+    ]
+    t = translate("go into the living room, head over to the couch and turn left")
+    assert [(n.direction, n.reference_object) for n in t.nodes] == [
+        ("toward", "couch"),
+        ("left", ""),
+    ]
+    # a landmark the room does not have is a clear status
+    t = translate("go in the bedroom and walk towards the couch, the mug is on the table")
+    assert t.status == Status.UNGROUNDED and "couch" in t.message
+
+
+def test_stepping_in_is_the_entering_itself():
+    t = translate("go into the bedroom, step in and turn left, the mug is ahead of you")
+    assert [(n.reference, n.direction) for n in t.nodes][:1] == [("NONE", "left")]
