@@ -135,6 +135,9 @@ class RdtNode:
     until: str = ""  # a dynamic step's end: "middle" of the room, "wall", or "" (a cue)
     phrase: str = ""
     chunk_type: str = ""
+    # the reference frame the speaker stated ("as you face it": relative; "if you were
+    # sitting on it": intrinsic); "" when the words leave it open
+    frame: str = ""
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -41,7 +41,7 @@ def run_local(
 ) -> LocalTrial:
     chunks = chunk_text(text, Names.from_world(world))
     t = (
-        Translator(world).translate(chunks.chunks)
+        Translator(world).translate(chunks.chunks, text)
         if chunks.ok
         else Translation(Status.UNPARSEABLE, chunks.message, instruction_kind="")
     )

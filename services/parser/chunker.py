@@ -92,6 +92,8 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 if enters or (is_turn and not turned):
                     entered = True
                 turned = turned or is_turn
+            elif _relation_to_pronoun(words):
+                p.kind = "FURRP"  # "next to it", "behind that": the reasoner resolves "it"
             elif p.has_direction():
                 after_room = bool(labelled) and labelled[-1].kind == "ORMTP" and not arrived
                 if after_room and (p.path or not any(w in V.ROOM_REGION_WORDS for w in words)):
@@ -115,6 +117,15 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             referent = item
     targets.choose(labelled, referent)
     return labelled
+
+
+def _relation_to_pronoun(words: list[str]) -> bool:
+    """A relation to an item named before, by a pronoun: "next to it", "right behind it",
+    "in front of that one", "at its foot" (not "on it": the object's support)."""
+    if not words or words[0] in V.ON_WORDS:
+        return False
+    pronoun = words[-1] in ("it", "that", "them") or "its" in words
+    return pronoun and bool(set(words) & V.RELATION_WORDS)
 
 
 def _enters(clause: Clause) -> bool:

@@ -28,7 +28,7 @@ def is_side(p: Phrase) -> bool:
 def _bare(p: Phrase) -> bool:
     """A move of a verb alone ("go", "keep going"): it joins the landmark it governs
     ("face the window" has its own object, "go down the hall" its path)."""
-    words = p.words()
+    words = [w for w in p.words() if w not in V.WAY_WORDS]  # "make your way", "get yourself"
     return not p.has_direction() and not any(
         w in V.PHRASE_STARTERS or w in V.DETERMINERS for w in words[1:]
     )

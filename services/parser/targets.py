@@ -23,12 +23,22 @@ from services.parser.tokens import Tok
 
 
 def head(words: list[str]) -> list[str]:
-    """The words of a phrase before its noun phrase: "next to" of "next to the bed"."""
+    """The words of a phrase before its noun phrase: "next to" of "next to the bed"; a
+    motion idiom's own object is skipped ("make your way over to": make over to)."""
     out = []
-    for w in words:
+    k = 0
+    while k < len(words):
+        w = words[k]
+        if w in ("your", "my", "our") and words[k + 1 : k + 2] == ["way"]:
+            k += 2
+            continue
+        if w in ("yourself", "myself"):
+            k += 1
+            continue
         if w in V.DETERMINERS:
             break
         out.append(w)
+        k += 1
     return out
 
 

@@ -384,12 +384,13 @@ def _disambiguate(toks: list[Tok]) -> list[Tok]:
 
 
 def _intensifies_up(toks: list[Tok], k: int) -> bool:
-    """ "right up against the wall", "right up next to the bed", "walk right up to it": before
-    "up" and a preposition "right" is an intensifier, wherever it stands (after a comma, a
+    """ "right up against the wall", "right up next to the bed", "walk right up to it", "go
+    right over to the window": before "up" (or "over", "down", "across", "back") and a
+    preposition "right" is an intensifier, wherever it stands (after a comma, a
     motion verb or "not"), but not as a side ("on the right up against the wall") or the
     direction of a turn ("turn right up to the door" reads as a turn)."""
     after = [t.norm for t in toks[k + 1 : k + 3]]
-    if len(after) < 2 or after[0] != "up" or after[1] not in V.INTENSIFIED_AFTER_UP:
+    if len(after) < 2 or after[0] not in V.UP_PARTICLES or after[1] not in V.INTENSIFIED_AFTER_UP:
         return False
     prev = toks[k - 1] if k else None
     return prev is None or prev.punct or prev.norm not in V.DETERMINERS | V.TURNING | {"hand"}

@@ -334,6 +334,9 @@ INTENSIFIED = _words(
 # "right" intensifies too, unless it is the side a verb of turning takes ("turn right up the
 # hall" has no preposition after "up").
 INTENSIFIED_AFTER_UP = INTENSIFIED | _words("to close")
+UP_PARTICLES = _words("up over down across back")
+# A verb's own object in a motion idiom: "make your way over to", "get yourself to".
+WAY_WORDS = _words("your my our way yourself myself")
 TURNING = _words("turn hang bear veer take make")
 # Words that negate the phrase after them ("not the big table", "isn't on the desk"): the
 # phrase, up to a comma or one of NEGATION_ENDS, is a reference that states no constraint.

@@ -25,7 +25,7 @@ def main(argv: list[str] | None = None) -> int:
     world = load_world_or_exit(args.world)
     if args.text is not None:
         chunks = chunk_text(args.text, Names.from_world(world))
-        t = Translator(world).translate(chunks.chunks) if chunks.ok else None
+        t = Translator(world).translate(chunks.chunks, args.text) if chunks.ok else None
         out = {
             "text": args.text,
             "chunks": [to_dict(c) for c in chunks.chunks],

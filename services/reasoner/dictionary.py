@@ -25,6 +25,7 @@ NUMBERS = {
     "ten": 10.0,
     "half": 0.5,
 }  # fmt: skip  (vague counts, "a couple of steps", "a few feet", are in the phrase table)
+VAGUE_COUNTS = {"few": 2.5, "couple": 2.0, "several": 3.0}  # of metres or yards only
 _COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
 _WORD = re.compile(r"[a-z]+(?:-[a-z]+)?")
 
@@ -55,6 +56,7 @@ class Dictionary:
     distance_units: dict[str, float] = field(default_factory=dict)  # unit -> metres
     negations: frozenset[str] = frozenset()
     toward_words: frozenset[str] = frozenset()
+    frame_cues: list[tuple[tuple[str, ...], str]] = field(default_factory=list)  # longest first
 
     @classmethod
     def load(cls, path: Path = DEFAULT_PHRASES) -> Dictionary:
@@ -82,6 +84,14 @@ class Dictionary:
             {str(k): float(v) for k, v in (data.get("distance_units") or {}).items()},
             frozenset(data.get("negations") or ()),
             frozenset(w for p in data.get("toward_words") or () for w in words(p)),
+            sorted(
+                (
+                    (tuple(words(p)), frame)
+                    for frame, ps in (data.get("frame_cues") or {}).items()
+                    for p in ps
+                ),
+                key=lambda x: -len(x[0]),
+            ),
         )
 
     def furniture_relation(self, text: str) -> tuple[str, str] | None:
@@ -139,6 +149,13 @@ class Dictionary:
                 return reference
         return "ROBOT"
 
+    def stated_frame(self, text: str) -> str:
+        """The frame a description states for its furniture relations ("" if none, or if it
+        states both)."""
+        ws = words(text)
+        found = {frame for phrase, frame in self.frame_cues if _contains(ws, phrase) >= 0}
+        return found.pop() if len(found) == 1 else ""
+
     def toward(self, text: str) -> bool:
         """A move's words say it goes toward something ("walk over to", "head towards")."""
         return any(w in self.toward_words for w in words(text))
@@ -159,6 +176,8 @@ class Dictionary:
             n = NUMBERS.get(count)
             if count in ("a", "an") and self.distance_units[unit] < 1.0:
                 continue  # "a step", "a foot": a short move of the phrase table, not counted
+            if n is None and count in VAGUE_COUNTS and self.distance_units[unit] >= 0.9:
+                n = VAGUE_COUNTS[count]  # "a few meters"; "a few steps" is in the table
             if n is None:
                 try:
                     n = float(count)
@@ -173,7 +192,9 @@ class Dictionary:
         if counted > 0:
             return counted, ""
         ws = words(text)
+        best: tuple[int, int, float, str] | None = None  # the earliest, then longest, cue
         for phrase, metres, until in self.distances:
-            if _contains(ws, phrase) >= 0:
-                return metres, until
-        return -1.0, ""
+            i = _contains(ws, phrase)
+            if i >= 0 and (best is None or (i, -len(phrase)) < best[:2]):
+                best = (i, -len(phrase), metres, until)
+        return (best[2], best[3]) if best else (-1.0, "")

@@ -150,7 +150,7 @@ def evaluate(
         chunks = result.chunks
     else:
         chunks = [_build(Chunk, c, "gold") for c in gold["chunks"]]
-    t = translator.translate(chunks)
+    t = translator.translate(chunks, record["text"])
     kind, mis = kind_of(gold), misleading(gold)
     if t.status != Status.RUNNING or t.room != gold["room"]:
         return Outcome(record["id"], kind, mis, t.status, t.room == gold["room"])

@@ -353,7 +353,9 @@ def ground(
     cands = named or [f for f in furniture if f.table_like and in_room(f)]
     refs = {n.reference_object for n in nodes if n.reference == "FURNITURE"}
     refs_seen = all(any(matches(f, r) for f in furniture) for r in refs)
-    sensitive = any(n.reference == "FURNITURE" and n.direction not in FRAME_FREE for n in nodes)
+    sensitive = any(
+        n.reference == "FURNITURE" and n.direction not in FRAME_FREE and not n.frame for n in nodes
+    )
     scored: dict[str, list[Candidate]] = {fr: [] for fr in FRAMES}
     for c in cands:
         per_frame: dict[str, tuple[float, list[str]]] = {}
@@ -361,7 +363,7 @@ def ground(
             score, reasons = 1.0, []
             for node in nodes:
                 if node.reference == "FURNITURE":
-                    deg, why = furniture_degree(c, node, memory, frame, entry)
+                    deg, why = furniture_degree(c, node, memory, node.frame or frame, entry)
                 elif node.reference == "ROBOT":  # after a dynamic description's moves: now
                     view = current or entry
                     deg = robot_degree(c, node.direction, view)
@@ -581,9 +583,9 @@ def _furniture_potential(px, py, node: RdtNode, furniture: list[FurniturePercept
         else:
             angle = DIRECTION_ANGLE.get(node.direction, 0.0)
             fronts = [
-                frame_front(r, "intrinsic", viewer) + angle,
-                frame_front(r, "relative", viewer)
-                + (-angle if node.direction in ("left", "right") else angle),
+                frame_front(r, fr, viewer)
+                + (-angle if fr == "relative" and node.direction in ("left", "right") else angle)
+                for fr in ((node.frame,) if node.frame else FRAMES)
             ]
         for phi in fronts:
             best = np.maximum(best, _bearing_degree(px, py, r.center_x_m, r.center_y_m, phi) * near)

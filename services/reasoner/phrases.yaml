@@ -15,9 +15,11 @@ furniture_relations:
   head: ["by the head of", "at the head of", "head of", "near the head of", "by the headboard",
          "next to the headboard", "beside the headboard"]
   left: ["to the left of", "left of", "on the left of", "on the left side of",
-         "at the left of", "left side of"]
+         "at the left of", "left side of", "left-hand side of", "left hand side of",
+         "left end of"]
   right: ["to the right of", "right of", "on the right of", "on the right side of",
-          "at the right of", "right side of"]
+          "at the right of", "right side of", "right-hand side of", "right hand side of",
+          "right end of"]
   side: ["next to", "beside", "besides", "by", "near", "close to", "nearby", "alongside",
          "not far from", "not too far from", "no distance from",
          "at the side of", "at the end of", "at either end of", "against", "right by",
@@ -50,6 +52,21 @@ undirected_regions: {side: side, corner: corner, corners: corner, wall: any, wal
 # the dresser", "head over to the bed", "go round the couch"): direction ``toward``.
 toward_words: ["towards", "toward", "to", "round", "around", "up to", "over to", "across to"]
 
+# Words anywhere in a description that state the frame of its furniture relations: the
+# viewer's ("the right-hand side of it as you're facing it") or the item's own ("on its left
+# if you were sitting on it").
+frame_cues:
+  relative: ["as you face it", "as you're facing it", "as you are facing it", "when you face it",
+             "facing it from", "as you look at it", "when you look at it", "looking at it",
+             "from where you stand", "from where you're standing", "from where you are",
+             "from the door", "from the doorway", "from your side", "from your point of view",
+             "as you see it", "the way you're facing"]
+  intrinsic: ["if you were sitting on it", "if you were sat on it", "if you sat on it",
+              "if you were sitting in it", "if you were lying in it", "if you were lying on it",
+              "if you were in it", "if you were in bed", "lying in bed", "sitting on the couch",
+              "sitting on the sofa", "its own left", "its own right", "from its point of view",
+              "its left", "its right"]
+
 # Motion chunks (dynamic descriptions): verbs of turning vs moving.
 turn_verbs: ["turn", "take", "make", "hang", "veer", "bear", "go"]
 move_verbs: ["go", "walk", "move", "head", "continue", "keep", "proceed", "drive", "step",
@@ -74,7 +91,8 @@ distances:
              "into the center", "middle of the room", "center of the room"],
      metres: -1.0, until: middle}
   - {words: ["to the wall", "to the far wall", "to the back wall", "until the wall",
-             "till the wall", "until you reach the wall", "as far as the wall"],
+             "till the wall", "until you reach the wall", "as far as the wall",
+             "to the far side", "to the other side", "across the room", "to the far end"],
      metres: -1.0, until: wall}
   - {words: ["all the way", "to the end", "until you can't", "as far as you can",
              "to the back"], metres: -1.0}

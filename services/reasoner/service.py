@@ -56,7 +56,7 @@ class ReasonerService:
 
     def on_chunks(self, robot: str, tree: ChunkTree) -> None:
         t = (
-            self.translator.translate(tree.chunks)
+            self.translator.translate(tree.chunks, tree.text)
             if tree.status == Status.RUNNING
             else Translation(tree.status, tree.message, instruction_kind="")
         )

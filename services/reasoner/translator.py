@@ -12,7 +12,8 @@ Every result carries the phrases it came from.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+import re
+from dataclasses import dataclass, field, replace
 
 from services.reasoner.dictionary import Dictionary, words
 from shared.geometry import wrap_angle
@@ -21,6 +22,11 @@ from shared.world import World
 
 DEFAULT_TARGET = "table"
 MOTION_CHUNKS = ("ORMRP", "IRMRP")
+# "of it", "behind it", "next to it": "it" as the ground of a relation; "its left side"
+PRONOUN = re.compile(r"\b(?<!')it\b(?!')(?!\s*'s)")
+ITS = re.compile(r"\bits\s+((?:[a-z]+-)?[a-z]+(?:\s+side|\s+end)?)")
+PROJECTIVE = ("front", "back", "left", "right")  # directions whose frame matters
+PASSING_WORDS = {"past", "passing", "beyond", "pass"}
 ENTERING_WORDS = {"in", "inside", "just", "then", "and", "now", "on", "right"}
 
 
@@ -58,6 +64,10 @@ def _read(c: Chunk) -> str:
     """What the dictionary reads: the parser's cleaned words (spelling corrected, fillers
     dropped) when it sent them, else the chunk's text."""
     return c.norm or c.text
+
+
+def _pronoun(text: str) -> bool:
+    return bool(PRONOUN.search(text) or ITS.search(text))
 
 
 def preorder(chunks: list[Chunk]) -> list[Chunk]:
@@ -138,7 +148,9 @@ class Translator:
         }
 
     # --- translation -------------------------------------------------------------------
-    def translate(self, chunks: list[Chunk]) -> Translation:
+    def translate(self, chunks: list[Chunk], text: str = "") -> Translation:
+        """The translation of a chunk tree; ``text``, the whole description, may state the
+        frame of its furniture relations in words outside any chunk ("as you face it")."""
         seq = preorder(chunks)
         if not seq:
             return Translation(Status.UNPARSEABLE, "no chunks to translate")
@@ -160,13 +172,24 @@ class Translator:
                 target = names[0] if names else DEFAULT_TARGET
                 break
 
+        seq = self._resolve_pronouns(seq, target)
         room, why = self._room(seq, target)
         nodes = (
             self._dynamic_nodes(seq, target)
             if kind == "dynamic"
             else self._static_nodes(seq, target)
         )
+        frame = self.d.stated_frame(text or " ".join(_read(c) for c in seq))
+        if frame:
+            nodes = [
+                replace(n, frame=frame)
+                if n.reference == "FURNITURE" and n.direction in PROJECTIVE
+                else n
+                for n in nodes
+            ]
         notes = self._notes(seq, nodes)
+        if frame and any(n.frame for n in nodes):
+            notes.append(f"the description states the {frame} frame")
         result = self._checked(kind, room, why, obj, nodes, sources, target)
         result.notes = notes
         if notes and result.status == Status.RUNNING:
@@ -184,9 +207,13 @@ class Translator:
             elif c.type == "FURRP":
                 if not self.furniture_in(_read(c)):
                     out.append(f"'{c.text}' names no furniture of this home: ignored")
+                elif not rel and self._introduces(_read(c)):
+                    out.append(f"'{c.text}' introduces an item: no relation to it")
                 elif not rel:
                     out.append(f"'{c.text}': relation not in the dictionary, read as near it")
             elif c.type == "IRMRP" and c.text not in used:
+                if self._entering(words(_read(c))):
+                    continue  # "go in", "step inside": the entering itself
                 out.append(f"'{c.text}' not understood: ignored")
         return out
 
@@ -247,6 +274,32 @@ class Translator:
             target,
         )
 
+    def _resolve_pronouns(self, seq: list[Chunk], target: str) -> list[Chunk]:
+        """ "along the back of it", "on its left-hand side", "right behind it": in a relation
+        or region phrase naming no furniture, "it" is the furniture named last before it in
+        the text (never the target itself: "the little table on its left" is left of
+        something else). Such a phrase is then a furniture reference (FURRP) whose reading
+        (``norm``) names the item; its text stays as said."""
+        resolved: dict[int, Chunk] = {}
+        last = ""
+        for c in sorted(seq, key=lambda c: c.start):
+            text = _read(c)
+            names = self.furniture_in(text)
+            if c.type in ("FURRP", "IRMRP") and not names and last and _pronoun(text):
+                ref = f"the {last}"
+                text = PRONOUN.sub(ref, ITS.sub(rf"the \1 of {ref}", text))
+                if self.d.furniture_relation(text):
+                    resolved[id(c)] = replace(c, type="FURRP", norm=text)
+            for n in names:
+                if n != target:
+                    last = n
+        return [resolved.get(id(c), c) for c in seq]
+
+    @staticmethod
+    def _introduces(text: str) -> bool:
+        ws = words(text)
+        return bool(ws) and (ws[0] == "there" or "see" in ws or "notice" in ws)
+
     def _entering(self, ws: list[str]) -> bool:
         """Only a motion verb and "in"/"inside": entering, which the robot has just done."""
         return (
@@ -268,8 +321,13 @@ class Translator:
         named_rooms = [
             (room, c) for c in seq if c.type == "ORMTP" for room in self.rooms_in(_read(c))
         ]
-        # the room the robot starts in is the way ("down the hall"), not the goal
-        goals = [(room, c) for room, c in named_rooms if start is None or room != start.id]
+        # the room the robot starts in is the way ("down the hall"), not the goal; nor is a
+        # room passed on the way ("go past the family room door")
+        goals = [
+            (room, c)
+            for room, c in named_rooms
+            if (start is None or room != start.id) and not set(words(_read(c))) & PASSING_WORDS
+        ]
         for room, c in goals or named_rooms:
             return room, f"named in '{c.text}'"
         for c in seq:
@@ -297,6 +355,8 @@ class Translator:
         refs = self.furniture_in(_read(c))
         if not refs or self.d.negated(_read(c), rel[1] if rel else ""):
             return None
+        if not rel and self._introduces(_read(c)):
+            return None  # "there's a couch", "you'll see the bed": a referent, no relation
         direction = rel[0] if rel else "side"
         return RdtNode(
             reference="FURNITURE",

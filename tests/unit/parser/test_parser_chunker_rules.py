@@ -163,7 +163,7 @@ def test_perspective_clause_after_a_door_puts_later_moves_inside():
                 (0, "FURTP", "the table"),
                 (1, "FURRP", "you will see the couch"),
                 (1, "IRMRP", "in front of you"),
-                (1, "IRMRP", "behind it"),
+                (1, "FURRP", "behind it"),  # a relation to the couch, by a pronoun
             ],
         ),
     ],

@@ -160,3 +160,22 @@ def test_against_the_wall_is_any_wall():
     order = [c.id for c in g.ranked("intrinsic")]
     # the side and end tables stand by the east wall; the coffee and sofa tables mid-room
     assert set(order[:2]) == {"side_table", "end_table"}
+
+
+def test_a_stated_frame_settles_the_ambiguity():
+    front = RdtNode(
+        reference="FURNITURE", direction="front", target="table", reference_object="couch"
+    )
+    g = ground("table", [front], LIVING, ENTRY, ROOM.bounds)
+    assert g.ambiguous
+    for frame, top in (("intrinsic", "coffee_table"), ("relative", "sofa_table")):
+        stated = RdtNode(
+            reference="FURNITURE",
+            direction="front",
+            target="table",
+            reference_object="couch",
+            frame=frame,
+        )
+        g = ground("table", [stated], LIVING, ENTRY, ROOM.bounds)
+        assert not g.ambiguous
+        assert g.ranked("intrinsic")[0].id == g.ranked("relative")[0].id == top

@@ -16,7 +16,7 @@ T = Translator(WORLD)
 def translate(text):
     r = chunk_text(text, NAMES)
     assert r.ok, r.message
-    return T.translate(r.chunks)
+    return T.translate(r.chunks, text)
 
 
 def test_figure_1():
@@ -195,3 +195,53 @@ def test_a_move_toward_furniture_names_its_landmark():
 def test_stepping_in_is_the_entering_itself():
     t = translate("go into the bedroom, step in and turn left, the mug is ahead of you")
     assert [(n.reference, n.direction) for n in t.nodes][:1] == [("NONE", "left")]
+
+
+@pytest.mark.parametrize(
+    "text,relation",
+    [
+        ("you'll see the bed, the mug is on the little table next to it", ("side", "bed")),
+        ("there's a couch and the fork is on the table right behind it", ("back", "couch")),
+        (
+            "walk over to the sofa, the glasses case is on the little table on its left-hand side",
+            ("left", "sofa"),
+        ),
+    ],
+)
+def test_it_is_the_furniture_named_before(text, relation):
+    t = translate("in the living room " + text if "sofa" in text or "couch" in text else text)
+    furniture = [(n.direction, n.reference_object) for n in t.nodes if n.reference == "FURNITURE"]
+    assert furniture == [relation]
+    # an item only introduced ("there's a couch", "you'll see the bed") is no relation
+    assert not any("read as near" in n for n in t.notes)
+
+
+@pytest.mark.parametrize(
+    "phrase,metres,until",
+    [
+        ("keep going straight a few meters", 2.5, ""),
+        ("walk about halfway across the room", -1.0, "middle"),
+        ("go over to the far side of the room", -1.0, "wall"),
+    ],
+)
+def test_vague_and_room_scale_distances(phrase, metres, until):
+    assert T.d.distance(phrase) == (pytest.approx(metres), until)
+
+
+@pytest.mark.parametrize(
+    "text,frame",
+    [
+        ("the mug is on the nightstand to the right of the bed as you're facing it", "relative"),
+        ("the mug is on the nightstand to the right of the bed from the door", "relative"),
+        (
+            "the mug is on the nightstand to the right of the bed if you were lying in it",
+            "intrinsic",
+        ),
+        ("the mug is on the nightstand to the right of the bed", ""),
+    ],
+)
+def test_a_frame_stated_in_words_outside_the_chunks(text, frame):
+    r = chunk_text(text, NAMES)
+    t = T.translate(r.chunks, text)
+    node = next(n for n in t.nodes if n.reference == "FURNITURE")
+    assert (node.direction, node.frame) == ("right", frame)
