@@ -68,7 +68,9 @@ frame_cues:
               "its left", "its right"]
 
 # Motion chunks (dynamic descriptions): verbs of turning vs moving.
-turn_verbs: ["turn", "take", "make", "hang", "veer", "bear", "go"]
+# (a move naming left or right with one of these is a turn: "head right", "swing left")
+turn_verbs: ["turn", "take", "make", "hang", "veer", "bear", "go", "head", "swing", "cut",
+             "hook", "step", "move", "walk"]
 move_verbs: ["go", "walk", "move", "head", "continue", "keep", "proceed", "drive", "step",
              "come", "travel", "pass", "cross", "enter", "roll", "follow"]
 

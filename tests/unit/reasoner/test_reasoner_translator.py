@@ -245,3 +245,8 @@ def test_a_frame_stated_in_words_outside_the_chunks(text, frame):
     t = T.translate(r.chunks, text)
     node = next(n for n in t.nodes if n.reference == "FURNITURE")
     assert (node.direction, node.frame) == ("right", frame)
+
+
+def test_head_right_is_a_turn():
+    t = translate("go into the bedroom, head right and you'll see the mug ahead of you")
+    assert [(n.reference, n.direction) for n in t.nodes][0] == ("NONE", "right")
