@@ -138,6 +138,9 @@ class RdtNode:
     # the reference frame the speaker stated ("as you face it": relative; "if you were
     # sitting on it": intrinsic); "" when the words leave it open
     frame: str = ""
+    # the relative frame seen from this furniture item, not the robot ("on the other side
+    # of the bed from the dresser")
+    viewer_object: str = ""
 
 
 @dataclass(frozen=True, kw_only=True)

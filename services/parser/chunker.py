@@ -94,6 +94,8 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 turned = turned or is_turn
             elif _relation_to_pronoun(words):
                 p.kind = "FURRP"  # "next to it", "behind that": the reasoner resolves "it"
+            elif entered and _by_the_door(words):
+                p.kind = "IRMRP"  # "on the table by the door": the room's near side
             elif p.has_direction():
                 after_room = bool(labelled) and labelled[-1].kind == "ORMTP" and not arrived
                 if after_room and (p.path or not any(w in V.ROOM_REGION_WORDS for w in words)):
@@ -126,6 +128,16 @@ def _relation_to_pronoun(words: list[str]) -> bool:
         return False
     pronoun = words[-1] in ("it", "that", "them") or "its" in words
     return pronoun and bool(set(words) & V.RELATION_WORDS)
+
+
+def _by_the_door(words: list[str]) -> bool:
+    """A place in the room by its door: "by the door", "near the doorway", "close to the
+    entrance" (not a way through it: "through the door")."""
+    return (
+        len(words) >= 2
+        and words[0] in ("by", "near", "beside", "next", "close", "at")
+        and words[-1] in V.DOORS
+    )
 
 
 def _enters(clause: Clause) -> bool:

@@ -147,6 +147,16 @@ def frame_front(ref: FurniturePercept, frame: str, viewer: RefPose) -> float:
     return math.atan2(viewer.y_m - ref.center_y_m, viewer.x_m - ref.center_x_m)
 
 
+def node_viewer(node: RdtNode, furniture, viewer: RefPose) -> RefPose:
+    """Where a node's relative frame is seen from: the item it names as the viewpoint ("from
+    the dresser") once perceived, else the robot's viewpoint."""
+    if node.viewer_object:
+        for f in furniture:
+            if matches(f, node.viewer_object):
+                return RefPose(f.center_x_m, f.center_y_m, 0.0)
+    return viewer
+
+
 def frames_conflict(ref: FurniturePercept, viewer: RefPose) -> bool:
     """The reference's intrinsic front faces away from the viewer (frames disagree)."""
     return (
@@ -167,6 +177,8 @@ def furniture_degree(
     refs = [f for f in memory.values() if matches(f, node.reference_object) and f.id != c.id]
     if not refs:
         return UNSEEN_REFERENCE, f"no {node.reference_object} seen yet"
+    if node.viewer_object and not any(matches(f, node.viewer_object) for f in memory.values()):
+        return UNSEEN_REFERENCE, f"no {node.viewer_object} seen yet (the viewpoint)"
     cb = box_of(c)
     best, why = 0.0, ""
     if node.direction == "between":
@@ -352,6 +364,7 @@ def ground(
     named = [f for f in furniture if matches(f, target) and in_room(f)]
     cands = named or [f for f in furniture if f.table_like and in_room(f)]
     refs = {n.reference_object for n in nodes if n.reference == "FURNITURE"}
+    refs |= {n.viewer_object for n in nodes if n.reference == "FURNITURE" and n.viewer_object}
     refs_seen = all(any(matches(f, r) for f in furniture) for r in refs)
     sensitive = any(
         n.reference == "FURNITURE" and n.direction not in FRAME_FREE and not n.frame for n in nodes
@@ -363,7 +376,8 @@ def ground(
             score, reasons = 1.0, []
             for node in nodes:
                 if node.reference == "FURNITURE":
-                    deg, why = furniture_degree(c, node, memory, node.frame or frame, entry)
+                    view = node_viewer(node, furniture, entry)
+                    deg, why = furniture_degree(c, node, memory, node.frame or frame, view)
                 elif node.reference == "ROBOT":  # after a dynamic description's moves: now
                     view = current or entry
                     deg = robot_degree(c, node.direction, view)
@@ -617,7 +631,7 @@ def potential(
 
     for node in nodes:
         if node.reference == "FURNITURE":
-            deg = _furniture_potential(px, py, node, furniture, entry)
+            deg = _furniture_potential(px, py, node, furniture, node_viewer(node, furniture, entry))
         elif node.reference == "ROBOT":
             view = current or entry
             if node.direction == "middle":

@@ -6,9 +6,11 @@ format: fetch-phrases/1
 # (front = the item's front_yaw: seating side of a couch, foot of a bed, drawer side...).
 furniture_relations:
   front: ["in front of", "in the front of", "at the front of", "facing", "across from",
-          "opposite", "opposite of"]
+          "opposite", "opposite of", "on the near side of", "on this side of",
+          "the near side of"]
   back: ["behind", "in back of", "at the back of", "back of", "in the back of",
-         "on the other side of"]
+         "on the other side of", "on the far side of", "the far side of", "far side of",
+         "beyond"]
   # the ends of an item with a front (a bed's foot is its front): beside that end
   foot: ["at the foot of", "by the foot of", "foot of", "near the foot of",
          "at the end of the bed"]
@@ -40,13 +42,14 @@ region_references:
   - {reference: WALL, words: ["wall"]}
   - {reference: ROBOT, words: ["you", "your", "yourself"]}
   - {reference: ROOM, words: ["room", "corner", "halfway", "middle", "center", "centre",
-                              "back", "far", "end"]}
+                              "back", "far", "end", "door", "doorway", "entrance"]}
   - {reference: ROBOT, words: []}   # "to the right side", "on the left": the speaker's view
 
 # A region phrase naming no direction: the word that stands for one ("against the side
 # wall": either side wall; "in the corner": any of the room's corners; "against the wall":
-# any wall).
-undirected_regions: {side: side, corner: corner, corners: corner, wall: any, walls: any}
+# any wall; "by the door": the room's near side, where one comes in).
+undirected_regions: {side: side, corner: corner, corners: corner, wall: any, walls: any,
+                     door: front, doorway: front, entrance: front}
 
 # A move whose words name a furniture item and one of these goes toward it ("walk towards
 # the dresser", "head over to the bed", "go round the couch"): direction ``toward``.

@@ -179,11 +179,12 @@ class Translator:
             if kind == "dynamic"
             else self._static_nodes(seq, target)
         )
+        nodes = self._seen_from(nodes)
         frame = self.d.stated_frame(text or " ".join(_read(c) for c in seq))
         if frame:
             nodes = [
                 replace(n, frame=frame)
-                if n.reference == "FURNITURE" and n.direction in PROJECTIVE
+                if n.reference == "FURNITURE" and n.direction in PROJECTIVE and not n.frame
                 else n
                 for n in nodes
             ]
@@ -199,11 +200,20 @@ class Translator:
     def _notes(self, seq: list[Chunk], nodes: list[RdtNode]) -> list[str]:
         """What a person should know about phrases the dictionary could not fully read."""
         used = {n.phrase for n in nodes}
+        viewers = {n.viewer_object for n in nodes if n.viewer_object}
+
+        def viewpoint(c: Chunk) -> bool:
+            return words(_read(c))[:1] == ["from"] and bool(
+                set(self.furniture_in(_read(c))) & viewers
+            )
+
         out = []
         for c in seq:
             rel = self.d.furniture_relation(_read(c)) if c.type == "FURRP" else None
             if c.type in ("FURRP", "IRMRP") and self.d.negated(_read(c), rel[1] if rel else ""):
                 out.append(f"'{c.text}' is negated: it states no constraint, ignored")
+            elif c.type == "FURRP" and viewpoint(c):
+                out.append(f"'{c.text}': the relation before it is seen from there")
             elif c.type == "FURRP":
                 if not self.furniture_in(_read(c)):
                     out.append(f"'{c.text}' names no furniture of this home: ignored")
@@ -294,6 +304,26 @@ class Translator:
                 if n != target:
                     last = n
         return [resolved.get(id(c), c) for c in seq]
+
+    def _seen_from(self, nodes: list[RdtNode]) -> list[RdtNode]:
+        """ "on the other side of the bed from the dresser": a relation followed by "from
+        <item>" alone is seen from that item (relative frame, viewer the item)."""
+        out: list[RdtNode] = []
+        for n in nodes:
+            prev = out[-1] if out else None
+            ws = words(n.phrase)
+            if (
+                prev is not None
+                and n.reference == "FURNITURE"
+                and ws[:1] == ["from"]
+                and not self.d.furniture_relation(n.phrase)
+                and prev.reference == "FURNITURE"
+                and prev.direction in PROJECTIVE
+            ):
+                out[-1] = replace(prev, frame="relative", viewer_object=n.reference_object)
+                continue
+            out.append(n)
+        return out
 
     @staticmethod
     def _introduces(text: str) -> bool:

@@ -179,3 +179,22 @@ def test_a_stated_frame_settles_the_ambiguity():
         g = ground("table", [stated], LIVING, ENTRY, ROOM.bounds)
         assert not g.ambiguous
         assert g.ranked("intrinsic")[0].id == g.ranked("relative")[0].id == top
+
+
+def test_the_far_side_of_the_bed_from_the_dresser():
+    bedroom = percepts_of(WORLD, "bedroom")
+    door = RefPose(4.1, 6.0, math.pi)
+    node = RdtNode(
+        reference="FURNITURE",
+        direction="back",
+        target="nightstand",
+        reference_object="bed",
+        frame="relative",
+        viewer_object="dresser",
+    )
+    g = ground("nightstand", [node], bedroom, door, WORLD.room("bedroom").bounds)
+    assert g.ranked("intrinsic")[0].id == "nightstand_north"  # the dresser is to the south
+    # until the dresser is seen the relation cannot be judged
+    unseen = [f for f in bedroom if f.id != "dresser"]
+    g = ground("nightstand", [node], unseen, door, WORLD.room("bedroom").bounds)
+    assert not g.references_seen

@@ -250,3 +250,16 @@ def test_a_frame_stated_in_words_outside_the_chunks(text, frame):
 def test_head_right_is_a_turn():
     t = translate("go into the bedroom, head right and you'll see the mug ahead of you")
     assert [(n.reference, n.direction) for n in t.nodes][0] == ("NONE", "right")
+
+
+def test_a_relation_seen_from_another_item():
+    t = translate("the mug is on the nightstand on the other side of the bed from the dresser")
+    assert [(n.direction, n.reference_object, n.frame, n.viewer_object) for n in t.nodes] == [
+        ("back", "bed", "relative", "dresser")
+    ]
+    assert any("seen from there" in n for n in t.notes)
+
+
+def test_by_the_door_is_the_rooms_near_side():
+    t = translate("the monitor is in the bedroom on the table by the door")
+    assert [(n.reference, n.direction) for n in t.nodes] == [("ROOM", "front")]
