@@ -14,7 +14,7 @@ export FETCH_ROUTER := $(ROUTER)
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client --cfg 'connect/endpoints:["$(ROUTER)"]' --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner
+.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural
 
 setup: $(STAMP)
 
@@ -77,3 +77,12 @@ eval-parser: $(STAMP)
 
 eval-reasoner: $(STAMP)
 	$(PY) -m services.reasoner.evaluation
+
+# Whole fetches on the natural descriptions of scenarios/examples/ (in one process).
+NATURAL ?= $(wildcard scenarios/examples/*.jsonl)
+eval-natural: $(STAMP)
+	@for f in $(NATURAL); do \
+	  echo "== $$f"; \
+	  $(PY) -m services.experiment --corpus $$f --mode both --in-process --no-progress \
+	    --out results/natural/$$(basename $$f .jsonl) | grep succeeded || exit 1; \
+	done
