@@ -69,9 +69,12 @@ def _label(cls: list[Clause]) -> list[Phrase]:
         if _is_motion(clause.toks):
             ps = joins.merge_motion(ps)
         ps = joins.join_appositives(joins.join_paths(ps))
+        described = False  # the clause describes a furniture item: "the sofa's on the right"
         for k, p in enumerate(ps):
             kinds = [m[0] for m in p.mentions]
             words = p.words()
+            if described and not kinds:
+                continue  # where that item is, not where the object is
             if p.negated:
                 p.kind = _negated_kind(p)
             elif "object" in kinds:
@@ -84,7 +87,10 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 entered, arrived = True, False
             elif "furniture" in kinds and not p.motion:
                 support = targets.is_support([p.lost, *words] if p.lost else words)
-                p.kind = "FURTP" if support else "FURRP"
+                # "the sofa's on the right": furniture as a copula's subject is a landmark
+                subject = not p.lost and words[-1] in V.COPULAS
+                p.kind = "FURTP" if support and not subject else "FURRP"
+                described = described or subject
             elif p.motion:  # a move, also one to a furniture item ("walk towards the dresser")
                 is_turn = any(w in ("left", "right") for w in words)
                 enters = any(w in V.ENTERING for w in words)

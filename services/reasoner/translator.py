@@ -66,6 +66,16 @@ def _read(c: Chunk) -> str:
     return c.norm or c.text
 
 
+def _names_part(c: Chunk) -> bool:
+    """ "at the back of the couch", "along the front of the dresser": a named side of the
+    item, its own whatever the viewpoint (not "in back of", "in front of": projective)."""
+    ws = words(_read(c))
+    for i in range(len(ws) - 2):
+        if ws[i] == "the" and ws[i + 1] in ("back", "front") and ws[i + 2] == "of":
+            return i == 0 or ws[i - 1] != "in"
+    return False
+
+
 def _pronoun(text: str) -> bool:
     return bool(PRONOUN.search(text) or ITS.search(text))
 
@@ -328,7 +338,8 @@ class Translator:
     @staticmethod
     def _introduces(text: str) -> bool:
         ws = words(text)
-        return bool(ws) and (ws[0] == "there" or "see" in ws or "notice" in ws)
+        subject = bool(ws) and ws[-1] in ("s", "is", "are", "sits", "stands")  # "the sofa's"
+        return bool(ws) and (ws[0] == "there" or "see" in ws or "notice" in ws or subject)
 
     def _entering(self, ws: list[str]) -> bool:
         """Only a motion verb and "in"/"inside": entering, which the robot has just done."""
@@ -396,6 +407,7 @@ class Translator:
             second_reference_object=refs[1] if direction == "between" and len(refs) > 1 else "",
             phrase=c.text,
             chunk_type=c.type,
+            frame="intrinsic" if direction in ("front", "back") and _names_part(c) else "",
         )
 
     def _region_nodes(self, c: Chunk, target: str) -> list[RdtNode]:

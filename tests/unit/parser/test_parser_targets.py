@@ -215,3 +215,19 @@ def test_a_furniture_name_restated_after_a_comma_joins_the_phrase_before():
     assert ("FURRP", "the one closer to the desk") in chunks(
         "the cup's on the nightstand by the bed, the one closer to the desk"
     )
+
+
+def test_a_furniture_item_described_is_a_landmark_not_the_support():
+    # "the couch is over there by the window, the cup's on the table behind it": the couch is
+    # the subject of its own clause; where it is does not say where the cup is
+    from services.parser.chunker import chunk_text
+    from services.parser.vocabulary import Names
+    from shared.world import load_world
+
+    r = chunk_text(
+        "go in the living room, the couch is on the left, and the cup is on the table behind it",
+        Names.from_world(load_world()),
+    )
+    kinds = [(c.type, c.text) for c in r.chunks for c in [c, *c.children]]
+    assert ("FURTP", "the table") in kinds
+    assert not any(t == "IRMRP" and "left" in x for t, x in kinds)

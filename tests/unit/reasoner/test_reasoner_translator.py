@@ -263,3 +263,12 @@ def test_a_relation_seen_from_another_item():
 def test_by_the_door_is_the_rooms_near_side():
     t = translate("the monitor is in the bedroom on the table by the door")
     assert [(n.reference, n.direction) for n in t.nodes] == [("ROOM", "front")]
+
+
+def test_the_back_of_an_item_is_its_own_back():
+    named_part = translate(
+        "the fork is in the living room on the table along the back of the couch"
+    )
+    projective = translate("the fork is in the living room on the table in back of the couch")
+    assert [(n.direction, n.frame) for n in named_part.nodes] == [("back", "intrinsic")]
+    assert [(n.direction, n.frame) for n in projective.nodes] == [("back", "")]
