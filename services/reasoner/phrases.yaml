@@ -53,7 +53,8 @@ undirected_regions: {side: side, corner: corner, corners: corner, wall: any, wal
 
 # A move whose words name a furniture item and one of these goes toward it ("walk towards
 # the dresser", "head over to the bed", "go round the couch"): direction ``toward``.
-toward_words: ["towards", "toward", "to", "round", "around", "up to", "over to", "across to"]
+toward_words: ["towards", "toward", "to", "round", "around", "up to", "over to", "across to",
+               "for"]
 
 # Words anywhere in a description that state the frame of its furniture relations: the
 # viewer's ("the right-hand side of it as you're facing it") or the item's own ("on its left

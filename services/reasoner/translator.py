@@ -26,6 +26,10 @@ MOTION_CHUNKS = ("ORMRP", "IRMRP")
 PRONOUN = re.compile(r"\b(?<!')it\b(?!')(?!\s*'s)")
 ITS = re.compile(r"\bits\s+((?:[a-z]+-)?[a-z]+(?:\s+side|\s+end)?)")
 PROJECTIVE = ("front", "back", "left", "right")  # directions whose frame matters
+# a viewer imagined in a piece of furniture: "if you sat in the recliner", "if you were lying
+# in bed"
+IMAGINED = re.compile(r"\bif you(?: were| was)? (?:sat|sit|sitting|lay|lie|lying|laid)\b[^,.;]*")
+DOOR_WORDS = {"door", "doorway", "doors"}
 PASSING_WORDS = {"past", "passing", "beyond", "pass"}
 ENTERING_WORDS = {"in", "inside", "just", "then", "and", "now", "on", "right"}
 
@@ -190,6 +194,7 @@ class Translator:
             else self._static_nodes(seq, target)
         )
         nodes = self._seen_from(nodes)
+        nodes, imagined = self._imagined_viewer(nodes, text)
         frame = self.d.stated_frame(text or " ".join(_read(c) for c in seq))
         if frame:
             nodes = [
@@ -199,6 +204,8 @@ class Translator:
                 for n in nodes
             ]
         notes = self._notes(seq, nodes)
+        if imagined:
+            notes.append(f"'your' left and right are those of someone in the {imagined}")
         if frame and any(n.frame for n in nodes):
             notes.append(f"the description states the {frame} frame")
         result = self._checked(kind, room, why, obj, nodes, sources, target)
@@ -315,6 +322,28 @@ class Translator:
                     last = n
         return [resolved.get(id(c), c) for c in seq]
 
+    def _imagined_viewer(self, nodes: list[RdtNode], text: str) -> tuple[list[RdtNode], str]:
+        """ "If you sat in the recliner, the statue would be on the table at your right hand":
+        the viewer is imagined in that item, so "your right" is the item's own right (a
+        furniture relation in its intrinsic frame), and "in the recliner" is no relation."""
+        m = IMAGINED.search(text.lower()) if text else None
+        names = self.furniture_in(m.group(0)) if m else []
+        if not names:
+            return nodes, ""
+        seat = names[0]
+        out = []
+        for n in nodes:
+            if n.reference == "ROBOT" and n.direction in PROJECTIVE:
+                n = replace(n, reference="FURNITURE", reference_object=seat, frame="intrinsic")
+            elif (
+                n.reference == "FURNITURE"
+                and n.reference_object == seat
+                and words(n.phrase)[:1] in (["in"], ["on"])
+            ):
+                continue  # "in the recliner": where the viewer sits
+            out.append(n)
+        return out, seat
+
     def _seen_from(self, nodes: list[RdtNode]) -> list[RdtNode]:
         """ "on the other side of the bed from the dresser": a relation followed by "from
         <item>" alone is seen from that item (relative frame, viewer the item)."""
@@ -371,15 +400,21 @@ class Translator:
         ]
         for room, c in goals or named_rooms:
             return room, f"named in '{c.text}'"
-        for c in seq:
-            if c.type == "ORMRP":
-                side = self.d.direction(_read(c))
-                ordinal = self.d.door_ordinal(_read(c))  # "the second door", "past the first"
-                if side in ("left", "right") or ordinal > 0:
-                    side = side if side in ("left", "right") else ""
-                    room = self.room_on_side(side, ordinal)
-                    where = f"door {ordinal + 1} on the {side or 'way'}"
-                    return room, f"{where}: '{c.text}'"
+        # the side of the room's door: from the route (ORMRP), else from any phrase naming a
+        # door ("Hall, first door right")
+        ways = [c for c in seq if c.type == "ORMRP"]
+        ways += [c for c in seq if c.type != "ORMRP" and set(words(_read(c))) & DOOR_WORDS]
+        for c in ways:
+            side = self.d.direction(_read(c))
+            ordinal = self.d.door_ordinal(_read(c))  # "the second door", "past the first"
+            if side in ("left", "right") or ordinal > 0:
+                side = side if side in ("left", "right") else ""
+                room = self.room_on_side(side, ordinal)
+                where = f"door {ordinal + 1} on the {side or 'way'}"
+                if not room and ordinal > 0:  # no such door: the nearest one that side
+                    room = self.room_on_side(side, 0)
+                    where = f"no door {ordinal + 1} on the {side or 'way'}, so the first"
+                return room, f"{where}: '{c.text}'"
         named = [
             n for c in seq if c.type in ("FURTP", "FURRP") for n in self.furniture_in(_read(c))
         ]

@@ -272,3 +272,37 @@ def test_the_back_of_an_item_is_its_own_back():
     projective = translate("the fork is in the living room on the table in back of the couch")
     assert [(n.direction, n.frame) for n in named_part.nodes] == [("back", "intrinsic")]
     assert [(n.direction, n.frame) for n in projective.nodes] == [("back", "")]
+
+
+def test_terse_door_phrases_and_doors_that_do_not_exist():
+    # a door named anywhere gives the room's side; "past the first door" when there is no
+    # second on that side: the first (noted in the message)
+    assert translate("Hall, first door right. The fork's on the table.").room == "living_room"
+    t = translate("go past the first door on the right, the fork is on the table")
+    assert t.room == "living_room" and "no door 2" in t.message
+
+
+def test_head_for_is_a_move_toward():
+    t = translate("go in the living room and head for the couch, the fork is on the table")
+    assert [(n.direction, n.reference_object) for n in t.nodes] == [("toward", "couch")]
+
+
+def test_a_viewer_imagined_in_a_seat():
+    text = "in the living room, if you sat in the armchair it would be on the little table on"
+    text += " your right"
+    chunks = [
+        Chunk(type="ORMTP", text="the living room", start=3, end=18),
+        Chunk(type="FURRP", text="in the armchair", start=33, end=48),
+        Chunk(type="FURTP", text="on the little table", start=61, end=80),
+        Chunk(type="IRMRP", text="on your right", start=81, end=94),
+    ]
+    t = T.translate(chunks, text)
+    assert t.target == "little table"
+    assert [(n.reference, n.direction, n.reference_object, n.frame) for n in t.nodes] == [
+        ("FURNITURE", "right", "armchair", "intrinsic")
+    ]
+    # without the imagined seat, "your right" is the robot's
+    plain = T.translate(chunks, "in the living room it's on the little table on your right")
+    assert [(n.reference, n.direction) for n in plain.nodes if n.chunk_type == "IRMRP"] == [
+        ("ROBOT", "right")
+    ]
