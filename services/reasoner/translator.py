@@ -80,6 +80,10 @@ def _names_part(c: Chunk) -> bool:
     return False
 
 
+def _contains_words(ws: list[str], seq: list[str]) -> bool:
+    return any(ws[i : i + len(seq)] == seq for i in range(len(ws) - len(seq) + 1))
+
+
 def _pronoun(text: str) -> bool:
     return bool(PRONOUN.search(text) or ITS.search(text))
 
@@ -241,6 +245,9 @@ class Translator:
             elif c.type == "IRMRP" and c.text not in used:
                 if self._entering(words(_read(c))):
                     continue  # "go in", "step inside": the entering itself
+                if self.d.stated_frame(_read(c)):
+                    out.append(f"'{c.text}' states the viewpoint")
+                    continue
                 out.append(f"'{c.text}' not understood: ignored")
         return out
 
@@ -446,15 +453,27 @@ class Translator:
         )
 
     def _region_nodes(self, c: Chunk, target: str) -> list[RdtNode]:
-        """One node per direction a region phrase names ("the back right corner": two)."""
-        if self.d.negated(_read(c)):
+        """One node per direction a region phrase names ("the back right corner": two).
+
+        "halfway to the end wall" is the middle, not the wall; "right of the middle" is the
+        right half near the centre line, so the side alone; a phrase that only states the
+        viewpoint ("as you look in from the door") is no region."""
+        text = _read(c)
+        if self.d.negated(text) or self.d.stated_frame(text):
             return []
-        reference = self.d.region_reference(_read(c))
+        reference = self.d.region_reference(text)
         directions = (
-            self.d.region_directions(_read(c))
+            self.d.region_directions(text)
             if reference in ("ROOM", "WALL")
-            else self.d.directions_in(_read(c))
+            else self.d.directions_in(text)
         )
+        ws = words(text)
+        if "halfway" in ws and reference == "WALL":
+            reference = "ROOM"
+            directions = ["middle"] + [d for d in directions if d in ("left", "right")]
+        sides = [d for d in directions if d in ("left", "right", "front", "back")]
+        if "middle" in directions and sides and _contains_words(ws, ["of", "the"]):
+            directions = sides  # "left of the middle", "to the right of center"
         return [
             RdtNode(
                 reference=reference, direction=d, target=target, phrase=c.text, chunk_type=c.type

@@ -306,3 +306,10 @@ def test_a_viewer_imagined_in_a_seat():
     assert [(n.reference, n.direction) for n in plain.nodes if n.chunk_type == "IRMRP"] == [
         ("ROBOT", "right")
     ]
+
+
+def test_halfway_to_a_wall_and_beside_the_middle():
+    t = translate("the mug is in the bedroom on the table halfway to the end wall")
+    assert [(n.reference, n.direction) for n in t.nodes] == [("ROOM", "middle")]
+    t = translate("the mug is in the bedroom on the table to the right of the middle")
+    assert [(n.reference, n.direction) for n in t.nodes] == [("ROOM", "right")]
