@@ -7,7 +7,8 @@ split into clauses (sentences, conjunctions that start a new move, an imperative
 subject that starts a clause without one; perspective clauses set apart) and clauses into
 phrases (each opened by a preposition or relation word; a negation's scope is one phrase)
 -> join a move's words, a path and its side, an appositive -> label each phrase with a
-chunk type, choose the target furniture -> nest references under the targets they qualify.
+chunk type (a self-repair replacing a phrase before it: ``repairs``), choose the target
+furniture -> nest references under the targets they qualify.
 
 Conventions (also those of the gold corpus): a copula and the preposition right after it
 belong to the object phrase ("the fork is in"); a motion clause's verb, direction and path
@@ -19,14 +20,18 @@ come in": the view inside, IRMRP). A perspective clause ("when you walk in") is 
 no move. A move to a furniture item ("walk towards the dresser") is a move, not the target;
 the target furniture is chosen in ``targets``. A negated phrase ("not the big table") is kept
 with its negation word, only ever as a reference (FURRP, IRMRP or OBRP) that the reasoner
-reads as no constraint; a negated room or move is dropped. The chunker never raises.
+reads as no constraint; a negated room or move is dropped. The item of an imagined viewpoint
+("if you sat in the recliner, ... at your right hand") is a reference (FURRP), never the
+target, so that "your right" may be read from it. A door and its side before entering
+("Hall, first door right") is the room's side (ORMRP), and what follows is through that
+door. The chunker never raises.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from services.parser import joins, targets
+from services.parser import joins, repairs, targets
 from services.parser import vocabulary as V
 from services.parser.phrases import Clause, Phrase, clauses, phrases
 from services.parser.tokens import Tok, clean, mark_mentions, tokenize
@@ -60,19 +65,41 @@ def _label(cls: list[Clause]) -> list[Phrase]:
     arrived = False  # a perspective clause ("when you walk in") since the room was named
     item: Phrase | None = None  # the last furniture item a pronoun may refer back to
     referent: Phrase | None = None  # the item the object is said to be on ("on it")
+    before: dict[int, tuple[Phrase, tuple[bool, bool, bool]]] = {}  # the route's state
     for ci, clause in enumerate(cls):
         if clause.perspective:
             arrived = True
             entered = entered or _enters(clause)
             continue
         ps = phrases(clause.toks)
+        if clause.imagined:  # "if you sat in the recliner": the viewer's seat, a reference
+            for p in ps:
+                if any(m[0] == "furniture" for m in p.mentions):
+                    p.kind, p.viewpoint = "FURRP", True
+                    labelled.append(p)
+            continue
         if _is_motion(clause.toks):
             ps = joins.merge_motion(ps)
         ps = joins.join_appositives(joins.join_paths(ps))
         described = False  # the clause describes a furniture item: "the sofa's on the right"
         for k, p in enumerate(ps):
+            replaced = repairs.apply(labelled[-1], p) if repairs.is_repair(p) and labelled else ""
+            state = (entered, turned, arrived)
+            if replaced:
+                prev = labelled.pop()
+                item = None if item is prev else item
+                got = before.get(id(prev))
+                state = got[1] if got is not None and got[0] is prev else state
+            if replaced == "slot":  # "go over to the bookcase, no, the armchair": its role
+                before[id(p)] = (p, state)
+                labelled.append(p)
+                item = p if targets.antecedent(p) else item
+                continue
+            if replaced == "move":  # "go past the door, no wait, go through it"
+                entered, turned, arrived = state  # the route again from the old move
+            before[id(p)] = (p, (entered, turned, arrived))
             kinds = [m[0] for m in p.mentions]
-            words = p.words()
+            words = p.reading or p.words()
             if described and not kinds:
                 continue  # where that item is, not where the object is
             if p.negated:
@@ -106,13 +133,14 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 after_room = bool(labelled) and labelled[-1].kind == "ORMTP" and not arrived
                 if after_room and (p.path or not any(w in V.ROOM_REGION_WORDS for w in words)):
                     p.kind = "ORMRP"  # "the living room (through the door) on the right"
-                elif p.path and not entered:
+                elif (p.path or _door_side(words)) and not entered:
                     p.kind = "ORMRP"  # "it's the first door on the right": the room's side
+                    entered = True  # what follows is through that door
                 else:
                     p.kind = "IRMRP"
             if not p.kind:
                 continue
-            if p.toks[0].repair and labelled and labelled[-1].kind == p.kind:
+            if not replaced and repairs.is_repair(p) and labelled and labelled[-1].kind == p.kind:
                 labelled.pop()  # "by the window, I mean by the armchair"
             labelled.append(p)
             if targets.antecedent(p):
@@ -134,6 +162,11 @@ def _relation_to_pronoun(words: list[str]) -> bool:
         return False
     pronoun = words[-1] in ("it", "that", "them") or "its" in words
     return pronoun and bool(set(words) & V.RELATION_WORDS)
+
+
+def _door_side(words: list[str]) -> bool:
+    """A door and its side in one phrase: "first door right", "the left door" (terse)."""
+    return any(w in V.DOORS for w in words) and any(w in ("left", "right") for w in words)
 
 
 def _by_the_door(words: list[str]) -> bool:
@@ -216,7 +249,7 @@ def _nest(phrases: list[Phrase], text: str) -> list[Chunk]:
             start=p.start,
             end=p.end,
             children=children,
-            norm=" ".join(t.norm for t in p.toks if not t.punct),
+            norm=" ".join(p.reading or [t.norm for t in p.toks if not t.punct]),
         )
 
     ormtp = next((p for p in phrases if p.kind == "ORMTP"), None)

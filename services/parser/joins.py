@@ -3,7 +3,8 @@
 ``merge_motion`` joins a move's verb, direction and path words (a furniture item moved to
 is the move's landmark); ``join_paths`` a way and the direction after it ("through the door"
 + "on the right"); ``join_appositives`` a furniture name restated after a comma ("the chair,
-the desk chair"). Nothing joins across a negated phrase.
+the desk chair"). Nothing joins across a negated phrase, and a self-repair joins nothing
+before it (``repairs``).
 """
 
 from __future__ import annotations
@@ -46,11 +47,19 @@ def merge_motion(ps: list[Phrase]) -> list[Phrase]:
     the hall and in the door on the right"). After the first landmark (but for path words:
     "walk past the couch through the door"), or a side phrase after a move that has its
     direction ("look at the back of the room" + "on your right"), the phrases are static
-    again; so they are after a negated phrase.
+    again; so they are after a negated phrase. A self-repair after a move stays a phrase of
+    its own, a move too unless it names an item the object is on ("go past the door, no
+    wait, through it"; "go over to the bookcase, no, the armchair").
     """
     out: list[Phrase] = []
     for k, p in enumerate(ps):
         last = out[-1] if out else None
+        if last is not None and last.motion and p.toks[0].repair:
+            p.motion = not p.negated and (
+                not p.mentions or (_landmark_of(p) and not targets.is_support(p.words()))
+            )
+            out.append(p)
+            continue
         way = not p.mentions and not p.negated and p.words()[0] in V.PATH_PREPOSITIONS
         if last is not None and (
             (not last.motion and any(not q.motion for q in out))
@@ -108,6 +117,7 @@ def join_paths(ps: list[Phrase]) -> list[Phrase]:
             and not p.mentions
             and not p.motion
             and not p.negated
+            and not p.toks[0].repair
             and p.has_direction()
         ):
             prev.toks.extend(p.toks)
@@ -144,7 +154,7 @@ def join_appositives(ps: list[Phrase]) -> list[Phrase]:
         if (
             prev is not None
             and p.after_comma
-            and not (prev.negated or p.negated)
+            and not (prev.negated or p.negated or p.toks[0].repair)
             and prev.mentions
             and prev.mentions[-1][0] == "furniture"
             and _restates(p)

@@ -4,9 +4,11 @@ A clause ends at a sentence mark, at a conjunction that starts a new move ("and 
 "then you'll"), and where a new clause starts without one: an imperative motion verb
 ("go down the hall go through the door"), or a subject with its verb ("to the right you'll
 find ..."). A clause about the addressee's own arrival ("when you walk in", "once you get
-there") is a perspective clause: no chunk, no move. Phrases are opened by prepositions and
-relation words, by a new noun phrase after a complete one ("to the right" + "the fork"),
-and closed by commas. A negation ("not the big table", "isn't on the desk") makes one
+there") is a perspective clause: no chunk, no move; one of a posture ("if you sat in the
+recliner", "if you were lying in bed") is an imagined viewpoint, kept apart. Phrases are
+opened by prepositions and relation words, by a new noun phrase after a complete one ("to
+the right" + "the fork") and by a self-repair ("no, sorry, the armchair"), and closed by
+commas. A negation ("not the big table", "isn't on the desk") makes one
 phrase of its scope, up to a comma, "but", "and" or the clause's end: nothing joins across
 it, and it is only ever a reference (``chunker._negated_kind``).
 """
@@ -24,6 +26,7 @@ class Clause:
     toks: list[Tok]
     subordinate: bool = False  # opened by "when/if/once ... you"
     perspective: bool = False  # "when you walk in": not a chunk
+    imagined: bool = False  # "if you sat in the recliner": a viewpoint imagined in an item
     after: str = ""  # the mark before it: "." (or the text's start), "," or "" (none)
 
 
@@ -38,6 +41,13 @@ class Phrase:
     path: bool = False  # a path phrase joined to its direction ("through the door on the right")
     after_and: bool = False  # opened after "and" ("go up the hall and in the door")
     negated: bool = False  # the scope of a negation ("not right up against a wall")
+    viewpoint: bool = False  # the item of an imagined viewpoint ("if you sat in the recliner")
+    reading: list[str] = field(default_factory=list)  # its words as meant, if not as said
+
+    @property
+    def reference_only(self) -> bool:
+        """A negated phrase or an imagined viewpoint is never a target."""
+        return self.negated or self.viewpoint
 
     @property
     def start(self) -> int:
@@ -215,6 +225,9 @@ def _perspective(c: Clause) -> list[Clause]:
     i = 0
     while i < len(toks) and toks[i].norm in V.SUBJECTS | V.AUXILIARIES:
         i += 1  # "you", "you'll", "you're"
+    imagined = _imagined(c, i)
+    if imagined:
+        return imagined
     body = toks[i:]
     head = body[0].norm if body else ""
     if head not in V.ARRIVAL_VERBS | V.PERSPECTIVE_PARTICLES:
@@ -244,6 +257,43 @@ def _perspective(c: Clause) -> list[Clause]:
         Clause(body[:j], subordinate=True, perspective=True, after=c.after),
         Clause(rest, after=mark),
     ]
+
+
+def _imagined(c: Clause, i: int) -> list[Clause]:
+    """ "if you sat in the recliner, the statue would be on ...", "if you were lying in bed":
+    a viewpoint imagined in an item. Its clause (after the posture verb and its particles,
+    up to a mark or the subject of what follows) is kept apart as ``imagined``: its item is
+    a reference, never the target. [] if the clause is no such thing."""
+    toks = c.toks
+    while i < len(toks) and toks[i].norm in V.POSTURE_BEFORE:
+        i += 1
+    if i >= len(toks) or toks[i].norm not in V.POSTURE_VERBS or toks[i].in_mention:
+        return []
+    i += 1
+    while i < len(toks) and toks[i].norm in V.POSTURE_PARTICLES:
+        i += 1
+    j = i
+    while j < len(toks) and not toks[j].punct and not _subject_at(toks, j):
+        j += toks[j].mention_len or 1
+    rest = toks[j:]
+    mark = ""
+    while rest and rest[0].punct:
+        mark, rest = ",", rest[1:]
+    return [
+        Clause(toks[i:j], subordinate=True, imagined=True, after=c.after),
+        Clause(rest, after=mark),
+    ]
+
+
+def _subject_at(toks: list[Tok], j: int) -> bool:
+    """A noun phrase at ``j`` that is the subject of what follows: "the statue would be",
+    "the mug's" (an object, or a name followed by a copula or an auxiliary)."""
+    k = j
+    while k < len(toks) and toks[k].norm in V.DETERMINERS and not toks[k].mention:
+        k += 1
+    if k == j and not toks[j].mention:
+        return False
+    return k < len(toks) and _subject_of_next(toks, k)
 
 
 def _existential(toks: list[Tok], i: int) -> bool:

@@ -7,12 +7,16 @@ In order of preference:
    introduced, by "there is", a verb of seeing, a move to it or a support phrase, before
    "on it", "on that", "on top"; "there" refers back only to an item introduced by "there
    is", as it may point at a region: "go to the far corner, past the couch; it's there");
-2. the first support phrase ("on the little table", "look on the round table");
-3. an item introduced by "there is" ("there's a table by the window": no other support);
-4. the first furniture named that is not the landmark of a move ("walk towards the dresser"
+2. the object's own support, the support phrase right after the object phrase ("the statue's
+   on the little table", "you'll find the mug on the desk"), over an item named before it
+   ("over to the armchair, and the statue's on the little table next to it");
+3. the first support phrase ("on the little table", "look on the round table");
+4. an item introduced by "there is" ("there's a table by the window": no other support);
+5. the first furniture named that is not the landmark of a move ("walk towards the dresser"
    is a move, never the target unless a pronoun of support refers back to it).
 
-Every other furniture phrase is a reference (FURRP); a negated one always is.
+Every other furniture phrase is a reference (FURRP); a negated one always is, and so is the
+item of an imagined viewpoint ("if you sat in the recliner": ``Phrase.reference_only``).
 """
 
 from __future__ import annotations
@@ -76,7 +80,7 @@ def landmark(p: Phrase) -> bool:
 def antecedent(p: Phrase) -> bool:
     """A phrase a pronoun of support may refer back to: an item introduced, moved to or
     named as a support; not a relation ("by the bed" qualifies the item before it)."""
-    if p.negated or not any(m[0] == "furniture" for m in p.mentions):
+    if p.reference_only or not any(m[0] == "furniture" for m in p.mentions):
         return False
     return landmark(p) or introduced(p) or (p.kind == "FURTP" and is_support(p.words()))
 
@@ -84,12 +88,32 @@ def antecedent(p: Phrase) -> bool:
 def refers_back(toks: list[Tok]) -> str:
     """How a clause puts the object on an item named before: "it" for a pronoun of support
     after a copula or the object ("the cup's on it", "the monitor's on that", "it's sitting
-    on top", "grab the vase off it", "you'll find the mug on top of it"), "there" for "the
-    vase is there", "" if it does not. The pronoun ends its clause or comes before a mark."""
+    on top", "grab the vase off it", "you'll find the mug on top of it", "the case is there,
+    on top of it", "the laptop's on the left side of it"), "there" for "the vase is there",
+    "" if it does not. The pronoun ends its clause or comes before a mark."""
     n = len(toks)
 
     def ends(j: int) -> bool:
         return j >= n or toks[j].punct or toks[j].norm in V.CLAUSE_CONJUNCTIONS
+
+    def support(j: int, words: set[str]) -> bool:
+        """ "on it", "on top", "on top of that", "on the left side of it" (a part of the
+        item; or "off it" in ``words``) at ``j``."""
+        if j >= n or toks[j].norm not in words:
+            return False
+        j += 1
+        top = j < n and toks[j].norm == "top"
+        j += top
+        part = j < n and toks[j].norm in V.DETERMINERS
+        k = j + part
+        while part and k < n and k < j + 4 and toks[k].norm in V.SUPPORT_PARTS:
+            k += 1
+        if part and k > j + 1 and k + 1 < n and toks[k].norm == "of":
+            top, j = True, k  # "on the left side" + "of it": a part of the item
+        if top and j < n and toks[j].norm == "of":
+            j += 1
+        pronoun = j < n and toks[j].norm in V.ANAPHORS
+        return (top or pronoun) and ends(j + pronoun)
 
     for c, t in enumerate(toks):
         after_object = t.in_mention == "object" and (c + 1 >= n or toks[c + 1].in_mention == "")
@@ -100,17 +124,10 @@ def refers_back(toks: list[Tok]) -> str:
             j += 1  # "it's sitting on top", "the mug is just there"
         w = toks[j].norm if j < n else ""
         if w in V.ANAPHORIC_PLACES and not after_object and ends(j + 1):
-            return "there"
-        if w not in (V.ON_WORDS | V.TAKEN_FROM if after_object else V.ON_WORDS):
-            continue
-        j += 1
-        top = j < n and toks[j].norm == "top"
-        j += top
-        if top and j < n and toks[j].norm == "of":
-            j += 1
-        pronoun = j < n and toks[j].norm in V.ANAPHORS
-        j += pronoun
-        if (top or pronoun) and ends(j):
+            # "there, on top of it": the place restated as a pronoun of support
+            after_mark = j + 1 < n and toks[j + 1].norm == ","
+            return "it" if after_mark and support(j + 2, V.ON_WORDS) else "there"
+        if support(j, V.ON_WORDS | V.TAKEN_FROM if after_object else V.ON_WORDS):
             return "it"
     return ""
 
@@ -120,10 +137,12 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
     is the item a pronoun of support refers back to, if any."""
     furn = [p for p in labelled if p.kind in ("FURTP", "FURRP")]
     target = referent if referent is not None and referent in labelled else None
+    if target is None:
+        target = _object_support(labelled)
     for rule in (
-        lambda p: p.kind == "FURTP" and not p.negated,
-        lambda p: existential(p) and not p.negated,
-        lambda p: not p.negated,
+        lambda p: p.kind == "FURTP" and not p.reference_only,
+        lambda p: existential(p) and not p.reference_only,
+        lambda p: not p.reference_only,
     ):
         if target is None:
             target = next((p for p in furn if rule(p)), None)
@@ -131,3 +150,12 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
         p.kind = "FURRP"
     if target is not None:
         target.kind, target.motion = "FURTP", False
+
+
+def _object_support(labelled: list[Phrase]) -> Phrase | None:
+    """The support phrase right after the (first) object phrase, if there is one."""
+    k = next((k for k, p in enumerate(labelled) if p.kind == "OBTP"), -1)
+    nxt = labelled[k + 1] if 0 <= k < len(labelled) - 1 else None
+    if nxt is None or nxt.kind != "FURTP" or nxt.reference_only:
+        return None
+    return nxt if is_support([nxt.lost, *nxt.words()] if nxt.lost else nxt.words()) else None

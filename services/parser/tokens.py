@@ -1,7 +1,8 @@
 """Tokens of a spoken or typed description: spans kept, noise set aside, names found.
 
 ``tokenize`` splits the text (contractions split, spans kept); ``clean`` corrects mild
-misspellings and run-together words, drops fillers and false starts, and marks words whose
+misspellings, run-together words and words heard for others ("their" for "there"), drops
+fillers, false starts and repair markers (flagging the word after one), and marks words whose
 role differs from their spelling ("I left it": a verb; "right behind": an intensifier);
 ``mark_mentions`` finds the world's names (longest match).
 """
@@ -28,7 +29,7 @@ class Tok:
     mention: tuple[str, str] | None = None  # (kind, canonical) on the mention's first token
     mention_len: int = 0
     in_mention: str = ""  # the kind of the mention the token is in
-    repair: bool = False  # first word after "I mean": replaces the phrase before
+    repair: bool = False  # first word after a repair marker ("I mean", "no, sorry,")
 
 
 def tokenize(text: str) -> list[Tok]:
@@ -82,6 +83,7 @@ class Lexicon:
             | set(V.CONTINUERS)
             | V.CLAUSE_CONJUNCTIONS
             | V.SUBORDINATORS
+            | {w for marker in V.REPAIR_MARKERS for w in marker}
         )
         self.run_together = {
             "".join(key): key
@@ -210,9 +212,12 @@ def _respell(toks: list[Tok], lex: Lexicon) -> list[Tok]:
 
 
 def _in_context(toks: list[Tok]) -> list[Tok]:
-    """Real words that are slips for another where they cannot stand: "though the door"
-    (through), "in font of" (front); and 'its on the table': possessive "its" takes a noun,
-    so before a preposition or a determiner it is "it's"."""
+    """Real words that are slips for another where they cannot stand (``V.CONFUSIONS``):
+    "though the door" (through), "in font of" (front), "go too the bed" (to), "on top off
+    it" (of), "the case is their" (there). A possessive before a word no noun phrase starts
+    with is the contraction heard for it (``V.SPLIT_BEFORE``): 'its on the table' (it's),
+    "theirs a table" (there's), "your going to see it" (you're); and "on you're left" is
+    "your"."""
     out: list[Tok] = []
     for k, t in enumerate(toks):
         nxt = toks[k + 1].norm if k + 1 < len(toks) else ""
@@ -220,11 +225,19 @@ def _in_context(toks: list[Tok]) -> list[Tok]:
         for word, fixed, before, after in V.CONFUSIONS:
             if t.norm == word and (not before or prev in before) and (not after or nxt in after):
                 t.norm = fixed
-        if t.norm == "its" and nxt in V.PHRASE_STARTERS | V.DETERMINERS | {"right", "there"}:
-            out += [
-                Tok(norm="it", start=t.start, end=t.start + 2),
-                Tok(norm="'s", start=t.start + 2, end=t.end),
-            ]
+        split = V.SPLIT_BEFORE.get(t.norm)
+        if split is not None and nxt in split[1]:
+            (a, b), cut = split[0], t.start + len(split[0][0])
+            out += [Tok(norm=a, start=t.start, end=cut), Tok(norm=b, start=cut, end=t.end)]
+        elif (
+            t.norm == "'re"
+            and out
+            and out[-1].norm == "you"
+            and nxt in V.YOUR_SIDES
+            and k >= 2
+            and toks[k - 2].norm in V.PHRASE_STARTERS
+        ):
+            out[-1].norm, out[-1].end = "your", t.end  # "on you're left"
         else:
             out.append(t)
     return out
@@ -270,7 +283,8 @@ def _match(words: list[str], i: int, phrases: list[tuple[str, ...]]) -> int:
 
 def _drop_fillers(toks: list[Tok]) -> list[Tok]:
     """Fillers ("um", "you know", "like"), dashes and other marks go; so does the comma of
-    a filler's pause ("uh, the door"). A repair marker ("I mean") flags the word after it."""
+    a filler's pause ("uh, the door"). A repair marker ("I mean", "no, sorry,") goes too and
+    flags the word after it, if that word can open a replacement (``_repair_marker``)."""
     out: list[Tok] = []
     words = [t.norm for t in toks]
     i = 0
@@ -278,7 +292,7 @@ def _drop_fillers(toks: list[Tok]) -> list[Tok]:
     while i < len(toks):
         t = toks[i]
         n = _match(words, i, V.FILLER_PHRASES)
-        r = _match(words, i, V.REPAIR_MARKERS)
+        r = _repair_marker(words, i, repair)
         filler = t.norm in V.FILLERS and not (
             t.norm == "like" and i + 1 < len(toks) and toks[i + 1].norm in ("a", "an")
         )
@@ -291,11 +305,35 @@ def _drop_fillers(toks: list[Tok]) -> list[Tok]:
         if t.punct and t.norm not in ".,;!?-":  # a dash marks a cut-off word: kept for now
             i += 1
             continue
-        if repair and not t.punct:
-            t.repair, repair = True, False
+        if repair and (t.punct or t.norm not in V.NOT_A_REPAIR):
+            t.repair = not t.punct  # not across a sentence mark: "..., I mean. Go in"
+        repair = False
         out.append(t)
         i += 1
     return out
+
+
+def _repair_marker(words: list[str], i: int, chained: bool) -> int:
+    """Length of a repair marker at ``i``, 0 if none: one of ``V.REPAIR_MARKERS``, or a
+    word that is one only in context: "no" before a pause, another marker, a determiner or
+    a side ("go left, no, right", "no your right"; not "the one with no lamp"); "wait"
+    before a pause; "actually" after a pause or another marker ("the desk, actually, the
+    dresser"; elsewhere a filler). ``chained``: a marker came right before."""
+    r = _match(words, i, V.REPAIR_MARKERS)
+    if r:
+        return r
+    w = words[i]
+    nxt = words[i + 1] if i + 1 < len(words) else ""
+    prev = words[i - 1] if i else ""
+    if w == "no" and (
+        nxt == "," or nxt in V.REPAIR_NO_BEFORE or _match(words, i + 1, V.REPAIR_MARKERS)
+    ):
+        return 1
+    if w == "wait" and nxt == ",":
+        return 1
+    if w == "actually" and (prev == "," or chained):
+        return 1
+    return 0
 
 
 def _drop_false_starts(toks: list[Tok]) -> list[Tok]:

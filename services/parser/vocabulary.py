@@ -273,9 +273,22 @@ FILLER_PHRASES = [
     ("sort", "of"),
     ("i", "believe"),
 ]
-# Self-repairs: the phrase after the marker replaces the one of the same kind before it
-# ("on the table by the window, I mean by the armchair").
-REPAIR_MARKERS = [("i", "mean"), ("i", "meant"), ("or", "rather"), ("no", "wait"), ("sorry",)]
+# Self-repairs: the phrase after the marker replaces one before it ("on the table by the
+# window, I mean by the armchair"; see ``repairs``). Markers chain ("no, sorry, I mean").
+REPAIR_MARKERS = [
+    ("i", "mean"),
+    ("i", "meant"),
+    ("or", "rather"),
+    ("no", "wait"),
+    ("wait", "no"),
+    ("sorry",),
+    ("wrong", "way"),
+]
+# Markers only in context (``tokens._repair_marker``): "no" before a pause, another marker,
+# a determiner or a side ("no, the desk", "no your right"; not "the one with no lamp");
+# "wait" before a pause; "actually" after a pause or another marker (elsewhere a filler:
+# "it's actually on the desk").
+REPAIR_NO_BEFORE = {"the", "a", "an", "your", "my", "left", "right"}
 # ("until"/"till" are not among them: "go forward until you hit the wall" is one move)
 CLAUSE_CONJUNCTIONS = {"and", "then", "but", "after", "once", "when"}
 
@@ -294,6 +307,9 @@ AUXILIARIES = _words(
     "will 'll should shall can could would 'd might may must need needs have 've want are "
     "'re is 's was do does gonna wanna got"
 )
+# A marker flags the word after it only if that word can open a replacement: not a copula,
+# an auxiliary or a conjunction ("the mug, actually, is on the desk": no repair).
+NOT_A_REPAIR = COPULAS | AUXILIARIES | CLAUSE_CONJUNCTIONS
 # Words before the verb of a move: "then you'll go", "you want to walk", "you're gonna go".
 BEFORE_VERB = AUXILIARIES | _words("then you just and now first next finally to please going")
 # Texting forms of function words.
@@ -304,6 +320,12 @@ ARRIVAL_VERBS = _words(
     "walk go come get enter step arrive head move are 're be walked went came got entered "
     "stepped arrived face facing stand standing"
 )
+# A viewpoint imagined in a seat or bed: "if you sat in the recliner", "if you were lying in
+# bed", "when you sit down on the couch" (the words before the verb, the verb, the particles
+# after it).
+POSTURE_BEFORE = _words("were was had been to just")
+POSTURE_VERBS = _words("sat sit sitting seated lay lie lying laid lain")
+POSTURE_PARTICLES = _words("down up back there")
 # After "when you walk in" / "once you get there": the words of a perspective clause.
 PERSPECTIVE_PARTICLES = _words(
     "in inside there here into through to the this that room door doorway entrance it back up over"
@@ -321,6 +343,8 @@ ENTERING = _words("door doorway through enter into inside room")
 DOORS = _words("door doorway entrance")
 # A room named after these is passed on the way, not the goal ("go past the kitchen").
 PASSING = _words("past by beyond")
+# Ordinals of a door or item ("the second door", "the first one on the left").
+ORDINALS = _words("first second third fourth fifth last")
 # Words that end a direction phrase: "turn left" + "the mug is on ...".
 SIDES = _words("left right forward forwards ahead straight")
 # Adjectives of a turn noun: "make a left turn", "take a sharp right turn".
@@ -349,6 +373,8 @@ EXISTENTIAL_VERBS = _words("'s is are was were")
 ANAPHORS = _words("it that this them one")
 ANAPHORIC_PLACES = _words("there here")
 ON_WORDS = _words("on upon onto atop")
+# Parts of an item the object may be on: "on the left side of it", "on the far end of that".
+SUPPORT_PARTS = _words("top side end corner edge middle left right far near back front hand")
 TAKEN_FROM = _words("off from")  # "grab the vase off it"
 # Words that cannot stand between a determiner and a furniture name that restates the item
 # before it ("the chair, the desk chair"): "the one closer to the desk" is a relation.
@@ -375,6 +401,14 @@ SPLIT_CONTRACTIONS = {  # typed without the apostrophe
 # (word, meant, words it may follow or None, words it may precede or None).
 _DET = DETERMINERS
 _SIDE_BEFORE = {"turn", "your", "the", "to", "a", "hang", "bear", "veer", "on"}
+_PART_OF = _words("top front side end middle corner edge foot")  # "the top of", "the end of"
+_NOT_A_NOUN = (
+    {"", ",", ".", ";", "!", "?", "just"}
+    | COPULAS
+    | AUXILIARIES
+    | PHRASE_STARTERS
+    | CLAUSE_CONJUNCTIONS
+)
 CONFUSIONS = [
     ("though", "through", None, _DET),  # "the living room though the door"
     ("trough", "through", None, _DET),
@@ -385,9 +419,27 @@ CONFUSIONS = [
     ("write", "right", _SIDE_BEFORE, None),  # "turn write", "on your write"
     ("rite", "right", _SIDE_BEFORE, None),
     ("lift", "left", _SIDE_BEFORE - {"a", "the"}, None),  # "turn lift", not "take the lift"
-    ("too", "to", {"next", "close", "up", "over"}, _DET),  # "next too the bed"
-    ("two", "to", {"next", "close"}, _DET),
+    # "to" before a determiner (or a side), never "too"/"two": "go too the den", "turn too
+    # left", "walk two the bed" (but "two left turns")
+    ("too", "to", None, _DET | {"left", "right"}),
+    ("two", "to", None, _DET),
+    ("off", "of", _PART_OF, None),  # "on top off it", "in front off the sofa"
+    # a possessive takes a noun: "the case is their, on top", "their's a table by the bed"
+    ("their", "there", None, _NOT_A_NOUN),
 ]
+_ING = {v[:-1] + "ing" if v.endswith("e") else v + "ing" for v in MOTION_VERBS}
+# Possessives heard for a contraction, split where no noun can follow them (``tokens``):
+# "its on the desk" (it's), "theirs a table" (there's), "your going to see it" (you're).
+SPLIT_BEFORE = {
+    "its": (("it", "'s"), PHRASE_STARTERS | DETERMINERS | {"right", "there"}),
+    "theirs": (("there", "'s"), DETERMINERS | {"right"}),
+    "your": (
+        ("you", "'re"),
+        _ING - {"heading"} | _words("gonna standing sitting lying in at there"),
+    ),
+}
+# ... and the contraction heard for the possessive: "on you're left" (your).
+YOUR_SIDES = _words("left right")
 # Run-together spatial words: "infront", "ontop", "nextto", "inbetween".
 COMPOUND_HEADS = _words("in on at to next by up")
 COMPOUND_TAILS = _words("front top between the to back side left right")
