@@ -31,7 +31,8 @@ PROJECTIVE = ("front", "back", "left", "right")  # directions whose frame matter
 IMAGINED = re.compile(r"\bif you(?: were| was)? (?:sat|sit|sitting|lay|lie|lying|laid)\b[^,.;]*")
 DOOR_WORDS = {"door", "doorway", "doors"}
 PASSING_WORDS = {"past", "passing", "beyond", "pass"}
-ENTERING_WORDS = {"in", "inside", "just", "then", "and", "now", "on", "right"}
+ENTERING_WORDS = {"in", "inside", "just", "then", "and", "now", "on", "right", "through", "into"}
+ENTERING_EXTRA = {"that", "it", "the", "door", "doorway", "there", "room"}  # "go through that"
 
 
 @dataclass
@@ -68,6 +69,13 @@ def _read(c: Chunk) -> str:
     """What the dictionary reads: the parser's cleaned words (spelling corrected, fillers
     dropped) when it sent them, else the chunk's text."""
     return c.norm or c.text
+
+
+def _names_room(c: Chunk) -> bool:
+    """ "go in the room with the tv", "the room that has the bed": furniture that tells the
+    room, not a relation of the target."""
+    ws = words(_read(c))
+    return "room" in ws and bool({"with", "has", "having"} & set(ws[ws.index("room") :]))
 
 
 def _names_part(c: Chunk) -> bool:
@@ -240,6 +248,8 @@ class Translator:
                     out.append(f"'{c.text}' names no furniture of this home: ignored")
                 elif not rel and self._introduces(_read(c)):
                     out.append(f"'{c.text}' introduces an item: no relation to it")
+                elif _names_room(c):
+                    out.append(f"'{c.text}' tells the room by what it holds")
                 elif not rel:
                     out.append(f"'{c.text}': relation not in the dictionary, read as near it")
             elif c.type == "IRMRP" and c.text not in used:
@@ -378,11 +388,12 @@ class Translator:
         return bool(ws) and (ws[0] == "there" or "see" in ws or "notice" in ws or subject)
 
     def _entering(self, ws: list[str]) -> bool:
-        """Only a motion verb and "in"/"inside": entering, which the robot has just done."""
+        """Only a motion verb and "in"/"inside"/"through (that door)": entering, which the
+        robot has just done."""
         return (
             bool(ws)
-            and ("in" in ws or "inside" in ws)
-            and all(w in self.d.move_verbs | ENTERING_WORDS for w in ws)
+            and bool(set(ws) & {"in", "inside", "through", "into"})
+            and all(w in self.d.move_verbs | ENTERING_WORDS | ENTERING_EXTRA for w in ws)
         )
 
     def _is_motion(self, text: str) -> bool:
@@ -440,6 +451,8 @@ class Translator:
             return None
         if not rel and self._introduces(_read(c)):
             return None  # "there's a couch", "you'll see the bed": a referent, no relation
+        if _names_room(c):
+            return None  # "the room with the tv": which room, not where the object is
         direction = rel[0] if rel else "side"
         return RdtNode(
             reference="FURNITURE",

@@ -21,6 +21,8 @@ WORLD = load_world()
 BARS = {  # (file, mode): least share of successful fetches
     ("heldout_dev.jsonl", "paper"): 0.94,
     ("heldout_dev.jsonl", "verified"): 0.97,
+    ("heldout_dev2.jsonl", "paper"): 0.9,
+    ("heldout_dev2.jsonl", "verified"): 0.94,
     ("heldout_test.jsonl", "paper"): 0.88,
     ("heldout_test.jsonl", "verified"): 0.94,
     ("natural.jsonl", "paper"): 0.9,

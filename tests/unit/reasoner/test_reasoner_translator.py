@@ -313,3 +313,11 @@ def test_halfway_to_a_wall_and_beside_the_middle():
     assert [(n.reference, n.direction) for n in t.nodes] == [("ROOM", "middle")]
     t = translate("the mug is in the bedroom on the table to the right of the middle")
     assert [(n.reference, n.direction) for n in t.nodes] == [("ROOM", "right")]
+
+
+def test_going_through_that_door_is_the_entering_and_a_room_told_by_its_furniture():
+    t = translate("there's a door on the right, go through that and the fork is ahead of you")
+    assert t.room == "living_room" and not [n for n in t.nodes if n.reference == "NONE"]
+    t = translate("go in the room with the tv. the statue is on the small table by the big chair")
+    assert t.room == "living_room"
+    assert [(n.direction, n.reference_object) for n in t.nodes] == [("side", "chair")]
