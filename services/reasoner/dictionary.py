@@ -57,6 +57,7 @@ class Dictionary:
     negations: frozenset[str] = frozenset()
     toward_words: frozenset[str] = frozenset()
     frame_cues: list[tuple[tuple[str, ...], str]] = field(default_factory=list)  # longest first
+    region_phrases: list[tuple[tuple[str, ...], str]] = field(default_factory=list)
 
     @classmethod
     def load(cls, path: Path = DEFAULT_PHRASES) -> Dictionary:
@@ -92,6 +93,14 @@ class Dictionary:
                 ),
                 key=lambda x: -len(x[0]),
             ),
+            sorted(
+                (
+                    (tuple(words(p)), d)
+                    for d, ps in (data.get("region_phrases") or {}).items()
+                    for p in ps
+                ),
+                key=lambda x: -len(x[0]),
+            ),
         )
 
     def furniture_relation(self, text: str) -> tuple[str, str] | None:
@@ -106,7 +115,12 @@ class Dictionary:
 
     def region_directions(self, text: str) -> list[str]:
         """The directions of a region phrase ("the back right corner": back, right), or the
-        one its words stand for when it names none ("in the corner": any corner)."""
+        one its words stand for when it names none ("in the corner": any corner); a whole
+        region phrase first ("across from the door": the back)."""
+        ws = words(text)
+        for phrase, d in self.region_phrases:
+            if _contains(ws, phrase) >= 0:
+                return [d]
         found = self.directions_in(text)
         if found:
             return found
@@ -153,8 +167,18 @@ class Dictionary:
         """The frame a description states for its furniture relations ("" if none, or if it
         states both)."""
         ws = words(text)
+        for phrase, _ in self.region_phrases:  # "across from the door" is a place, not a view
+            i = _contains(ws, phrase)
+            while i >= 0:
+                ws = ws[:i] + ["|"] + ws[i + len(phrase) :]
+                i = _contains(ws, phrase)
         found = {frame for phrase, frame in self.frame_cues if _contains(ws, phrase) >= 0}
         return found.pop() if len(found) == 1 else ""
+
+    def region_phrase(self, text: str) -> str:
+        """The direction of a whole region phrase in ``text`` ("across from the door"), or ""."""
+        ws = words(text)
+        return next((d for phrase, d in self.region_phrases if _contains(ws, phrase) >= 0), "")
 
     def toward(self, text: str) -> bool:
         """A move's words say it goes toward something ("walk over to", "head towards")."""

@@ -36,7 +36,7 @@ DIRECTION_ANGLE = {"front": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "ba
 # "to your left" points into the visual field: ahead on the left more than square left
 ROBOT_ANGLE = {"front": 0.0, "left": math.radians(75), "right": -math.radians(75), "back": math.pi}
 FRAMES = ("intrinsic", "relative")
-FRAME_FREE = ("side", "between", "head", "foot")
+FRAME_FREE = ("side", "between", "head", "foot", "far_end", "near_end")
 GENERIC_TARGET = "table"
 UNSEEN_REFERENCE = 0.25  # degree of a relation whose reference has not been perceived
 ADJACENT_WEIGHT, ADJACENT_M = 0.75, 0.6  # "next to": any close side, below its ends
@@ -201,12 +201,14 @@ def furniture_degree(
         return best, why or "no pair of references seen"
     for r in refs:
         rb = box_of(r)
-        if node.direction in ("head", "foot"):
-            deg = end_degree(
-                cb, rb, r.front_yaw_rad + (math.pi if node.direction == "head" else 0.0)
-            )
+        if node.direction in ("head", "foot", "far_end", "near_end"):
+            if node.direction in ("far_end", "near_end"):
+                yaw = viewed_end_yaw(r, node.direction == "far_end", viewer)
+            else:
+                yaw = r.front_yaw_rad + (math.pi if node.direction == "head" else 0.0)
+            deg = end_degree(cb, rb, yaw)
             if deg > best:
-                best, why = deg, f"by the {node.direction} of {r.id}"
+                best, why = deg, f"by the {node.direction.replace('_', ' ')} of {r.id}"
             continue
         # "next to" / "beside" name the item's own ends whatever the viewpoint
         front = r.front_yaw_rad if node.direction == "side" else frame_front(r, frame, viewer)
@@ -225,6 +227,19 @@ def furniture_degree(
             tag = "" if node.direction in FRAME_FREE else f", {frame} frame"
             best, why = deg, f"{node.direction} of {r.id}{tag}"
     return best, why
+
+
+def viewed_end_yaw(ref: FurniturePercept, far: bool, viewer: RefPose) -> float:
+    """World direction of the end of ``ref``'s long axis farther from (``far``) or nearer to
+    the viewer: "at the far end of the couch"."""
+    base = 0.0 if ref.size_x_m >= ref.size_y_m else math.pi / 2
+    ends = []
+    for yaw in (base, base + math.pi):
+        half = (ref.size_x_m if base == 0.0 else ref.size_y_m) / 2
+        ex = ref.center_x_m + math.cos(yaw) * half
+        ey = ref.center_y_m + math.sin(yaw) * half
+        ends.append((math.hypot(ex - viewer.x_m, ey - viewer.y_m), yaw))
+    return (max if far else min)(ends)[1]
 
 
 def end_degree(c: Box, ref: Box, end_yaw: float, scale_m: float = 0.5) -> float:
@@ -583,8 +598,11 @@ def _furniture_potential(px, py, node: RdtNode, furniture: list[FurniturePercept
     for r in refs:
         rb = box_of(r)
         near = np.exp(-_gap(px, py, rb) / 1.2)
-        if node.direction in ("head", "foot"):
-            end = r.front_yaw_rad + (math.pi if node.direction == "head" else 0.0)
+        if node.direction in ("head", "foot", "far_end", "near_end"):
+            if node.direction in ("far_end", "near_end"):
+                end = viewed_end_yaw(r, node.direction == "far_end", viewer)
+            else:
+                end = r.front_yaw_rad + (math.pi if node.direction == "head" else 0.0)
             ex = r.center_x_m + math.cos(end) * (r.size_x_m / 2)
             ey = r.center_y_m + math.sin(end) * (r.size_y_m / 2)
             reach = math.hypot(r.size_x_m, r.size_y_m) / 2

@@ -28,6 +28,11 @@ furniture_relations:
          "right next to", "by the side of", "adjacent to", "with", "closer to", "closest to",
          "nearer to", "nearer", "nearest to", "nearest", "up against", "up next to"]
   between: ["between", "in between"]
+  # the end of a long item farther from / nearer to the viewer ("at the far end of the couch")
+  far_end: ["at the far end of", "the far end of", "far end of", "the other end of",
+            "at the other end of"]
+  near_end: ["at the near end of", "the near end of", "near end of", "this end of",
+             "the closest end of", "the nearest end of"]
 
 # Words giving a direction in IRMRP / ORMRP / motion chunks.
 directions:
@@ -44,6 +49,12 @@ region_references:
   - {reference: ROOM, words: ["room", "corner", "halfway", "middle", "center", "centre",
                               "back", "far", "end", "door", "doorway", "entrance"]}
   - {reference: ROBOT, words: []}   # "to the right side", "on the left": the speaker's view
+
+# Region phrases read as a whole before their words (the door is the room's near side, so
+# what is across from it is at the back).
+region_phrases:
+  back: ["across from the door", "opposite the door", "facing the door", "far from the door",
+         "across the room from the door", "away from the door"]
 
 # A region phrase naming no direction: the word that stands for one ("against the side
 # wall": either side wall; "in the corner": any of the room's corners; "against the wall":

@@ -258,6 +258,8 @@ class Translator:
                 if self.d.stated_frame(_read(c)):
                     out.append(f"'{c.text}' states the viewpoint")
                     continue
+                if self._a_way_in(_read(c)):
+                    continue  # the door the room was chosen by
                 out.append(f"'{c.text}' not understood: ignored")
         return out
 
@@ -381,6 +383,16 @@ class Translator:
             out.append(n)
         return out
 
+    def _a_way_in(self, text: str) -> bool:
+        """ "it's the only door on the left", "the second door": the way into the room, which
+        the room's choice already used, not a region inside it."""
+        ws = words(text)
+        return bool(set(ws) & DOOR_WORDS) and (
+            bool(set(ws) & {"left", "right"})
+            or self.d.door_ordinal(text) > 0
+            or bool(set(ws) & {"first", "only", "next", "second", "third"})
+        )
+
     @staticmethod
     def _introduces(text: str) -> bool:
         ws = words(text)
@@ -472,7 +484,7 @@ class Translator:
         right half near the centre line, so the side alone; a phrase that only states the
         viewpoint ("as you look in from the door") is no region."""
         text = _read(c)
-        if self.d.negated(text) or self.d.stated_frame(text):
+        if self.d.negated(text) or self.d.stated_frame(text) or self._a_way_in(text):
             return []
         reference = self.d.region_reference(text)
         directions = (
@@ -495,7 +507,13 @@ class Translator:
         ]
 
     def _static_nodes(self, seq: list[Chunk], target: str) -> list[RdtNode]:
-        regions = [n for c in seq if c.type == "IRMRP" for n in self._region_nodes(c, target)]
+        # a region phrase taken for a room reference ("the bedroom, across from the door")
+        placed = [
+            c
+            for c in seq
+            if c.type == "IRMRP" or (c.type == "ORMRP" and self.d.region_phrase(_read(c)))
+        ]
+        regions = [n for c in placed for n in self._region_nodes(c, target)]
         refs = [n for c in seq if c.type == "FURRP" if (n := self._furniture_node(c, target))]
         return regions + refs
 

@@ -198,3 +198,18 @@ def test_the_far_side_of_the_bed_from_the_dresser():
     unseen = [f for f in bedroom if f.id != "dresser"]
     g = ground("nightstand", [node], unseen, door, WORLD.room("bedroom").bounds)
     assert not g.references_seen
+
+
+def test_the_far_end_of_the_couch_seen_from_the_door():
+    far = RdtNode(
+        reference="FURNITURE", direction="far_end", target="table", reference_object="couch"
+    )
+    near = RdtNode(
+        reference="FURNITURE", direction="near_end", target="table", reference_object="couch"
+    )
+    # from the door (west) the couch's far end is its east end: the end table
+    assert (
+        ground("table", [far], LIVING, ENTRY, ROOM.bounds).ranked("intrinsic")[0].id == "end_table"
+    )
+    g = ground("table", [near], LIVING, ENTRY, ROOM.bounds)
+    assert g.ranked("intrinsic")[0].id != "end_table" and not g.frame_sensitive

@@ -321,3 +321,14 @@ def test_going_through_that_door_is_the_entering_and_a_room_told_by_its_furnitur
     t = translate("go in the room with the tv. the statue is on the small table by the big chair")
     assert t.room == "living_room"
     assert [(n.direction, n.reference_object) for n in t.nodes] == [("side", "chair")]
+
+
+def test_the_far_end_of_an_item_and_across_from_the_door():
+    t = translate("the glasses case is in the living room on the table at the far end of the couch")
+    assert [(n.direction, n.reference_object) for n in t.nodes] == [("far_end", "couch")]
+    t = translate("the mug is in the bedroom on the table across from the door")
+    assert [(n.reference, n.direction) for n in t.nodes] == [("ROOM", "back")]
+    assert t.nodes[0].frame == ""  # "from the door" here is a place, not a viewpoint
+    # a door counted or sided is the way in, not a region
+    t = translate("the mug is in the bedroom, it's the only door on the left, on the table")
+    assert t.nodes == [] and t.notes == []
