@@ -12,23 +12,17 @@ Every result carries the phrases it came from.
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field, replace
 
+from services.reasoner import discourse
 from services.reasoner.dictionary import Dictionary, words
+from services.reasoner.discourse import reading as _read
 from shared.geometry import wrap_angle
 from shared.schema import Chunk, RdtChain, RdtNode, Status
 from shared.world import World
 
 DEFAULT_TARGET = "table"
 MOTION_CHUNKS = ("ORMRP", "IRMRP")
-# "of it", "behind it", "next to it": "it" as the ground of a relation; "its left side"
-PRONOUN = re.compile(r"\b(?<!')it\b(?!')(?!\s*'s)")
-ITS = re.compile(r"\bits\s+((?:[a-z]+-)?[a-z]+(?:\s+side|\s+end)?)")
-PROJECTIVE = ("front", "back", "left", "right")  # directions whose frame matters
-# a viewer imagined in a piece of furniture: "if you sat in the recliner", "if you were lying
-# in bed"
-IMAGINED = re.compile(r"\bif you(?: were| was)? (?:sat|sit|sitting|lay|lie|lying|laid)\b[^,.;]*")
 DOOR_WORDS = {"door", "doorway", "doors"}
 PASSING_WORDS = {"past", "passing", "beyond", "pass"}
 ENTERING_WORDS = {"in", "inside", "just", "then", "and", "now", "on", "right", "through", "into"}
@@ -65,35 +59,8 @@ class Translation:
         )
 
 
-def _read(c: Chunk) -> str:
-    """What the dictionary reads: the parser's cleaned words (spelling corrected, fillers
-    dropped) when it sent them, else the chunk's text."""
-    return c.norm or c.text
-
-
-def _names_room(c: Chunk) -> bool:
-    """ "go in the room with the tv", "the room that has the bed": furniture that tells the
-    room, not a relation of the target."""
-    ws = words(_read(c))
-    return "room" in ws and bool({"with", "has", "having"} & set(ws[ws.index("room") :]))
-
-
-def _names_part(c: Chunk) -> bool:
-    """ "at the back of the couch", "along the front of the dresser": a named side of the
-    item, its own whatever the viewpoint (not "in back of", "in front of": projective)."""
-    ws = words(_read(c))
-    for i in range(len(ws) - 2):
-        if ws[i] == "the" and ws[i + 1] in ("back", "front") and ws[i + 2] == "of":
-            return i == 0 or ws[i - 1] != "in"
-    return False
-
-
 def _contains_words(ws: list[str], seq: list[str]) -> bool:
     return any(ws[i : i + len(seq)] == seq for i in range(len(ws) - len(seq) + 1))
-
-
-def _pronoun(text: str) -> bool:
-    return bool(PRONOUN.search(text) or ITS.search(text))
 
 
 def preorder(chunks: list[Chunk]) -> list[Chunk]:
@@ -198,20 +165,22 @@ class Translator:
                 target = names[0] if names else DEFAULT_TARGET
                 break
 
-        seq = self._resolve_pronouns(seq, target)
+        seq = discourse.resolve_pronouns(seq, target, self.furniture_in, self.d)
         room, why = self._room(seq, target)
         nodes = (
             self._dynamic_nodes(seq, target)
             if kind == "dynamic"
             else self._static_nodes(seq, target)
         )
-        nodes = self._seen_from(nodes)
-        nodes, imagined = self._imagined_viewer(nodes, text)
+        nodes = discourse.seen_from(nodes, self.d)
+        nodes, imagined = discourse.imagined_viewer(nodes, text, self.furniture_in)
         frame = self.d.stated_frame(text or " ".join(_read(c) for c in seq))
         if frame:
             nodes = [
                 replace(n, frame=frame)
-                if n.reference == "FURNITURE" and n.direction in PROJECTIVE and not n.frame
+                if n.reference == "FURNITURE"
+                and n.direction in discourse.PROJECTIVE
+                and not n.frame
                 else n
                 for n in nodes
             ]
@@ -248,7 +217,7 @@ class Translator:
                     out.append(f"'{c.text}' names no furniture of this home: ignored")
                 elif not rel and self._introduces(_read(c)):
                     out.append(f"'{c.text}' introduces an item: no relation to it")
-                elif _names_room(c):
+                elif discourse.names_room(c):
                     out.append(f"'{c.text}' tells the room by what it holds")
                 elif not rel:
                     out.append(f"'{c.text}': relation not in the dictionary, read as near it")
@@ -319,69 +288,6 @@ class Translator:
             sources,
             target,
         )
-
-    def _resolve_pronouns(self, seq: list[Chunk], target: str) -> list[Chunk]:
-        """ "along the back of it", "on its left-hand side", "right behind it": in a relation
-        or region phrase naming no furniture, "it" is the furniture named last before it in
-        the text (never the target itself: "the little table on its left" is left of
-        something else). Such a phrase is then a furniture reference (FURRP) whose reading
-        (``norm``) names the item; its text stays as said."""
-        resolved: dict[int, Chunk] = {}
-        last = ""
-        for c in sorted(seq, key=lambda c: c.start):
-            text = _read(c)
-            names = self.furniture_in(text)
-            if c.type in ("FURRP", "IRMRP") and not names and last and _pronoun(text):
-                ref = f"the {last}"
-                text = PRONOUN.sub(ref, ITS.sub(rf"the \1 of {ref}", text))
-                if self.d.furniture_relation(text):
-                    resolved[id(c)] = replace(c, type="FURRP", norm=text)
-            for n in names:
-                if n != target:
-                    last = n
-        return [resolved.get(id(c), c) for c in seq]
-
-    def _imagined_viewer(self, nodes: list[RdtNode], text: str) -> tuple[list[RdtNode], str]:
-        """ "If you sat in the recliner, the statue would be on the table at your right hand":
-        the viewer is imagined in that item, so "your right" is the item's own right (a
-        furniture relation in its intrinsic frame), and "in the recliner" is no relation."""
-        m = IMAGINED.search(text.lower()) if text else None
-        names = self.furniture_in(m.group(0)) if m else []
-        if not names:
-            return nodes, ""
-        seat = names[0]
-        out = []
-        for n in nodes:
-            if n.reference == "ROBOT" and n.direction in PROJECTIVE:
-                n = replace(n, reference="FURNITURE", reference_object=seat, frame="intrinsic")
-            elif (
-                n.reference == "FURNITURE"
-                and n.reference_object == seat
-                and words(n.phrase)[:1] in (["in"], ["on"])
-            ):
-                continue  # "in the recliner": where the viewer sits
-            out.append(n)
-        return out, seat
-
-    def _seen_from(self, nodes: list[RdtNode]) -> list[RdtNode]:
-        """ "on the other side of the bed from the dresser": a relation followed by "from
-        <item>" alone is seen from that item (relative frame, viewer the item)."""
-        out: list[RdtNode] = []
-        for n in nodes:
-            prev = out[-1] if out else None
-            ws = words(n.phrase)
-            if (
-                prev is not None
-                and n.reference == "FURNITURE"
-                and ws[:1] == ["from"]
-                and not self.d.furniture_relation(n.phrase)
-                and prev.reference == "FURNITURE"
-                and prev.direction in PROJECTIVE
-            ):
-                out[-1] = replace(prev, frame="relative", viewer_object=n.reference_object)
-                continue
-            out.append(n)
-        return out
 
     def _a_way_in(self, text: str) -> bool:
         """ "it's the only door on the left", "the second door": the way into the room, which
@@ -463,7 +369,7 @@ class Translator:
             return None
         if not rel and self._introduces(_read(c)):
             return None  # "there's a couch", "you'll see the bed": a referent, no relation
-        if _names_room(c):
+        if discourse.names_room(c):
             return None  # "the room with the tv": which room, not where the object is
         direction = rel[0] if rel else "side"
         return RdtNode(
@@ -474,7 +380,7 @@ class Translator:
             second_reference_object=refs[1] if direction == "between" and len(refs) > 1 else "",
             phrase=c.text,
             chunk_type=c.type,
-            frame="intrinsic" if direction in ("front", "back") and _names_part(c) else "",
+            frame="intrinsic" if direction in ("front", "back") and discourse.names_part(c) else "",
         )
 
     def _region_nodes(self, c: Chunk, target: str) -> list[RdtNode]:
