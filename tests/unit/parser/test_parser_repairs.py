@@ -5,31 +5,11 @@ pronoun read as the old move's landmark), and words that are no markers in conte
 
 import pytest
 
-from services.parser import vocabulary as V
-from services.parser.chunker import chunk_text
-from services.parser.tokens import clean, tokenize
-from shared.world import load_world
-
-NAMES = V.Names.from_world(load_world())
-
-
-def flat(chunks, depth=0):
-    out = []
-    for c in chunks:
-        out.append((depth, c.type, c.text, c.norm))
-        out.extend(flat(c.children, depth + 1))
-    return out
-
-
-def read(text):
-    """(type, text, norm) of every chunk, in pre-order."""
-    r = chunk_text(text, NAMES)
-    assert r.ok, r.message
-    return [(t, x, n) for _, t, x, n in flat(r.chunks)]
+from tests.unit.parser.chunkutil import cleaned, read
 
 
 def words(text):
-    return [("*" if t.repair else "") + t.norm for t in clean(tokenize(text), NAMES)]
+    return [("*" if t.repair else "") + t.norm for t in cleaned(text)]
 
 
 # the markers ---------------------------------------------------------------------------------

@@ -12,28 +12,7 @@ from hypothesis import strategies as st
 
 from services.parser import vocabulary as V
 from services.parser.chunker import chunk_text
-from services.parser.tokens import clean, tokenize
-from shared.world import load_world
-
-NAMES = V.Names.from_world(load_world())
-
-
-def tree(text):
-    out = []
-
-    def walk(cs, depth):
-        for c in cs:
-            out.append((depth, c.type, c.text))
-            walk(c.children, depth + 1)
-
-    r = chunk_text(text, NAMES)
-    assert r.ok, r.message
-    walk(r.chunks, 0)
-    return out
-
-
-def chunks(text):
-    return [(t, x) for _, t, x in tree(text)]
+from tests.unit.parser.chunkutil import NAMES, chunks, cleaned, tree
 
 
 def every_chunk(text):
@@ -147,7 +126,7 @@ def test_right_before_up_and_a_preposition_is_no_direction(text, expect):
     ],
 )
 def test_which_right_before_up_is_an_intensifier(text, kept):
-    words = [t.norm for t in clean(tokenize(text), NAMES)]
+    words = [t.norm for t in cleaned(text)]
     assert ("right" in words) == kept
 
 

@@ -5,34 +5,12 @@ second door left"), and "head for"/"make for" as moves."""
 
 import pytest
 
-from services.parser import vocabulary as V
-from services.parser.chunker import chunk_text
-from services.parser.tokens import clean, tokenize
-from shared.world import load_world
-
-NAMES = V.Names.from_world(load_world())
-
-
-def flat(chunks, depth=0):
-    out = []
-    for c in chunks:
-        out.append((depth, c.type, c.text))
-        out.extend(flat(c.children, depth + 1))
-    return out
-
-
-def chunks(text):
-    r = chunk_text(text, NAMES)
-    assert r.ok, r.message
-    return [(t, x) for _, t, x in flat(r.chunks)]
-
-
-def tree(text):
-    return flat(chunk_text(text, NAMES).chunks)
+from services.parser.tokens import tokenize
+from tests.unit.parser.chunkutil import chunks, cleaned, tree
 
 
 def norms(text):
-    return " ".join(t.norm for t in clean(tokenize(text), NAMES))
+    return " ".join(t.norm for t in cleaned(text))
 
 
 # words heard for others ----------------------------------------------------------------------

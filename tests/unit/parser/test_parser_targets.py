@@ -9,28 +9,7 @@ not the target; a furniture name restated after a comma joins the phrase before 
 import pytest
 
 from services.parser import vocabulary as V
-from services.parser.chunker import chunk_text
-from shared.world import load_world
-
-NAMES = V.Names.from_world(load_world())
-
-
-def tree(text):
-    out = []
-
-    def walk(cs, depth):
-        for c in cs:
-            out.append((depth, c.type, c.text))
-            walk(c.children, depth + 1)
-
-    r = chunk_text(text, NAMES)
-    assert r.ok, r.message
-    walk(r.chunks, 0)
-    return out
-
-
-def chunks(text):
-    return [(t, x) for _, t, x in tree(text)]
+from tests.unit.parser.chunkutil import chunks, tree
 
 
 def targets(text):

@@ -1,0 +1,46 @@
+"""Helpers the chunker's rule tests share: chunk a text with the world's names and list its
+chunks flat, in pre-order."""
+
+from __future__ import annotations
+
+from services.parser import vocabulary as V
+from services.parser.chunker import chunk_text
+from services.parser.tokens import clean, tokenize
+from shared.world import load_world
+
+NAMES = V.Names.from_world(load_world())
+
+
+def flat(chunks, depth=0):
+    """(depth, type, text, norm) of every chunk, in pre-order."""
+    out = []
+    for c in chunks:
+        out.append((depth, c.type, c.text, c.norm))
+        out.extend(flat(c.children, depth + 1))
+    return out
+
+
+def parsed(text):
+    r = chunk_text(text, NAMES)
+    assert r.ok, r.message
+    return flat(r.chunks)
+
+
+def tree(text):
+    """(depth, type, text) of every chunk; the text must chunk."""
+    return [(d, t, x) for d, t, x, _ in parsed(text)]
+
+
+def chunks(text):
+    """(type, text) of every chunk; the text must chunk."""
+    return [(t, x) for _, t, x, _ in parsed(text)]
+
+
+def read(text):
+    """(type, text, norm) of every chunk; the text must chunk."""
+    return [(t, x, n) for _, t, x, n in parsed(text)]
+
+
+def cleaned(text):
+    """The tokens the rules read."""
+    return clean(tokenize(text), NAMES)
