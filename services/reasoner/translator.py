@@ -24,6 +24,15 @@ from shared.world import World
 DEFAULT_TARGET = "table"
 MOTION_CHUNKS = ("ORMRP", "IRMRP")
 DOOR_WORDS = {"door", "doorway", "doors"}
+# the robot faces back the way it came: later sides swap
+TURN_AROUND = (
+    ("turn", "around"),
+    ("turn", "round"),
+    ("turn", "back"),
+    ("about", "turn"),
+    ("about", "face"),
+    ("u", "turn"),
+)
 PASSING_WORDS = {"past", "passing", "beyond", "pass"}
 ENTERING_WORDS = {"in", "inside", "just", "then", "and", "now", "on", "right", "through", "into"}
 ENTERING_EXTRA = {"that", "it", "the", "door", "doorway", "there", "room"}  # "go through that"
@@ -57,6 +66,18 @@ class Translation:
             sources=self.sources,
             notes=self.notes,
         )
+
+
+def _door_side(ws: list[str]) -> str:
+    """The side a phrase gives a door: the left/right word nearest the word "door" ("take a
+    right through the door", "until there's a door on your right"), else its first."""
+    sides = [(i, w) for i, w in enumerate(ws) if w in ("left", "right")]
+    if not sides:
+        return ""
+    doors = [i for i, w in enumerate(ws) if w in DOOR_WORDS]
+    if not doors:
+        return sides[0][1]
+    return min(sides, key=lambda s: min(abs(s[0] - d) for d in doors))[1]
 
 
 def _contains_words(ws: list[str], seq: list[str]) -> bool:
@@ -117,9 +138,10 @@ class Translator:
     def furniture_in(self, text: str) -> list[str]:
         return self._find(text, self.furniture_names)
 
-    def room_on_side(self, side: str, ordinal: int = 0) -> str:
+    def room_on_side(self, side: str, ordinal: int = 0, from_far_end: bool = False) -> str:
         """The room whose door is on ``side`` ('left'/'right', or '' for either) of the
-        robot's start pose; ``ordinal`` counts those doors from the nearest (0 = first)."""
+        robot's start pose; ``ordinal`` counts those doors from the nearest (0 = first), or
+        from the farthest when the robot has turned around at the far end."""
         r = self.world.robot
         start = self.world.room_at(r.start_x_m, r.start_y_m)
         doors = []
@@ -128,7 +150,7 @@ class Translator:
             rel = wrap_angle(math.atan2(dy, dx) - r.start_yaw_rad)
             if not side or (rel < 0) == (side == "right"):
                 doors.append((math.hypot(dx, dy), door))
-        doors.sort(key=lambda d: d[0])
+        doors.sort(key=lambda d: -d[0] if from_far_end else d[0])
         if ordinal >= len(doors):
             return ""
         return next(rm for rm in doors[ordinal][1].between if start is None or rm != start.id)
@@ -336,21 +358,9 @@ class Translator:
         ]
         for room, c in goals or named_rooms:
             return room, f"named in '{c.text}'"
-        # the side of the room's door: from the route (ORMRP), else from any phrase naming a
-        # door ("Hall, first door right")
-        ways = [c for c in seq if c.type == "ORMRP"]
-        ways += [c for c in seq if c.type != "ORMRP" and set(words(_read(c))) & DOOR_WORDS]
-        for c in ways:
-            side = self.d.direction(_read(c))
-            ordinal = self.d.door_ordinal(_read(c))  # "the second door", "past the first"
-            if side in ("left", "right") or ordinal > 0:
-                side = side if side in ("left", "right") else ""
-                room = self.room_on_side(side, ordinal)
-                where = f"door {ordinal + 1} on the {side or 'way'}"
-                if not room and ordinal > 0:  # no such door: the nearest one that side
-                    room = self.room_on_side(side, 0)
-                    where = f"no door {ordinal + 1} on the {side or 'way'}, so the first"
-                return room, f"{where}: '{c.text}'"
+        door = self._room_by_door(seq)
+        if door[0]:
+            return door
         named = [
             n for c in seq if c.type in ("FURTP", "FURRP") for n in self.furniture_in(_read(c))
         ]
@@ -361,6 +371,39 @@ class Translator:
         if candidates and len(candidates) == 1:
             return next(iter(candidates)), f"the only room with {', '.join(named)}"
         return "", ""
+
+    def _room_by_door(self, seq: list[Chunk]) -> tuple[str, str]:
+        """The room whose door the route takes, read in the order said: the side (and count)
+        of a door phrase or of the route's ORMRP ("through the door on the right", "Hall,
+        first door right", "until there's a door on your right"); failing that, the first
+        side said before going in ("straight up the hall, on your left, go in"). After
+        "turn around" left and right swap and doors count from the far end."""
+        flipped, first_side = False, ""
+        for c in sorted(seq, key=lambda c: c.start):
+            text, ws = _read(c), words(_read(c))
+            if any(_contains_words(ws, list(t)) for t in TURN_AROUND):
+                flipped = not flipped
+            side = _door_side(ws)
+            ordinal = self.d.door_ordinal(text)  # "the second door", "past the first"
+            if (c.type == "ORMRP" or set(ws) & DOOR_WORDS) and (side or ordinal > 0):
+                return self._door_room(side, ordinal, flipped, c)
+            if not first_side and side and c.type in MOTION_CHUNKS + ("IRMRP",):
+                first_side = side
+            if first_side and self._entering(ws):
+                return self._door_room(first_side, 0, flipped, c)
+        return "", ""
+
+    def _door_room(self, side: str, ordinal: int, flipped: bool, c: Chunk) -> tuple[str, str]:
+        if flipped and side:
+            side = "left" if side == "right" else "right"
+        room = self.room_on_side(side, ordinal, from_far_end=flipped)
+        where = f"door {ordinal + 1} on the {side or 'way'}"
+        if not room and ordinal > 0:  # no such door: the nearest one that side
+            room = self.room_on_side(side, 0, from_far_end=flipped)
+            where = f"no door {ordinal + 1} on the {side or 'way'}, so the first"
+        if flipped:
+            where += " (turned around)"
+        return room, f"{where}: '{c.text}'"
 
     def _furniture_node(self, c: Chunk, target: str) -> RdtNode | None:
         rel = self.d.furniture_relation(_read(c))

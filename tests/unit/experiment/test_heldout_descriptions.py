@@ -23,6 +23,8 @@ BARS = {  # (file, mode): least share of successful fetches
     ("heldout_dev.jsonl", "verified"): 0.97,
     ("heldout_dev2.jsonl", "paper"): 0.9,
     ("heldout_dev2.jsonl", "verified"): 0.94,
+    ("heldout_dev3.jsonl", "paper"): 0.85,
+    ("heldout_dev3.jsonl", "verified"): 0.95,
     ("heldout_test.jsonl", "paper"): 0.88,
     ("heldout_test.jsonl", "verified"): 0.94,
     ("heldout_test2.jsonl", "paper"): 0.9,

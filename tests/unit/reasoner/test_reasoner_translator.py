@@ -332,3 +332,26 @@ def test_the_far_end_of_an_item_and_across_from_the_door():
     # a door counted or sided is the way in, not a region
     t = translate("the mug is in the bedroom, it's the only door on the left, on the table")
     assert t.nodes == [] and t.notes == []
+
+
+@pytest.mark.parametrize(
+    "text,room",
+    [
+        # the side nearest the word "door", not the first direction of the phrase
+        (
+            "Go straight up the hallway until there's a door on your right. The fork is ahead.",
+            "living_room",
+        ),
+        ("go straight until you can turn left through a door, the mug is on the table", "bedroom"),
+        # no door phrase: the first side said before going in
+        ("straight up the hall, on your left, go in, and the mug's on the table", "bedroom"),
+        # turned around at the end of the hall, "on your right" is the bedroom's side
+        (
+            "go to the end of the hall and turn around, the door is ahead on your right, go"
+            " through it, the mug is on the table",
+            "bedroom",
+        ),
+    ],
+)
+def test_the_room_a_route_goes_into(text, room):
+    assert translate(text).room == room
