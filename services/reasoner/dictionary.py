@@ -25,6 +25,7 @@ NUMBERS = {
     "ten": 10.0,
     "half": 0.5,
 }  # fmt: skip  (vague counts, "a couple of steps", "a few feet", are in the phrase table)
+PARTS = ("head", "foot", "far_end", "near_end")  # relations naming a part of the item
 VAGUE_COUNTS = {"few": 2.5, "couple": 2.0, "several": 3.0}  # of metres or yards only
 _COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
 _WORD = re.compile(r"[a-z]+(?:-[a-z]+)?")
@@ -104,13 +105,17 @@ class Dictionary:
         )
 
     def furniture_relation(self, text: str) -> tuple[str, str] | None:
-        """(direction, matched phrase) of the earliest, longest relation in ``text``."""
+        """(direction, matched phrase) of the earliest, longest relation in ``text``; a named
+        part of the item wins over a plain "next to" ("next to the head of the bed": head)."""
         ws = words(text)
         best = None
         for phrase, direction in self.furniture_relations:
             i = _contains(ws, phrase)
-            if i >= 0 and (best is None or i < best[0]):
-                best = (i, direction, " ".join(phrase))
+            if i < 0:
+                continue
+            key = (direction not in PARTS, i)
+            if best is None or key < best[0]:
+                best = (key, direction, " ".join(phrase))
         return (best[1], best[2]) if best else None
 
     def region_directions(self, text: str) -> list[str]:

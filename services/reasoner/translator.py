@@ -24,6 +24,7 @@ from shared.world import World
 DEFAULT_TARGET = "table"
 MOTION_CHUNKS = ("ORMRP", "IRMRP")
 DOOR_WORDS = {"door", "doorway", "doors"}
+DOOR_COUNTS = {"first", "second", "third", "one"}  # "take the second one on your left"
 # the robot faces back the way it came: later sides swap
 TURN_AROUND = (
     ("turn", "around"),
@@ -66,6 +67,26 @@ class Translation:
             sources=self.sources,
             notes=self.notes,
         )
+
+
+def _keeping(c: Chunk) -> bool:
+    """ "keeping the bed on your left", "keep the sofa to your right": how to walk, not where
+    the object is ("keep going straight" is a move)."""
+    ws = words(_read(c))
+    if "keeping" in ws:
+        return True
+    return (
+        "keep" in ws and "your" in ws and bool({"left", "right"} & set(ws)) and ("going" not in ws)
+    )
+
+
+def _bare_side(c: Chunk) -> bool:
+    ws = words(_read(c))
+    return (
+        len(ws) <= 4
+        and bool({"left", "right"} & set(ws))
+        and not set(ws) - {"on", "to", "your", "the", "left", "right", "hand", "side", "of", "you"}
+    )
 
 
 def _door_side(ws: list[str]) -> str:
@@ -189,10 +210,12 @@ class Translator:
 
         seq = discourse.resolve_pronouns(seq, target, self.furniture_in, self.d)
         room, why = self._room(seq, target)
+        guidance = self._walk_guidance(seq)
+        placed = [c for c in seq if id(c) not in guidance]
         nodes = (
-            self._dynamic_nodes(seq, target)
+            self._dynamic_nodes(placed, target)
             if kind == "dynamic"
-            else self._static_nodes(seq, target)
+            else self._static_nodes(placed, target)
         )
         nodes = discourse.seen_from(nodes, self.d)
         nodes, imagined = discourse.imagined_viewer(nodes, text, self.furniture_in)
@@ -206,7 +229,8 @@ class Translator:
                 else n
                 for n in nodes
             ]
-        notes = self._notes(seq, nodes)
+        notes = [guidance[id(c)] for c in seq if id(c) in guidance]
+        notes += self._notes(placed, nodes)
         if imagined:
             notes.append(f"'your' left and right are those of someone in the {imagined}")
         if frame and any(n.frame for n in nodes):
@@ -315,7 +339,8 @@ class Translator:
         """ "it's the only door on the left", "the second door": the way into the room, which
         the room's choice already used, not a region inside it."""
         ws = words(text)
-        return bool(set(ws) & DOOR_WORDS) and (
+        counted = "one" in ws and bool(set(ws) & (DOOR_COUNTS - {"one"}))  # "the second one"
+        return bool(set(ws) & DOOR_WORDS or counted) and (
             bool(set(ws) & {"left", "right"})
             or self.d.door_ordinal(text) > 0
             or bool(set(ws) & {"first", "only", "next", "second", "third"})
@@ -372,6 +397,23 @@ class Translator:
             return next(iter(candidates)), f"the only room with {', '.join(named)}"
         return "", ""
 
+    @staticmethod
+    def _walk_guidance(seq: list[Chunk]) -> dict[int, str]:
+        """Phrases that tell how to walk, not where the object is (id -> note): "keeping the
+        bed on your left" (and the side phrase after it) and "until you reach the wall"."""
+        out: dict[int, str] = {}
+        ordered = sorted(seq, key=lambda c: c.start)
+        for k, c in enumerate(ordered):
+            ws = words(_read(c))
+            if _keeping(c) and c.type in ("FURRP", "IRMRP"):
+                out[id(c)] = f"'{c.text}': how to walk, not where the object is"
+                nxt = ordered[k + 1] if k + 1 < len(ordered) else None
+                if nxt is not None and nxt.type == "IRMRP" and _bare_side(nxt):
+                    out[id(nxt)] = f"'{nxt.text}': the side to keep it on"
+            elif c.type == "IRMRP" and ws[:1] in (["until"], ["till"], ["til"]):
+                out[id(c)] = f"'{c.text}': where a move ends"
+        return out
+
     def _room_by_door(self, seq: list[Chunk]) -> tuple[str, str]:
         """The room whose door the route takes, read in the order said: the side (and count)
         of a door phrase or of the route's ORMRP ("through the door on the right", "Hall,
@@ -414,6 +456,8 @@ class Translator:
             return None  # "there's a couch", "you'll see the bed": a referent, no relation
         if discourse.names_room(c):
             return None  # "the room with the tv": which room, not where the object is
+        if _keeping(c):
+            return None  # "keeping the bed on your left": guidance for the walk
         direction = rel[0] if rel else "side"
         return RdtNode(
             reference="FURNITURE",
@@ -435,6 +479,8 @@ class Translator:
         text = _read(c)
         if self.d.negated(text) or self.d.stated_frame(text) or self._a_way_in(text):
             return []
+        if _keeping(c):
+            return []  # "keeping the bed on your left": guidance for the walk
         reference = self.d.region_reference(text)
         directions = (
             self.d.region_directions(text)
@@ -480,6 +526,8 @@ class Translator:
                 toward = not turn and bool(landmark) and self.d.toward(_read(c))
                 if not turn and not landmark and self._entering(ws):
                     continue  # "step in", "go inside": the entering the planner does anyway
+                if turn and set(ws) & (DOOR_WORDS | DOOR_COUNTS):
+                    continue  # "take the second one, on your left": the turn in at the door
                 nodes.append(
                     RdtNode(
                         reference="NONE",

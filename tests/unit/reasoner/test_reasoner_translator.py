@@ -355,3 +355,23 @@ def test_the_far_end_of_an_item_and_across_from_the_door():
 )
 def test_the_room_a_route_goes_into(text, room):
     assert translate(text).room == room
+
+
+def test_walking_guidance_is_not_where_the_object_is():
+    t = translate(
+        "go into the bedroom, walk straight across, keeping the bed on your left, until you"
+        " reach the wall, turn left and the mug is on the nightstand next to the head of the bed"
+    )
+    assert [(n.reference, n.direction) for n in t.nodes if n.reference != "NONE"] == [
+        ("FURNITURE", "head")  # a named part beats "next to"
+    ]
+    assert any("how to walk" in n for n in t.notes)
+
+
+def test_the_turn_in_at_a_counted_door_is_not_a_move_inside():
+    t = translate(
+        "go up the hall past the first door and take the second one, on your left, walk in"
+        " three metres and the laptop is straight ahead"
+    )
+    assert t.room == "bedroom"
+    assert [(n.reference, n.direction) for n in t.nodes][0] == ("NONE", "front")
