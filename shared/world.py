@@ -18,6 +18,8 @@ import yaml
 from shared.geometry import Box, Point, point_in_polygon
 
 FORMAT = "fetch-world/1"
+# where a robot stands after walking into a room: this far past the door's wall, facing in
+ENTRY_DEPTH_M = 0.9
 DEFAULT_WORLD = Path(__file__).resolve().parent.parent / "scenarios" / "two_room_home.yaml"
 
 

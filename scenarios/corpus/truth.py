@@ -38,7 +38,7 @@ from typing import Any
 
 from services.planner.occupancy import OccupancyGrid
 from shared.geometry import Box, wrap_angle
-from shared.world import Furniture, Room, World
+from shared.world import ENTRY_DEPTH_M, Furniture, Room, World
 
 MAX_PROJECTIVE_GAP_M = 1.5
 NEXT_TO_GAP_M = 0.6
@@ -53,7 +53,7 @@ MIDDLE_RADIUS_M = 1.25
 WALL_GAP_M = 0.6
 CORNER_RADIUS_M = 1.8
 # walking
-ENTRY_DEPTH_M = 0.9  # "through the door" ends this far past the door's wall
+# "through the door" ends this far past the door's wall (where the planner stands too)
 FEW_STEPS_M = 1.0  # "a few steps", "a little" (the reasoner's phrase dictionary agrees)
 MIN_ADVANCE_M = 0.3  # a "go forward" that cannot move this far is false
 SAMPLE_M = 0.02

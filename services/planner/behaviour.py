@@ -46,7 +46,7 @@ from shared.schema import (
     Subtask,
     TrialEnd,
 )
-from shared.world import Room, World
+from shared.world import ENTRY_DEPTH_M, Room, World
 
 Command = tuple[float, float]
 # (target, nodes, furniture, entry, room id, current pose, probe points) -> Grounding
@@ -307,7 +307,7 @@ class FetchBehaviour:
         door = self.world.door_of(room.id)
         rb = room.bounds
         inward = 1.0 if (rb.xmin + rb.xmax) / 2 > door.wall_x_m else -1.0
-        goal = (door.wall_x_m + inward * 0.9, door.center[1])
+        goal = (door.wall_x_m + inward * ENTRY_DEPTH_M, door.center[1])
         heading = 0.0 if inward > 0 else math.pi
         ok = yield from self._goto(goal, tolerance_m=0.25)
         if not ok:

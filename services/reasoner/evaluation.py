@@ -42,7 +42,7 @@ from services.reasoner.translator import Translation, Translator
 from shared.codec import _build  # noqa: PLC2701 - the codec's dataclass builder
 from shared.geometry import Box
 from shared.schema import Chunk, FurniturePercept, Status
-from shared.world import World, load_world
+from shared.world import ENTRY_DEPTH_M, World, load_world
 
 CORPUS_DIR = Path(__file__).resolve().parents[2] / "scenarios" / "corpus"
 CORPUS = CORPUS_DIR / "fetch_corpus.jsonl"
@@ -71,11 +71,13 @@ def percepts_of(world: World, room_id: str) -> list[FurniturePercept]:
 
 
 def entry_pose(world: World, room_id: str) -> RefPose:
-    """Where the planner stands after entering: 0.9 m inside the door, facing in."""
+    """Where the planner stands after entering: ``ENTRY_DEPTH_M`` inside the door, facing in."""
     door = world.door_of(room_id)
     rb = world.room(room_id).bounds
     inward = 1.0 if (rb.xmin + rb.xmax) / 2 > door.wall_x_m else -1.0
-    return RefPose(door.wall_x_m + inward * 0.9, door.center[1], 0.0 if inward > 0 else math.pi)
+    return RefPose(
+        door.wall_x_m + inward * ENTRY_DEPTH_M, door.center[1], 0.0 if inward > 0 else math.pi
+    )
 
 
 def walk(world: World, t: Translation, start: RefPose) -> RefPose:

@@ -19,10 +19,11 @@ from services.reasoner.dictionary import Dictionary, words
 from services.reasoner.discourse import reading as _read
 from shared.geometry import wrap_angle
 from shared.schema import Chunk, RdtChain, RdtNode, Status
-from shared.world import World
+from shared.world import ENTRY_DEPTH_M, World
 
 DEFAULT_TARGET = "table"
 MOTION_CHUNKS = ("ORMRP", "IRMRP")
+MIN_STEP_M = 0.3  # a counted first step still moves at least this far
 DOOR_WORDS = {"door", "doorway", "doors"}
 DOOR_COUNTS = {"first", "second", "third", "one"}  # "take the second one on your left"
 # the robot faces back the way it came: later sides swap
@@ -211,7 +212,9 @@ class Translator:
         seq = discourse.resolve_pronouns(seq, target, self.furniture_in, self.d)
         room, why = self._room(seq, target)
         guidance = self._walk_guidance(seq)
+        guidance.update(self._turns_in(seq))
         placed = [c for c in seq if id(c) not in guidance]
+        placed = [self._inside(c, room) for c in placed]
         nodes = (
             self._dynamic_nodes(placed, target)
             if kind == "dynamic"
@@ -414,6 +417,38 @@ class Translator:
                 out[id(c)] = f"'{c.text}': where a move ends"
         return out
 
+    def _turns_in(self, seq: list[Chunk]) -> dict[int, str]:
+        """ "turn left into the bedroom": a turn right before the room's name is the turn in
+        at its door, not a move inside (id -> note)."""
+        ordered = sorted(seq, key=lambda c: c.start)
+        out = {}
+        for c, nxt in zip(ordered, ordered[1:], strict=False):
+            ws = words(_read(c))
+            if (
+                c.type == "IRMRP"
+                and nxt.type == "ORMTP"
+                and self._is_motion(_read(c))
+                and set(ws) & {"left", "right"}
+            ):
+                out[id(c)] = f"'{c.text}': the turn in at the door"
+        return out
+
+    def _inside(self, c: Chunk, room: str) -> Chunk:
+        """A side phrase taken for the room's side that cannot be ("the bedroom, then it's
+        over to your right" when the bedroom's door is on the left) says where inside."""
+        if c.type != "ORMRP" or not room or self._is_motion(_read(c)):
+            return c
+        ws = words(_read(c))
+        side = _door_side(ws)
+        if (
+            not side
+            or set(ws) & DOOR_WORDS
+            or not self.room_on_side(side)
+            or (self.room_on_side(side) == room)
+        ):
+            return c
+        return replace(c, type="IRMRP")
+
     def _room_by_door(self, seq: list[Chunk]) -> tuple[str, str]:
         """The room whose door the route takes, read in the order said: the side (and count)
         of a door phrase or of the route's ORMRP ("through the door on the right", "Hall,
@@ -522,6 +557,11 @@ class Translator:
                     ws[0] in self.d.turn_verbs or "turn" in ws
                 )
                 metres, until = (-1.0, "") if turn else self.d.distance(_read(c))
+                counted = not turn and self.d.counted_distance(_read(c)) > 0
+                if counted and not any(n.reference == "NONE" for n in nodes):
+                    # "walk in about three metres": counted from the door, and the robot
+                    # already stands ENTRY_DEPTH_M inside
+                    metres = max(MIN_STEP_M, metres - ENTRY_DEPTH_M)
                 landmark = self.furniture_in(_read(c))
                 toward = not turn and bool(landmark) and self.d.toward(_read(c))
                 if not turn and not landmark and self._entering(ws):

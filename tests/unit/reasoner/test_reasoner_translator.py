@@ -375,3 +375,15 @@ def test_the_turn_in_at_a_counted_door_is_not_a_move_inside():
     )
     assert t.room == "bedroom"
     assert [(n.reference, n.direction) for n in t.nodes][0] == ("NONE", "front")
+
+
+def test_a_counted_first_step_counts_from_the_door():
+    from shared.world import ENTRY_DEPTH_M
+
+    t = translate(
+        "take the door on the right, walk on about three metres, the fork is on your right"
+    )
+    assert t.nodes[0].distance_m == pytest.approx(3.0 - ENTRY_DEPTH_M)
+    # a vague nudge ("a few steps") is from where the robot stands; later steps are as said
+    t = translate("take the door on the right, go a few steps, turn right, walk two metres")
+    assert [n.distance_m for n in t.nodes if n.direction == "front"] == [1.0, 2.0]
