@@ -29,6 +29,8 @@ BARS = {  # (file, mode): least share of successful fetches
     ("heldout_test.jsonl", "verified"): 0.94,
     ("heldout_test2.jsonl", "paper"): 0.9,
     ("heldout_test2.jsonl", "verified"): 0.95,
+    ("heldout_test3.jsonl", "paper"): 0.88,
+    ("heldout_test3.jsonl", "verified"): 0.95,
     ("natural.jsonl", "paper"): 0.9,
     ("natural.jsonl", "verified"): 0.9,
 }
