@@ -10,6 +10,7 @@ import yaml
 
 DEFAULT_PHRASES = Path(__file__).with_name("phrases.yaml")
 ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "next": 0}
+# counted distances; vague counts ("a couple of steps", "a few feet") are in the phrase table
 NUMBERS = {
     "a": 1.0,
     "an": 1.0,
@@ -24,7 +25,7 @@ NUMBERS = {
     "nine": 9.0,
     "ten": 10.0,
     "half": 0.5,
-}  # fmt: skip  (vague counts, "a couple of steps", "a few feet", are in the phrase table)
+}
 PARTS = ("head", "foot", "far_end", "near_end")  # relations naming a part of the item
 VAGUE_COUNTS = {"few": 2.5, "couple": 2.0, "several": 3.0}  # of metres or yards only
 _COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
