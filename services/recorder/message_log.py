@@ -134,14 +134,20 @@ def _chunks(f: RecordingFile, m: ChunkTree, _d: Display) -> None:
 def _rdt(f: RecordingFile, m: RdtChain, _d: Display) -> None:
     rows = [
         f"| {i} | {n.reference} | {n.reference_object} {n.second_reference_object} | "
-        f"{n.direction} | {n.target} | {n.distance_m:g} | {n.phrase} |"
+        f"{n.direction} | {n.frame or 'both'}"
+        f"{' from ' + n.viewer_object if n.viewer_object else ''} | {n.target} | "
+        f"{n.distance_m:g} | {n.phrase} |"
         for i, n in enumerate(m.nodes)
     ]
+    notes = "".join(f"- {note}\n" for note in m.notes)
     doc = (
         f"**status:** {m.status} {m.message}\n\n**kind:** {m.instruction_kind} "
         f"**room:** {m.room or '?'} **object:** {m.object or '(withheld)'}\n\n"
-        "| # | reference | object | direction | target | distance m | phrase |\n"
-        "|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n"
+        "| # | reference | object | direction | frame | target | distance m | phrase |\n"
+        "|---|---|---|---|---|---|---|---|\n"
+        + "\n".join(rows)
+        + "\n"
+        + (f"\n**notes:**\n{notes}" if notes else "")
     )
     _log(f, "language/rdt", rr.TextDocument(doc, media_type=rr.MediaType.MARKDOWN))
 

@@ -177,7 +177,7 @@ def test_text_entities(recorded):
     ((_, _, [doc]),) = rows(path, "/language/chunks", "TextDocument:text")
     assert "FURTP" in doc and "behind the couch" in doc
     ((_, _, [doc]),) = rows(path, "/language/rdt", "TextDocument:text")
-    assert "couch" in doc and "behind" in doc
+    assert "couch" in doc and "behind" in doc and "| frame |" in doc
     behaviour = rows(path, "/planner/behaviour", "TextLog:text")
     assert [t for _, _, [t] in behaviour] == [
         f"enter_room / go_to_door node 0 tick {i}" for i in range(6)
