@@ -60,6 +60,7 @@ class Dictionary:
     toward_words: frozenset[str] = frozenset()
     frame_cues: list[tuple[tuple[str, ...], str]] = field(default_factory=list)  # longest first
     region_phrases: list[tuple[tuple[str, ...], str]] = field(default_factory=list)
+    other_rooms: tuple[str, ...] = ()  # kinds of room a home may lack ("kitchen"), longest first
 
     @classmethod
     def load(cls, path: Path = DEFAULT_PHRASES) -> Dictionary:
@@ -103,6 +104,7 @@ class Dictionary:
                 ),
                 key=lambda x: -len(x[0]),
             ),
+            tuple(sorted(data.get("other_rooms") or (), key=lambda r: -len(r))),
         )
 
     def furniture_relation(self, text: str) -> tuple[str, str] | None:

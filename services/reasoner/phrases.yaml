@@ -82,6 +82,12 @@ frame_cues:
               "sitting on the sofa", "its own left", "its own right", "from its point of view",
               "its left", "its right"]
 
+# Kinds of room people name that a home may not have: a description naming one that this
+# home lacks ends with that said, not only "no room could be derived".
+# (Not names another home might give a room this one has: "lounge", "spare room".)
+other_rooms: [kitchen, bathroom, "dining room", garage, garden, basement, cellar, attic,
+              "laundry room", "utility room", porch, conservatory, toilet, loo]
+
 # Motion chunks (dynamic descriptions): verbs of turning vs moving.
 # (a move naming left or right with one of these is a turn: "head right", "swing left")
 turn_verbs: ["turn", "take", "make", "hang", "veer", "bear", "go", "head", "swing", "cut",

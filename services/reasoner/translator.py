@@ -239,6 +239,9 @@ class Translator:
         if frame and any(n.frame for n in nodes):
             notes.append(f"the description states the {frame} frame")
         result = self._checked(kind, room, why, obj, nodes, sources, target)
+        if not room and (missing := self._rooms_not_here(text)):
+            rooms = ", ".join(r.names[0] for r in self.world.rooms)
+            result.message = f"this home has no {missing} (its rooms: {rooms})"
         result.notes = notes
         if notes and result.status == Status.RUNNING:
             result.message += "; " + "; ".join(notes)
@@ -280,6 +283,16 @@ class Translator:
                     continue  # the door the room was chosen by
                 out.append(f"'{c.text}' not understood: ignored")
         return out
+
+    def _rooms_not_here(self, text: str) -> str:
+        """A kind of room the description names that this home does not have ("the fork is
+        in the kitchen"), or ""."""
+        ws = words(text)
+        known = {n for r in self.world.rooms for n in r.names}
+        for name in self.d.other_rooms:
+            if name not in known and _contains_words(ws, name.split()):
+                return name
+        return ""
 
     def _checked(
         self,

@@ -387,3 +387,9 @@ def test_a_counted_first_step_counts_from_the_door():
     # a vague nudge ("a few steps") is from where the robot stands; later steps are as said
     t = translate("take the door on the right, go a few steps, turn right, walk two metres")
     assert [n.distance_m for n in t.nodes if n.direction == "front"] == [1.0, 2.0]
+
+
+def test_a_room_this_home_lacks_is_said():
+    t = translate("the fork is in the kitchen on the counter")
+    assert t.status == Status.UNGROUNDED
+    assert t.message.startswith("this home has no kitchen") and "living room" in t.message
