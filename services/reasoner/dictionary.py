@@ -36,11 +36,11 @@ def words(text: str) -> list[str]:
     return _WORD.findall(text.lower().replace("\u2019", "'"))
 
 
-def _contains(ws: list[str], phrase: tuple[str, ...]) -> int:
+def contains(ws: list[str], phrase: tuple[str, ...] | list[str]) -> int:
     """Index of the first occurrence of ``phrase`` in ``ws``, or -1."""
     n = len(phrase)
     for i in range(len(ws) - n + 1):
-        if tuple(ws[i : i + n]) == phrase:
+        if tuple(ws[i : i + n]) == tuple(phrase):
             return i
     return -1
 
@@ -113,7 +113,7 @@ class Dictionary:
         ws = words(text)
         best = None
         for phrase, direction in self.furniture_relations:
-            i = _contains(ws, phrase)
+            i = contains(ws, phrase)
             if i < 0:
                 continue
             key = (direction not in PARTS, i)
@@ -127,7 +127,7 @@ class Dictionary:
         region phrase first ("across from the door": the back)."""
         ws = words(text)
         for phrase, d in self.region_phrases:
-            if _contains(ws, phrase) >= 0:
+            if contains(ws, phrase) >= 0:
                 return [d]
         found = self.directions_in(text)
         if found:
@@ -176,17 +176,17 @@ class Dictionary:
         states both)."""
         ws = words(text)
         for phrase, _ in self.region_phrases:  # "across from the door" is a place, not a view
-            i = _contains(ws, phrase)
+            i = contains(ws, phrase)
             while i >= 0:
                 ws = ws[:i] + ["|"] + ws[i + len(phrase) :]
-                i = _contains(ws, phrase)
-        found = {frame for phrase, frame in self.frame_cues if _contains(ws, phrase) >= 0}
+                i = contains(ws, phrase)
+        found = {frame for phrase, frame in self.frame_cues if contains(ws, phrase) >= 0}
         return found.pop() if len(found) == 1 else ""
 
     def region_phrase(self, text: str) -> str:
         """The direction of a whole region phrase in ``text`` ("across from the door"), or ""."""
         ws = words(text)
-        return next((d for phrase, d in self.region_phrases if _contains(ws, phrase) >= 0), "")
+        return next((d for phrase, d in self.region_phrases if contains(ws, phrase) >= 0), "")
 
     def toward(self, text: str) -> bool:
         """A move's words say it goes toward something ("walk over to", "head towards")."""
@@ -226,7 +226,7 @@ class Dictionary:
         ws = words(text)
         best: tuple[int, int, float, str] | None = None  # the earliest, then longest, cue
         for phrase, metres, until in self.distances:
-            i = _contains(ws, phrase)
+            i = contains(ws, phrase)
             if i >= 0 and (best is None or (i, -len(phrase)) < best[:2]):
                 best = (i, -len(phrase), metres, until)
         return (best[2], best[3]) if best else (-1.0, "")

@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass, field, replace
 
 from services.reasoner import discourse
-from services.reasoner.dictionary import Dictionary, words
+from services.reasoner.dictionary import Dictionary, contains, words
 from services.reasoner.discourse import reading as _read
 from shared.geometry import wrap_angle
 from shared.schema import Chunk, RdtChain, RdtNode, Status
@@ -100,10 +100,6 @@ def _door_side(ws: list[str]) -> str:
     if not doors:
         return sides[0][1]
     return min(sides, key=lambda s: min(abs(s[0] - d) for d in doors))[1]
-
-
-def _contains_words(ws: list[str], seq: list[str]) -> bool:
-    return any(ws[i : i + len(seq)] == seq for i in range(len(ws) - len(seq) + 1))
 
 
 def preorder(chunks: list[Chunk]) -> list[Chunk]:
@@ -290,7 +286,7 @@ class Translator:
         ws = words(text)
         known = {n for r in self.world.rooms for n in r.names}
         for name in self.d.other_rooms:
-            if name not in known and _contains_words(ws, name.split()):
+            if name not in known and contains(ws, name.split()) >= 0:
                 return name
         return ""
 
@@ -471,7 +467,7 @@ class Translator:
         flipped, first_side = False, ""
         for c in sorted(seq, key=lambda c: c.start):
             text, ws = _read(c), words(_read(c))
-            if any(_contains_words(ws, list(t)) for t in TURN_AROUND):
+            if any(contains(ws, t) >= 0 for t in TURN_AROUND):
                 flipped = not flipped
             side = _door_side(ws)
             ordinal = self.d.door_ordinal(text)  # "the second door", "past the first"
@@ -540,7 +536,7 @@ class Translator:
             reference = "ROOM"
             directions = ["middle"] + [d for d in directions if d in ("left", "right")]
         sides = [d for d in directions if d in ("left", "right", "front", "back")]
-        if "middle" in directions and sides and _contains_words(ws, ["of", "the"]):
+        if "middle" in directions and sides and contains(ws, ("of", "the")) >= 0:
             directions = sides  # "left of the middle", "to the right of center"
         return [
             RdtNode(
