@@ -27,7 +27,8 @@ from typing import Any, TypeVar
 import zenoh
 
 from shared import keys
-from shared.codec import DecodeError, decode, encode
+from shared.codec import decode, encode
+from shared.errors import DecodeError, QueryError
 from shared.schema import ErrorEvent, Message
 
 DEFAULT_ROUTER = "tcp/127.0.0.1:7447"
@@ -84,10 +85,6 @@ def add_bus_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParse
 
 Handler = Callable[[str, Any], None]  # (robot, message)
 Decoder = Callable[[bytes, str, str], Any]  # (payload, robot, key) -> message
-
-
-class QueryError(RuntimeError):
-    """A query that got no valid reply."""
 
 
 T = TypeVar("T", bound=Message)

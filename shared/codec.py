@@ -18,18 +18,10 @@ from typing import Any, TypeVar
 
 import msgpack
 
+from shared.errors import DecodeError
 from shared.schema import Instruction, Message
 
 T = TypeVar("T", bound=Message)
-
-
-class DecodeError(ValueError):
-    """A payload that cannot become the expected message."""
-
-    def __init__(self, key: str, field: str, reason: str) -> None:
-        self.key, self.field, self.reason = key, field, reason
-        where = f" field '{field}'" if field else ""
-        super().__init__(f"bad payload on '{key}'{where}: {reason}")
 
 
 def _to_plain(value: Any) -> Any:

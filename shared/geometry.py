@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from shared.schema import Pose
+
 Point = tuple[float, float]
 
 
@@ -113,3 +115,8 @@ def point_in_polygon(x: float, y: float, polygon: list[Point]) -> bool:
             if x < xc:
                 inside = not inside
     return inside
+
+
+def pose_of(x_m: float, y_m: float, yaw_rad: float) -> Pose:
+    """A :class:`~shared.schema.Pose` from positional values (the one pose type)."""
+    return Pose(x_m=float(x_m), y_m=float(y_m), yaw_rad=float(yaw_rad))

@@ -15,18 +15,20 @@ from typing import Any
 
 import yaml
 
+from shared.errors import (
+    UnknownDoor,
+    UnknownFurniture,
+    UnknownRoom,
+    UnknownScenario,
+    WorldFileError,
+)
 from shared.geometry import Box, Point, point_in_polygon
+from shared.schema import Pose
 
 FORMAT = "fetch-world/1"
 # where a robot stands after walking into a room: this far past the door's wall, facing in
 ENTRY_DEPTH_M = 0.9
 DEFAULT_WORLD = Path(__file__).resolve().parent.parent / "scenarios" / "two_room_home.yaml"
-
-
-class WorldFileError(ValueError):
-    def __init__(self, file: str | Path, entry: str, field: str, reason: str) -> None:
-        self.file, self.entry, self.field, self.reason = str(file), entry, field, reason
-        super().__init__(f"{file}: {entry}: field '{field}': {reason}")
 
 
 @dataclass(frozen=True)
@@ -134,7 +136,10 @@ class World:
     distractors: tuple[Placement, ...]
 
     def room(self, room_id: str) -> Room:
-        return next(r for r in self.rooms if r.id == room_id)
+        for r in self.rooms:
+            if r.id == room_id:
+                return r
+        raise UnknownRoom(room_id, [r.id for r in self.rooms])
 
     def room_at(self, x: float, y: float) -> Room | None:
         for room in self.rooms:
@@ -143,17 +148,36 @@ class World:
         return None
 
     def furniture_by_id(self, fid: str) -> Furniture:
-        return next(f for f in self.furniture if f.id == fid)
+        for f in self.furniture:
+            if f.id == fid:
+                return f
+        raise UnknownFurniture(fid, [f.id for f in self.furniture])
 
     def scenario(self, sid: str) -> Scenario:
         for s in self.scenarios:
             if s.id == sid:
                 return s
-        raise KeyError(f"unknown scenario {sid!r}; known: {[s.id for s in self.scenarios]}")
+        raise UnknownScenario(sid, [s.id for s in self.scenarios])
 
     def door_of(self, room_id: str) -> Door:
         """The door leading into ``room_id`` (the first one, for a room with several)."""
-        return next(d for d in self.doors if room_id in d.between)
+        self.room(room_id)
+        for d in self.doors:
+            if room_id in d.between:
+                return d
+        raise UnknownDoor(f"door of {room_id}", [d.id for d in self.doors])
+
+    def entry_pose(self, room_id: str) -> Pose:
+        """Where a robot stands after walking into ``room_id``: ``ENTRY_DEPTH_M`` past its
+        door's wall, at the door's middle, facing into the room."""
+        door = self.door_of(room_id)
+        rb = self.room(room_id).bounds
+        inward = 1.0 if (rb.xmin + rb.xmax) / 2 > door.wall_x_m else -1.0
+        return Pose(
+            x_m=door.wall_x_m + inward * ENTRY_DEPTH_M,
+            y_m=door.center[1],
+            yaw_rad=0.0 if inward > 0 else math.pi,
+        )
 
     def object_position(self, placement: Placement) -> tuple[float, float, float]:
         """(x, y, z of the object's top) of a placed object, metres."""

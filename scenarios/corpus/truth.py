@@ -36,8 +36,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-from services.planner.occupancy import OccupancyGrid
 from shared.geometry import Box, wrap_angle
+from shared.occupancy import OccupancyGrid
 from shared.world import ENTRY_DEPTH_M, Furniture, Room, World
 
 MAX_PROJECTIVE_GAP_M = 1.5

@@ -12,6 +12,7 @@ from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
 from services.perception.oracle import Oracle
 from services.planner.behaviour import FetchBehaviour
+from services.reasoner.grounding import ground
 from services.reasoner.translator import Translation, Translator
 from services.simulator.trials import Simulator
 from shared import keys
@@ -45,7 +46,21 @@ def run_local(
         if chunks.ok
         else Translation(Status.UNPARSEABLE, chunks.message, instruction_kind="")
     )
-    behaviour = FetchBehaviour(world, t.chain(robot, trial), mode)
+
+    def local_ground(target, nodes, furniture, entry, room_id, current, probes=None):
+        room = world.room(room_id)
+        return ground(
+            target,
+            nodes,
+            furniture,
+            entry,
+            room.bounds,
+            current,
+            lambda f: room.contains(f.center_x_m, f.center_y_m),
+            probes,
+        )
+
+    behaviour = FetchBehaviour(world, t.chain(robot, trial), mode, local_ground)
     simulator, oracle = Simulator(world, scenario, max_sim_s), Oracle(world, scenario)
     start = TrialStart(robot=robot, trial=trial, text=text, scenario=scenario, mode=mode)
     oracle.start_trial(robot, start)

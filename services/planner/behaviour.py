@@ -23,35 +23,29 @@ import numpy as np
 
 from services.planner import control
 from services.planner.coverage import Coverage
-from services.planner.moves import LOOK_AHEAD_M, predict_pose, step_limit_m, toward_heading
-from services.planner.occupancy import OccupancyGrid
 from services.planner.viewpoints import sees_top, viewpoints
-from services.reasoner.grounding import (
-    Candidate,
-    Grounding,
-    RefPose,
-    box_of,
-    candidate_order,
-    ground,
-    matches,
-)
-from shared.geometry import Box, wrap_angle
+from shared.errors import QueryError, UnknownId
+from shared.geometry import Box, pose_of, wrap_angle
+from shared.grounding import Candidate, Grounding, box_of, candidate_order, matches
+from shared.moves import LOOK_AHEAD_M, predict_pose, step_limit_m, toward_heading
+from shared.occupancy import world_grid
 from shared.schema import (
     FurniturePercept,
     ObjectPercept,
     Percepts,
+    Pose,
     RdtChain,
     RdtNode,
     Status,
     Subtask,
     TrialEnd,
 )
-from shared.world import ENTRY_DEPTH_M, Room, World
+from shared.world import Room, World
 
 Command = tuple[float, float]
 # (target, nodes, furniture, entry, room id, current pose, probe points) -> Grounding
 GroundFn = Callable[
-    [str, list[RdtNode], list[FurniturePercept], RefPose, str, RefPose | None, np.ndarray | None],
+    [str, list[RdtNode], list[FurniturePercept], Pose, str, Pose | None, np.ndarray | None],
     Grounding,
 ]
 MAX_LOOKOUTS = 8
@@ -103,44 +97,17 @@ class Memory:
     objects: dict[str, ObjectPercept] = field(default_factory=dict)
 
 
-def local_ground(world: World) -> GroundFn:
-    """Grounding computed in this process (the reasoner service offers the same query)."""
-
-    def fn(target, nodes, furniture, entry, room_id, current, probes=None):
-        room = world.room(room_id)
-        return ground(
-            target,
-            nodes,
-            furniture,
-            entry,
-            room.bounds,
-            current,
-            lambda f: room.contains(f.center_x_m, f.center_y_m),
-            probes,
-        )
-
-    return fn
-
-
 class FetchBehaviour:
     """Feed ``step(percepts)`` once per tick; it returns a command until ``outcome`` is set."""
 
-    def __init__(
-        self, world: World, chain: RdtChain, mode: str = "paper", ground_fn: GroundFn | None = None
-    ) -> None:
+    def __init__(self, world: World, chain: RdtChain, mode: str, ground_fn: GroundFn) -> None:
         # verified mode confirms the named object; with none named it cannot, as in paper mode
         self.world, self.chain = world, chain
         self.mode = mode if chain.object else "paper"
-        self.ground_fn = ground_fn or local_ground(world)
+        self.ground_fn = ground_fn
         self.r = world.robot
         self.v_max, self.w_max = self.r.max_linear_speed_mps, self.r.max_angular_speed_radps
-        xs = [p[0] for rm in world.rooms for p in rm.polygon_m]
-        ys = [p[1] for rm in world.rooms for p in rm.polygon_m]
-        self.grid = OccupancyGrid(
-            Box(min(xs), min(ys), max(xs), max(ys)),
-            list(world.walls),
-            inflation_m=self.r.radius_m + INFLATION_MARGIN_M,
-        )
+        self.grid = world_grid(world, inflation_m=self.r.radius_m + INFLATION_MARGIN_M)
         self.memory = Memory()
         self.view = BehaviourView()
         self.outcome: Outcome | None = None
@@ -148,7 +115,7 @@ class FetchBehaviour:
         self.map_version = 0
         self.coverage: Coverage | None = None
         self._grounding: tuple[tuple, Grounding] | None = None
-        self._prediction: tuple[int, RefPose] | None = None
+        self._prediction: tuple[int, Pose] | None = None
         self._script = self._run()
 
     # --- per tick ----------------------------------------------------------------------
@@ -171,8 +138,12 @@ class FetchBehaviour:
             return next(self._script)
         except StopIteration as stop:
             self.outcome = stop.value
-            self.view.subtask, self.view.behaviour = Subtask.DONE, "stopped"
-            return (0.0, 0.0)
+        except QueryError as exc:  # the reasoner did not answer: say so, never guess
+            self.outcome = Outcome(Status.ABORTED, f"grounding failed: {exc}")
+        except UnknownId as exc:  # the chain names something this world lacks
+            self.outcome = Outcome(Status.UNGROUNDED, f"this home has no such place: {exc}")
+        self.view.subtask, self.view.behaviour = Subtask.DONE, "stopped"
+        return (0.0, 0.0)
 
     def _set(
         self,
@@ -228,7 +199,7 @@ class FetchBehaviour:
                 return sure and bool(best) and best[0].named and best[0].score >= SHORTCUT
 
             cut = yield from self._moves(room, seen_the_goal)
-            current = self._predicted(room, entry) if cut else RefPose(*self.pose)
+            current = self._predicted(room, entry) if cut else pose_of(*self.pose)
             if cut:
                 self._set(behaviour="shortcut", detail="the route's goal is already in sight")
         tried: set[str] = set()
@@ -280,7 +251,7 @@ class FetchBehaviour:
         """Paper mode: the intrinsic frame's best; verified mode: both frames, then the rest;
         an object already seen on a candidate goes first."""
         pos = {fid: (f.center_x_m, f.center_y_m) for fid, f in self.memory.furniture.items()}
-        order = candidate_order(g, self.mode, RefPose(*self.pose), pos)
+        order = candidate_order(g, self.mode, pose_of(*self.pose), pos)
         if self.mode == "verified":
             holder = self._holder_of_object(room)
             if holder is not None:
@@ -303,16 +274,12 @@ class FetchBehaviour:
         return o is not None and box_of(self.memory.furniture[fid]).contains(o.x_m, o.y_m, 0.05)
 
     # --- sub-task 1 --------------------------------------------------------------------
-    def _enter(self, room: Room) -> Generator[Command, None, RefPose | None]:
-        door = self.world.door_of(room.id)
-        rb = room.bounds
-        inward = 1.0 if (rb.xmin + rb.xmax) / 2 > door.wall_x_m else -1.0
-        goal = (door.wall_x_m + inward * ENTRY_DEPTH_M, door.center[1])
-        heading = 0.0 if inward > 0 else math.pi
-        ok = yield from self._goto(goal, tolerance_m=0.25)
+    def _enter(self, room: Room) -> Generator[Command, None, Pose | None]:
+        entry = self.world.entry_pose(room.id)
+        ok = yield from self._goto((entry.x_m, entry.y_m), tolerance_m=0.25)
         if not ok:
             return None
-        return RefPose(self.pose[0], self.pose[1], heading)
+        return pose_of(self.pose[0], self.pose[1], entry.yaw_rad)
 
     # --- sub-task 2 --------------------------------------------------------------------
     def _moves(self, room: Room, stop: Callable[[], bool]) -> Generator[Command, None, bool]:
@@ -336,10 +303,10 @@ class FetchBehaviour:
                 yield cmd
         return False
 
-    def _predicted(self, room: Room, entry: RefPose) -> RefPose:
+    def _predicted(self, room: Room, entry: Pose) -> Pose:
         """Where the moves lead from the entry, on what the robot knows now (cached)."""
         if self._prediction is None or self._prediction[0] != self.map_version:
-            pose = RefPose(
+            pose = pose_of(
                 *predict_pose(
                     self.chain.nodes,
                     entry.x_m,
@@ -401,9 +368,7 @@ class FetchBehaviour:
             err = wrap_angle(yaw - self.pose[2])
             yield (self.v_max, max(-self.w_max, min(self.w_max, 2.0 * err)))
 
-    def _grounded(
-        self, room: Room, target: str, entry: RefPose, current: RefPose | None
-    ) -> Grounding:
+    def _grounded(self, room: Room, target: str, entry: Pose, current: Pose | None) -> Grounding:
         key = (self.map_version, current)
         if self._grounding is None or self._grounding[0] != key:
             g = self.ground_fn(
@@ -437,7 +402,7 @@ class FetchBehaviour:
         return sure, weight
 
     def _find(
-        self, room: Room, target: str, entry: RefPose, current: RefPose | None, tried: set[str]
+        self, room: Room, target: str, entry: Pose, current: Pose | None, tried: set[str]
     ) -> Generator[Command, None, Grounding | None]:
         """Active search: look where a better candidate could still be, until none could
         (the best place is then known), turning toward or going to the most promising

@@ -6,16 +6,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from services.planner.behaviour import FetchBehaviour, GroundFn, local_ground
-from services.reasoner.grounding import from_reply
+from services.planner.behaviour import FetchBehaviour, GroundFn
 from shared import keys
 from shared.bus import QueryError, Service
+from shared.grounding import from_reply
 from shared.schema import (
     BehaviourState,
     GroundingQuery,
     GroundingReply,
     Percepts,
-    Pose,
     RdtChain,
     TrialStart,
     VelocityCommand,
@@ -68,8 +67,7 @@ class PlannerService:
             self.on_percepts(robot, pending)
 
     def _ground_over_bus(self, robot: str, trial: str) -> GroundFn:
-        """Grounding asked of the reasoner's queryable; computed here only if it is down."""
-        local = local_ground(self.world)
+        """Grounding asked of the reasoner's queryable."""
 
         def fn(target, nodes, furniture, entry, room_id, current, probes=None):
             q = GroundingQuery(
@@ -79,10 +77,8 @@ class PlannerService:
                 room=room_id,
                 nodes=nodes,
                 furniture=furniture,
-                entry=Pose(x_m=entry.x_m, y_m=entry.y_m, yaw_rad=entry.yaw_rad),
-                current=None
-                if current is None
-                else Pose(x_m=current.x_m, y_m=current.y_m, yaw_rad=current.yaw_rad),
+                entry=entry,
+                current=current,
                 probe_x_m=[] if probes is None else [float(v) for v in probes[:, 0]],
                 probe_y_m=[] if probes is None else [float(v) for v in probes[:, 1]],
             )
@@ -90,13 +86,9 @@ class PlannerService:
                 return from_reply(self.svc.query(robot, keys.GROUND, q, GroundingReply))
             except QueryError as exc:
                 self.svc.report_error(
-                    robot,
-                    keys.key(robot, keys.GROUND),
-                    "query_failed",
-                    f"{exc}; grounding locally",
-                    trial,
+                    robot, keys.key(robot, keys.GROUND), "query_failed", str(exc), trial
                 )
-                return local(target, nodes, furniture, entry, room_id, current, probes)
+                raise
 
         return fn
 

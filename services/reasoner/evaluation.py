@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,14 +34,14 @@ from pathlib import Path
 from scenarios.corpus.records import read_jsonl
 from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
-from services.planner.moves import predict_pose
-from services.planner.occupancy import OccupancyGrid
-from services.reasoner.grounding import RefPose, ground, matches
+from services.reasoner.grounding import ground
 from services.reasoner.translator import Translation, Translator
 from shared.codec import _build  # noqa: PLC2701 - the codec's dataclass builder
-from shared.geometry import Box
-from shared.schema import Chunk, FurniturePercept, Status
-from shared.world import ENTRY_DEPTH_M, World, load_world
+from shared.grounding import matches
+from shared.moves import predict_pose
+from shared.occupancy import world_grid
+from shared.schema import Chunk, FurniturePercept, Pose, Status
+from shared.world import World, load_world
 
 CORPUS_DIR = Path(__file__).resolve().parents[2] / "scenarios" / "corpus"
 CORPUS = CORPUS_DIR / "fetch_corpus.jsonl"
@@ -70,27 +69,9 @@ def percepts_of(world: World, room_id: str) -> list[FurniturePercept]:
     ]
 
 
-def entry_pose(world: World, room_id: str) -> RefPose:
-    """Where the planner stands after entering: ``ENTRY_DEPTH_M`` inside the door, facing in."""
-    door = world.door_of(room_id)
-    rb = world.room(room_id).bounds
-    inward = 1.0 if (rb.xmin + rb.xmax) / 2 > door.wall_x_m else -1.0
-    return RefPose(
-        door.wall_x_m + inward * ENTRY_DEPTH_M, door.center[1], 0.0 if inward > 0 else math.pi
-    )
-
-
-def walk(world: World, t: Translation, start: RefPose) -> RefPose:
+def walk(world: World, t: Translation, start: Pose) -> Pose:
     """The pose a dynamic description's moves lead to, on the map with every item known."""
-    xs = [p[0] for r in world.rooms for p in r.polygon_m]
-    ys = [p[1] for r in world.rooms for p in r.polygon_m]
-    grid = OccupancyGrid(
-        Box(min(xs), min(ys), max(xs), max(ys)),
-        list(world.walls),
-        inflation_m=world.robot.radius_m + 0.1,
-    )
-    for f in world.furniture:
-        grid.add_box(f.id, f.box)
+    grid = world_grid(world, inflation_m=world.robot.radius_m + 0.1, furniture=True)
     items = percepts_of(world, t.room)
 
     def locate(name: str) -> tuple[float, float] | None:
@@ -100,7 +81,7 @@ def walk(world: World, t: Translation, start: RefPose) -> RefPose:
     x, y, yaw = predict_pose(
         t.nodes, start.x_m, start.y_m, start.yaw_rad, world.room(t.room), grid.free, locate=locate
     )
-    return RefPose(x, y, yaw)
+    return Pose(x_m=x, y_m=y, yaw_rad=yaw)
 
 
 UNAMBIGUOUS, SEVERAL, FRAME = "unambiguous", "fits several items", "frame-ambiguous"
@@ -156,7 +137,7 @@ def evaluate(
     kind, mis = kind_of(gold), misleading(gold)
     if t.status != Status.RUNNING or t.room != gold["room"]:
         return Outcome(record["id"], kind, mis, t.status, t.room == gold["room"])
-    entry = entry_pose(world, t.room)
+    entry = world.entry_pose(t.room)
     current = walk(world, t, entry) if t.instruction_kind == "dynamic" else None
     room = world.room(t.room)
     g = ground(t.target, t.nodes, percepts_of(world, t.room), entry, room.bounds, current)

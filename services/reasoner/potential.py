@@ -15,21 +15,18 @@ from services.reasoner.relations import (
     ADJACENT_M,
     ADJACENT_WEIGHT,
     DIRECTION_ANGLE,
-    FRAMES,
     ROBOT_ANGLE,
     ROBOT_NEAR_M,
     UNSEEN_REFERENCE,
-    RefPose,
     _extent,
-    box_of,
     frame_front,
-    matches,
     node_viewer,
     region_degree,
     viewed_end_yaw,
 )
 from shared.geometry import Box
-from shared.schema import FurniturePercept, RdtNode
+from shared.grounding import FRAMES, box_of, matches
+from shared.schema import FurniturePercept, Pose, RdtNode
 
 HYPOTHETICAL_HALF_M = 0.25  # a small table-like item imagined at a probe point
 
@@ -47,7 +44,7 @@ def _gap(px, py, box: Box):
     return np.maximum(np.hypot(dx, dy) - HYPOTHETICAL_HALF_M, 0.0)
 
 
-def _furniture_potential(px, py, node: RdtNode, furniture: list[FurniturePercept], viewer: RefPose):
+def _furniture_potential(px, py, node: RdtNode, furniture: list[FurniturePercept], viewer: Pose):
     refs = [f for f in furniture if matches(f, node.reference_object)]
     if not refs:
         return np.full(px.shape, UNSEEN_REFERENCE)
@@ -104,9 +101,9 @@ def potential(
     target: str,
     nodes: list[RdtNode],
     furniture: list[FurniturePercept],
-    entry: RefPose,
+    entry: Pose,
     room: Box,
-    current: RefPose | None,
+    current: Pose | None,
     points: np.ndarray,
 ) -> np.ndarray:
     """The score a small table-like item would get at each of ``points`` (N x 2), with the

@@ -19,48 +19,26 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 
 from services.reasoner.force_histogram import f2_histogram, footprint_raster
 from shared.geometry import Box, wrap_angle
-from shared.schema import FurniturePercept, RdtNode
+from shared.grounding import box_of, matches
+from shared.schema import FurniturePercept, Pose, RdtNode
 
 DIRECTION_ANGLE = {"front": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "back": math.pi}
 # "to your left" points into the visual field: ahead on the left more than square left
 ROBOT_ANGLE = {"front": 0.0, "left": math.radians(75), "right": -math.radians(75), "back": math.pi}
-FRAMES = ("intrinsic", "relative")
 FRAME_FREE = ("side", "between", "head", "foot", "far_end", "near_end")
-GENERIC_TARGET = "table"
 UNSEEN_REFERENCE = 0.25  # degree of a relation whose reference has not been perceived
 ADJACENT_WEIGHT, ADJACENT_M = 0.75, 0.6  # "next to": any close side, below its ends
 ROBOT_NEAR_M = 8.0  # distance scale of the preference for near items in ROBOT relations
 FRAME_RATIO = 2.0  # the best item's scores in the two frames differ this much: ambiguous
-TIE_SHARE = 0.85  # an item scoring at least this share of the best one ties with it
 WALL_NEAR_M, WALL_FALLOFF_M = 0.6, 0.3  # "against the wall": within reach of it, then less
 PIXEL_M = 0.05
 N_DIRECTIONS = 72
-
-
-@dataclass(frozen=True)
-class RefPose:
-    x_m: float
-    y_m: float
-    yaw_rad: float
-
-
-def box_of(f: FurniturePercept) -> Box:
-    return Box.from_center(f.center_x_m, f.center_y_m, f.size_x_m, f.size_y_m)
-
-
-def matches(f: FurniturePercept, name: str) -> bool:
-    """Whether perceived furniture answers to ``name`` ('table' = any table-like item)."""
-    name = name.lower()
-    if name == GENERIC_TARGET and f.table_like:
-        return True
-    return name == f.category.lower() or name in (n.lower() for n in f.names)
 
 
 @lru_cache(maxsize=4096)
@@ -101,24 +79,24 @@ def nearness(a: Box, b: Box, scale_m: float = 1.2) -> float:
     return math.exp(-gap / scale_m)
 
 
-def frame_front(ref: FurniturePercept, frame: str, viewer: RefPose) -> float:
+def frame_front(ref: FurniturePercept, frame: str, viewer: Pose) -> float:
     """World direction of the reference's 'front' in ``frame``."""
     if frame == "intrinsic":
         return ref.front_yaw_rad
     return math.atan2(viewer.y_m - ref.center_y_m, viewer.x_m - ref.center_x_m)
 
 
-def node_viewer(node: RdtNode, furniture, viewer: RefPose) -> RefPose:
+def node_viewer(node: RdtNode, furniture, viewer: Pose) -> Pose:
     """Where a node's relative frame is seen from: the item it names as the viewpoint ("from
     the dresser") once perceived, else the robot's viewpoint."""
     if node.viewer_object:
         for f in furniture:
             if matches(f, node.viewer_object):
-                return RefPose(f.center_x_m, f.center_y_m, 0.0)
+                return Pose(x_m=f.center_x_m, y_m=f.center_y_m, yaw_rad=0.0)
     return viewer
 
 
-def frames_conflict(ref: FurniturePercept, viewer: RefPose) -> bool:
+def frames_conflict(ref: FurniturePercept, viewer: Pose) -> bool:
     """The reference's intrinsic front faces away from the viewer (frames disagree)."""
     return (
         abs(
@@ -133,7 +111,7 @@ def furniture_degree(
     node: RdtNode,
     memory: dict[str, FurniturePercept],
     frame: str,
-    viewer: RefPose,
+    viewer: Pose,
 ) -> tuple[float, str]:
     refs = [f for f in memory.values() if matches(f, node.reference_object) and f.id != c.id]
     if not refs:
@@ -190,7 +168,7 @@ def furniture_degree(
     return best, why
 
 
-def viewed_end_yaw(ref: FurniturePercept, far: bool, viewer: RefPose) -> float:
+def viewed_end_yaw(ref: FurniturePercept, far: bool, viewer: Pose) -> float:
     """World direction of the end of ``ref``'s long axis farther from (``far``) or nearer to
     the viewer: "at the far end of the couch"."""
     base = 0.0 if ref.size_x_m >= ref.size_y_m else math.pi / 2
@@ -240,7 +218,7 @@ def end_degree(c: Box, ref: Box, end_yaw: float, scale_m: float = 0.5) -> float:
     return 1.0 if inside else math.exp(-d / scale_m) * (0.8 if d == 0.0 else 1.0)
 
 
-def robot_degree(c: FurniturePercept, direction: str, pose: RefPose) -> float:
+def robot_degree(c: FurniturePercept, direction: str, pose: Pose) -> float:
     """'To your left', 'in front of you': max(0, cos(bearing - direction))^0.7, times a
     mild preference for what is near (exp(-d / 8 m)): of two items ahead, the nearer one."""
     if direction == "middle":
@@ -250,7 +228,7 @@ def robot_degree(c: FurniturePercept, direction: str, pose: RefPose) -> float:
     return max(0.0, math.cos(diff)) ** 0.7 * math.exp(-math.hypot(dx, dy) / ROBOT_NEAR_M)
 
 
-def room_degree(c: FurniturePercept, node: RdtNode, pose: RefPose, room: Box, wall: bool) -> float:
+def room_degree(c: FurniturePercept, node: RdtNode, pose: Pose, room: Box, wall: bool) -> float:
     """Where the candidate lies in the room, in the frame of the entry pose."""
     fwd = (math.cos(pose.yaw_rad), math.sin(pose.yaw_rad))
     left = (-fwd[1], fwd[0])

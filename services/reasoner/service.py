@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from services.reasoner.grounding import RefPose, ground, to_reply
+from services.reasoner.grounding import ground
 from services.reasoner.translator import Translation, Translator
 from shared import keys
 from shared.bus import Service
+from shared.grounding import to_reply
 from shared.schema import ChunkTree, GroundingQuery, GroundingReply, Status
 from shared.world import World
 
@@ -38,7 +39,7 @@ class ReasonerService:
                 frame_sensitive=False,
                 references_seen=False,
             )
-        current = RefPose(q.current.x_m, q.current.y_m, q.current.yaw_rad) if q.current else None
+        current = q.current
         if len(q.probe_x_m) != len(q.probe_y_m):
             raise ValueError(f"{len(q.probe_x_m)} probe x values but {len(q.probe_y_m)} y values")
         probes = np.column_stack([q.probe_x_m, q.probe_y_m]) if q.probe_x_m else None
@@ -46,7 +47,7 @@ class ReasonerService:
             q.target,
             q.nodes,
             q.furniture,
-            RefPose(q.entry.x_m, q.entry.y_m, q.entry.yaw_rad),
+            q.entry,
             room.bounds,
             current,
             lambda f: room.contains(f.center_x_m, f.center_y_m),

@@ -5,8 +5,8 @@ import math
 import pytest
 
 from services.experiment.inprocess import run_local
-from services.planner.occupancy import OccupancyGrid
 from shared.geometry import Box
+from shared.occupancy import OccupancyGrid
 from shared.schema import Status
 from shared.world import load_world
 

@@ -52,7 +52,7 @@ def test_the_robot_steps_back_rather_than_turning_around():
 
 
 def test_predicted_moves_toward_a_landmark_stop_short_of_it():
-    from services.planner.moves import TOWARD_STOP_M, predict_pose
+    from shared.moves import TOWARD_STOP_M, predict_pose
     from shared.schema import RdtNode
 
     node = RdtNode(reference="NONE", direction="toward", target="table", reference_object="dresser")

@@ -5,20 +5,15 @@ import math
 import pytest
 
 from services.reasoner.evaluation import percepts_of
-from services.reasoner.grounding import (
-    RefPose,
-    candidate_order,
-    from_reply,
-    ground,
-    hof_degree,
-    to_reply,
-)
+from services.reasoner.grounding import ground
+from services.reasoner.relations import hof_degree
 from shared.geometry import Box
-from shared.schema import RdtNode
+from shared.grounding import candidate_order, from_reply, to_reply
+from shared.schema import Pose, RdtNode
 from shared.world import load_world
 
 WORLD = load_world()
-ENTRY = RefPose(7.9, 4.5, 0.0)  # just inside the living-room door, facing east
+ENTRY = Pose(x_m=7.9, y_m=4.5, yaw_rad=0.0)  # just inside the living-room door, facing east
 
 
 LIVING = percepts_of(WORLD, "living_room")  # perfect perception of the room
@@ -61,7 +56,7 @@ def test_next_to_does_not_depend_on_the_frame():
 
 def test_a_description_that_fits_two_items_is_a_tie():
     bedroom = percepts_of(WORLD, "bedroom")
-    door = RefPose(4.1, 6.0, math.pi)
+    door = Pose(x_m=4.1, y_m=6.0, yaw_rad=math.pi)
     beside_bed = [
         RdtNode(reference="FURNITURE", direction="side", target="table", reference_object="bed")
     ]
@@ -123,14 +118,14 @@ def test_candidate_order_per_mode():
 
 def test_tied_candidates_are_visited_nearest_first():
     bedroom = percepts_of(WORLD, "bedroom")
-    door = RefPose(4.1, 6.0, math.pi)
+    door = Pose(x_m=4.1, y_m=6.0, yaw_rad=math.pi)
     far_wall = [RdtNode(reference="WALL", direction="back", target="table")]
     g = ground("table", far_wall, bedroom, door, WORLD.room("bedroom").bounds)
     assert set(g.tied()) == {"nightstand_north", "nightstand_south"}
     pos = {p.id: (p.center_x_m, p.center_y_m) for p in bedroom}
     for mode in ("paper", "verified"):
         assert candidate_order(g, mode, door, pos)[0].id == "nightstand_north"  # the nearer
-    away = RefPose(1.0, 1.8, math.pi / 2)  # standing by the south nightstand
+    away = Pose(x_m=1.0, y_m=1.8, yaw_rad=math.pi / 2)  # standing by the south nightstand
     assert candidate_order(g, "paper", away, pos)[0].id == "nightstand_south"
 
 
@@ -183,7 +178,7 @@ def test_a_stated_frame_settles_the_ambiguity():
 
 def test_the_far_side_of_the_bed_from_the_dresser():
     bedroom = percepts_of(WORLD, "bedroom")
-    door = RefPose(4.1, 6.0, math.pi)
+    door = Pose(x_m=4.1, y_m=6.0, yaw_rad=math.pi)
     node = RdtNode(
         reference="FURNITURE",
         direction="back",

@@ -15,6 +15,7 @@ import cv2
 import numpy as np
 
 from shared.geometry import Box, Point
+from shared.world import World
 
 SQRT2 = math.sqrt(2.0)
 
@@ -180,3 +181,26 @@ class OccupancyGrid:
             out.append(cells[j])
             i = j
         return out
+
+
+def world_grid(
+    world: World,
+    inflation_m: float,
+    resolution_m: float = 0.1,
+    furniture: bool = False,
+    pad_m: float = 0.0,
+) -> OccupancyGrid:
+    """The grid of a world's walls (and, with ``furniture``, every footprint), covering
+    every room plus ``pad_m``: the one place a world's map is built."""
+    xs = [p[0] for rm in world.rooms for p in rm.polygon_m]
+    ys = [p[1] for rm in world.rooms for p in rm.polygon_m]
+    grid = OccupancyGrid(
+        Box(min(xs) - pad_m, min(ys) - pad_m, max(xs) + pad_m, max(ys) + pad_m),
+        list(world.walls),
+        resolution_m=resolution_m,
+        inflation_m=inflation_m,
+    )
+    if furniture:
+        for f in world.furniture:
+            grid.add_box(f.id, f.box)
+    return grid
