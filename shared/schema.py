@@ -208,6 +208,8 @@ class FurniturePercept:
     front_yaw_rad: float
     bearing_rad: float  # relative to the robot's heading, + to the left
     range_m: float
+    # its top can hold a small object (a table, a counter, a bed, an ottoman; not a fridge)
+    has_top: bool = False
 
 
 @dataclass(frozen=True, kw_only=True)
