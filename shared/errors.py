@@ -18,6 +18,8 @@
     │                               does not declare for it
     ├── DecodeError (ValueError)    a payload that is not a valid message for its key
     ├── QueryError (RuntimeError)   a bus query that got no valid reply in time
+    ├── GroundingRefused            the reasoner answered a grounding query with a refusal
+    │                               (a home or room it does not know)
     └── CorpusError (ValueError)    a broken line of a description (JSONL) file
 
 Services catch these at their edges and turn them into error events or trial statuses;
@@ -105,6 +107,10 @@ class DecodeError(FetchError, ValueError):
 class QueryError(FetchError, RuntimeError):
     """A query on the bus that got no valid reply (nobody answered in time, or the reply
     was an error or did not decode)."""
+
+
+class GroundingRefused(FetchError):
+    """The reasoner answered a grounding query, but refused it (names why)."""
 
 
 class CorpusError(FetchError, ValueError):

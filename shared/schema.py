@@ -76,19 +76,25 @@ class Instruction(Message):
     MAX_TEXT_CHARS: ClassVar[int] = 2000
 
     text: str
-    scenario: str = ""  # scenario id to reset the world to; "" keeps the current one
+    # the home (world id: its file's stem) and the scenario to run in it; "" = the ones the
+    # mesh was started with (``make up WORLD=... SCENARIO=...``)
+    world: str = ""
+    scenario: str = ""
     mode: str = "paper"  # "paper" (object withheld) or "verified" (object confirmed)
 
 
 @dataclass(frozen=True, kw_only=True)
 class TrialStart(Message):
-    """Published by the parser when it accepts an instruction: every service resets."""
+    """Published by the parser when it accepts an instruction: every service resets the
+    robot for this trial, in the home and scenario it names (always both: no service keeps a
+    default of its own)."""
 
-    SCHEMA: ClassVar[str] = "fetch.TrialStart/1"
+    SCHEMA: ClassVar[str] = "fetch.TrialStart/2"
     MAX_BYTES: ClassVar[int] = 16 * KIB
 
     text: str
-    scenario: str = ""
+    world: str
+    scenario: str
     mode: str = "paper"
 
 
@@ -108,9 +114,10 @@ class Chunk:
 
 @dataclass(frozen=True, kw_only=True)
 class ChunkTree(Message):
-    SCHEMA: ClassVar[str] = "fetch.ChunkTree/1"
+    SCHEMA: ClassVar[str] = "fetch.ChunkTree/2"
 
     text: str
+    world: str  # the trial's home (world id), whose names the chunks were read with
     chunks: list[Chunk]
     status: str = Status.RUNNING  # RUNNING when chunks were found, else UNPARSEABLE
     message: str = ""
@@ -252,8 +259,9 @@ class GroundingQuery(Message):
     """Planner -> reasoner (queryable ``fetch/<robot>/ground``): rank the candidates for
     ``target`` among ``furniture`` given the chain's nodes, seen from ``entry``."""
 
-    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/1"
+    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/2"
 
+    world: str  # the trial's home (world id)
     target: str
     room: str
     nodes: list[RdtNode]
@@ -306,6 +314,9 @@ class TrialEnd(Message):
     message: str
     target_room: str = ""
     target_furniture: str = ""  # scenario id of the furniture the robot chose
+    # the planner grounded in its own process because the reasoner did not answer
+    # (only with ``--local-grounding``; off by default)
+    local_grounding: bool = False
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -335,6 +346,7 @@ class TrialRecord(Message):
     MAX_BYTES: ClassVar[int] = 64 * KIB
 
     id: str
+    world: str
     scenario: str
     text: str
     mode: str
@@ -355,6 +367,7 @@ class TrialRecord(Message):
     instruction: str = ""  # how / where, when the corpus says
     landmark: str = ""  # none / goal / path, when the corpus says
     frame_ambiguous: bool = False  # the corpus marks the description frame-ambiguous
+    local_grounding: bool = False  # the planner grounded locally (the reasoner was down)
 
 
 @dataclass(frozen=True, kw_only=True)

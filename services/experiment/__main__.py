@@ -1,12 +1,13 @@
 """``python -m services.experiment``: fetch trials through the real service mesh.
 
 By default it starts the mesh itself (an embedded router on a free loopback port plus the
-six services, as ``deploy/mesh.toml`` lists them), runs the trials, and stops the mesh;
+six services, as ``deploy/graph.yaml`` lists them), runs the trials, and stops the mesh;
 ``--router ENDPOINT`` uses a mesh that is already up instead.
 
 - One trial: ``--text`` (and ``--scenario``); its record is appended to OUT/trials.jsonl.
 - A corpus: ``--corpus FILE.jsonl`` (one JSON object per line: id, scenario, text, and
-  optionally instruction how/where, landmark none/goal/path, gold.frame_ambiguous). Per
+  optionally world (a home's id: its file's stem, found in ``--homes``), instruction
+  how/where, landmark none/goal/path, gold.frame_ambiguous). Per
   mode, OUT/<mode>/ gets trials.jsonl (one flushed line per trial), report.md and
   report.csv (the paper's Tables III-VII beside ours, and SPL) and PNG plots.
 ``--mode both`` runs the paper mode (object withheld: the corpus's ``withheld`` text when
@@ -28,15 +29,18 @@ from pathlib import Path
 from tqdm import tqdm
 
 from services.experiment import plots, report
-from services.experiment.client import MeshClient, TrialRequest, trial_record
-from services.experiment.inprocess import run_local
+from services.experiment.client import MeshClient
+from services.experiment.inprocess import InMemoryMesh
 from services.experiment.shortest import shortest_to_view_m
+from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import wait_alive
 from services.mesh.processes import Launcher
 from shared.bus import open_client
 from shared.codec import to_dict
-from shared.schema import Pose, TrialRecord
-from shared.world import DEFAULT_WORLD, World, load_world_or_exit
+from shared.errors import CorpusError, UnknownId, WorldFileError
+from shared.schema import TrialRecord
+from shared.world import DEFAULT_WORLD
+from shared.worlds import Worlds
 
 DEFAULT_TEXT = (
     "the fork is in the living room on the right on the table to the right side behind the couch"
@@ -50,13 +54,8 @@ def free_endpoint() -> str:
         return f"tcp/127.0.0.1:{s.getsockname()[1]}"
 
 
-class CorpusError(ValueError):
-    pass
-
-
-def load_corpus(path: Path, mode: str, world: World) -> list[TrialRequest]:
+def load_corpus(path: Path, mode: str, worlds: Worlds) -> list[TrialRequest]:
     """Trial requests from a JSONL corpus; a broken line is a clear error naming it."""
-    scenarios = {s.id for s in world.scenarios}
     reqs: list[TrialRequest] = []
     seen: set[str] = set()
     try:
@@ -70,10 +69,13 @@ def load_corpus(path: Path, mode: str, world: World) -> list[TrialRequest]:
             rec = json.loads(line)
             rid, scenario = str(rec["id"]), str(rec["scenario"])
             text = str(rec["withheld"] if mode == "paper" and rec.get("withheld") else rec["text"])
+            world_id = str(rec.get("world") or worlds.default)
         except (ValueError, KeyError, TypeError) as exc:
             raise CorpusError(f"{path}:{n}: bad record ({type(exc).__name__}: {exc})") from None
-        if scenario not in scenarios:
-            raise CorpusError(f"{path}:{n}: unknown scenario {scenario!r}")
+        try:
+            worlds.get(world_id).scenario(scenario)
+        except (UnknownId, WorldFileError) as exc:
+            raise CorpusError(f"{path}:{n}: {exc}") from None
         if rid in seen:
             raise CorpusError(f"{path}:{n}: duplicate id {rid!r}")
         seen.add(rid)
@@ -84,6 +86,7 @@ def load_corpus(path: Path, mode: str, world: World) -> list[TrialRequest]:
                 scenario=scenario,
                 text=text,
                 mode=mode,
+                world=world_id,
                 instruction=str(rec.get("instruction", "")),
                 landmark=str(rec.get("landmark", "")),
                 frame_ambiguous=bool(
@@ -96,6 +99,7 @@ def load_corpus(path: Path, mode: str, world: World) -> list[TrialRequest]:
 
 def run_trials(
     router: str,
+    default_world: str,
     reqs: list[TrialRequest],
     robots: int,
     out_file: Path,
@@ -114,7 +118,7 @@ def run_trials(
         with open(out_file, "a", encoding="utf-8") as out:
 
             def worker(robot: str) -> None:
-                client = MeshClient(session, robot)
+                client = MeshClient(session, robot, default_world)
                 try:
                     while True:
                         try:
@@ -153,33 +157,19 @@ def record_line(rec: TrialRecord) -> dict:
     return line
 
 
-def run_in_process(world: World, reqs: list[TrialRequest], out_file: Path) -> list[dict]:
-    """The same trials without Zenoh, one process (for comparison and benchmarks)."""
+def run_in_process(worlds: Worlds, reqs: list[TrialRequest], out_file: Path) -> list[dict]:
+    """The same trials on the in-memory bus: the same nodes in one process, no Zenoh."""
     records = []
-    with open(out_file, "a", encoding="utf-8") as out:
-        for req in reqs:
-            t0 = time.monotonic()
-            r = run_local(world, req.scenario, req.text, req.mode, trial=req.trial_id)
-            last = r.odometry[-1]
-            pose = Pose(x_m=last.x_m, y_m=last.y_m, yaw_rad=last.yaw_rad)
-            line = record_line(
-                trial_record(
-                    req,
-                    "in-process",
-                    r.odometry,
-                    r.status,
-                    r.message,
-                    r.success,
-                    pose,
-                    r.objects_in_view,
-                    r.target_room,
-                    r.target_furniture,
-                    time.monotonic() - t0,
-                )
-            )
-            out.write(json.dumps(line) + "\n")
-            out.flush()
-            records.append(line)
+    mesh = InMemoryMesh(worlds)
+    try:
+        with open(out_file, "a", encoding="utf-8") as out:
+            for req in reqs:
+                line = record_line(mesh.run(req))
+                out.write(json.dumps(line) + "\n")
+                out.flush()
+                records.append(line)
+    finally:
+        mesh.close()
     return records
 
 
@@ -206,28 +196,35 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--robots", type=int, default=1, help="robots running at once")
     p.add_argument("--out", type=Path, default=Path("results/experiment"))
     p.add_argument("--router", default=None, help="use a running mesh at this endpoint")
-    p.add_argument("--world", type=Path, default=DEFAULT_WORLD)
+    p.add_argument("--world", type=Path, default=DEFAULT_WORLD, help="the default home")
+    p.add_argument("--homes", type=Path, default=None, help="a folder of more homes (by stem)")
     p.add_argument("--trial-timeout-s", type=float, default=120.0, help="wall time per trial")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument(
         "--in-process",
         action="store_true",
-        help="run the services' logic in this process, without Zenoh (comparison)",
+        help="run the mesh's nodes in this process on the in-memory bus, without Zenoh",
     )
     args = p.parse_args(argv)
     if args.robots < 1:
         p.error("--robots must be at least 1")
-    world = load_world_or_exit(args.world)
+    worlds = Worlds(args.world, args.homes)
+    try:
+        world = worlds.load_default()
+    except WorldFileError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     modes = ["paper", "verified"] if args.mode == "both" else [args.mode]
     stamp = time.strftime("%Y%m%dT%H%M%S", time.gmtime())
     plans: list[tuple[str, list[TrialRequest]]] = []
     try:
         for mode in modes:
             if args.corpus:
-                reqs = load_corpus(args.corpus, mode, world)
+                reqs = load_corpus(args.corpus, mode, worlds)
             else:
                 if args.scenario not in {s.id for s in world.scenarios}:
-                    raise CorpusError(f"unknown scenario {args.scenario!r}")
+                    known = ", ".join(s.id for s in world.scenarios)
+                    raise CorpusError(f"unknown scenario {args.scenario!r} (known: {known})")
                 reqs = [
                     TrialRequest(
                         id=args.scenario,
@@ -252,6 +249,7 @@ def main(argv: list[str] | None = None) -> int:
             run_dir=args.out / "mesh",
             recordings=(args.out / "recordings").resolve(),
             world=args.world,
+            homes=args.homes,
         )
         launcher.start()
         expected = launcher.expected()
@@ -277,10 +275,11 @@ def main(argv: list[str] | None = None) -> int:
                 out_dir, out_file = args.out, args.out / "trials.jsonl"
             t0 = time.monotonic()
             if args.in_process:
-                records = run_in_process(world, reqs, out_file)
+                records = run_in_process(worlds, reqs, out_file)
             else:
                 records = run_trials(
                     router,
+                    worlds.default,
                     reqs,
                     args.robots,
                     out_file,
@@ -300,7 +299,10 @@ def main(argv: list[str] | None = None) -> int:
                 continue
             order = {r.id: i for i, r in enumerate(reqs)}
             records.sort(key=lambda r: order[r["id"]])
-            shortest = {s.id: shortest_to_view_m(world, s.id) for s in world.scenarios}
+            shortest = {
+                (r.world, r.scenario): shortest_to_view_m(worlds.get(r.world), r.scenario)
+                for r in reqs
+            }
             md, rows = report.build(records, mode, shortest, wall_s=wall)
             how = (
                 "in one process without Zenoh"

@@ -1,103 +1,113 @@
-"""The same trial as the mesh runs, in one process without Zenoh (for tests and benchmarks).
+"""The mesh in one process: the graph's nodes on the in-memory lock-step bus.
 
-It chains the services' own pure logic exactly as the bus does: chunker -> translator ->
-per tick (simulator -> perception oracle -> behaviour) -> the oracle's snapshot verdict.
+The very node objects the service processes run (``deploy/graph.yaml`` names their classes),
+wired by :class:`shared.memory_bus.MemoryBus`, with every message through the msgpack codec;
+a trial is followed by the same :class:`~services.experiment.watch.TrialWatch` the Zenoh
+client uses. There is no second chain of the services' logic here.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import dataclasses
+import time
+from pathlib import Path
 
-from services.parser.chunker import chunk_text
-from services.parser.vocabulary import Names
-from services.perception.oracle import Oracle
-from services.planner.behaviour import FetchBehaviour
-from services.reasoner.grounding import ground
-from services.reasoner.translator import Translation, Translator
-from services.simulator.trials import Simulator
+from services.experiment.watch import TrialRequest, TrialWatch
 from shared import keys
-from shared.schema import Odometry, Status, TrialEnd, TrialStart, VelocityCommand
-from shared.world import World
+from shared.graph import Graph, load_graph
+from shared.memory_bus import MemoryBus
+from shared.node import Node
+from shared.schema import Instruction, Status, TrialEnd, TrialRecord
+from shared.worlds import Worlds
+
+NODES = ("parser", "reasoner", "planner", "simulator", "perception")
 
 
-@dataclass
-class LocalTrial:
-    status: str
-    message: str
-    odometry: list[Odometry]
-    target_room: str
-    target_furniture: str
-    objects_in_view: list[str]
-    success: bool
-
-
-def run_local(
-    world: World,
-    scenario: str,
-    text: str,
-    mode: str = "paper",
+def build_nodes(
+    graph: Graph,
+    worlds: Worlds,
     max_sim_s: float = 300.0,
-    robot: str = "local",
-    trial: str = "t",
-) -> LocalTrial:
-    chunks = chunk_text(text, Names.from_world(world))
-    t = (
-        Translator(world).translate(chunks.chunks, text)
-        if chunks.ok
-        else Translation(Status.UNPARSEABLE, chunks.message, instruction_kind="")
-    )
+    recordings: Path | None = None,
+    without: tuple[str, ...] = (),
+) -> list[Node]:
+    """The mesh's nodes, as the service processes build them (the recorder with
+    ``recordings``); ``without`` leaves some out (a mesh with a node down)."""
+    args = {
+        "parser": lambda cls: cls(worlds),
+        "reasoner": lambda cls: cls(worlds),
+        "planner": lambda cls: cls(worlds),
+        "simulator": lambda cls: cls(worlds, max_sim_s),
+        "perception": lambda cls: cls(worlds),
+    }
+    nodes = [args[n](graph.node(n).node_class()) for n in NODES if n not in without]
+    if recordings is not None and "recorder" not in without:
+        from services.recorder.rerun_log import Recorder  # the runner may load what it runs
 
-    def local_ground(target, nodes, furniture, entry, room_id, current, probes=None):
-        room = world.room(room_id)
-        return ground(
-            target,
-            nodes,
-            furniture,
-            entry,
-            room.bounds,
-            current,
-            lambda f: room.contains(f.center_x_m, f.center_y_m),
-            probes,
-        )
+        recorder = Recorder(recordings, worlds.load_default(), sparse=True, worlds=worlds)
+        nodes.append(graph.node("recorder").node_class()(recorder))
+    return nodes
 
-    behaviour = FetchBehaviour(world, t.chain(robot, trial), mode, local_ground)
-    simulator, oracle = Simulator(world, scenario, max_sim_s), Oracle(world, scenario)
-    start = TrialStart(robot=robot, trial=trial, text=text, scenario=scenario, mode=mode)
-    oracle.start_trial(robot, start)
-    publications = simulator.start(robot, start)
-    odom: list[Odometry] = []
-    end: TrialEnd | None = None
-    while end is None:
-        for stream, msg in publications:
-            if stream == keys.ODOM:
-                odom.append(msg)
-            elif stream == keys.TRIAL_END:
-                end = msg  # the simulator's time budget ran out
-        if end is not None:
-            break
-        percepts = oracle.percepts(robot, odom[-1])
-        v, w = behaviour.step(percepts)
-        if behaviour.outcome is not None:
-            end = behaviour.outcome.trial_end(robot, trial, percepts.stamp_s)
-            break
-        publications = simulator.command(
-            robot,
-            VelocityCommand(
-                robot=robot,
-                trial=trial,
-                stamp_s=percepts.stamp_s,
-                tick=percepts.tick,
-                v_mps=v,
-                w_radps=w,
-            ),
+
+class InMemoryMesh:
+    """Runs trials one after another on one in-memory bus (its nodes keep their state
+    between trials, as the services do)."""
+
+    def __init__(
+        self,
+        worlds: Worlds,
+        max_sim_s: float = 300.0,
+        recordings: Path | None = None,
+        without: tuple[str, ...] = (),
+        graph: Graph | None = None,
+    ) -> None:
+        self.worlds = worlds
+        graph = graph or load_graph()
+        self.bus = MemoryBus(graph, build_nodes(graph, worlds, max_sim_s, recordings, without))
+        self._watch: TrialWatch | None = None
+        self.bus.tap(self._on)
+
+    def _on(self, key_expr: str, payload: bytes) -> None:
+        if self._watch is not None:
+            self._watch.on_sample(key_expr, payload)
+
+    def run(self, req: TrialRequest, robot: str = "robot1") -> TrialRecord:
+        watch = self._watch = TrialWatch(robot=robot, trial=req.trial_id)
+        world = req.world or self.worlds.default
+        t0 = time.monotonic()
+        ins = Instruction(
+            robot=robot,
+            trial=req.trial_id,
+            text=req.text,
+            world=world,
+            scenario=req.scenario,
+            mode=req.mode,
         )
-    snap = oracle.snapshot(robot, end)
-    return LocalTrial(
-        snap.status,
-        snap.message,
-        odom,
-        end.target_room,
-        end.target_furniture,
-        list(snap.objects_in_view),
-        snap.success,
-    )
+        self.bus.publish(robot, keys.INSTRUCTION, ins)
+        self.bus.run()
+        lost = ""
+        if not watch.done:  # nothing in flight and no outcome: a node refused or failed
+            lost = (
+                f"the trial stopped at tick {watch.last_tick()} with nothing in flight "
+                "(a node refused a message or is missing; see its error events)"
+            )
+            if watch.end is None:
+                last = watch.odom[-1] if watch.odom else None
+                end = TrialEnd(
+                    robot=robot,
+                    trial=req.trial_id,
+                    stamp_s=last.stamp_s if last else 0.0,
+                    status=Status.ABORTED,
+                    message="the runner stopped a trial that had no outcome",
+                )
+                self.bus.publish(robot, keys.TRIAL_END, end)
+                self.bus.run()
+        record = watch.record(req, world, time.monotonic() - t0, lost)
+        self.bus.publish(robot, keys.TRIAL_RECORD, record)
+        self.bus.run()
+        if watch.recording is not None:
+            record = dataclasses.replace(record, recording=watch.recording.path)
+        self._watch = None
+        return record
+
+    def close(self) -> None:
+        self.bus.close()

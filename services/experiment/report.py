@@ -49,7 +49,10 @@ def _pct(records: list[dict], pred: Callable[[dict], bool]) -> tuple[float, int,
 
 
 def build(
-    records: list[dict], mode: str, shortest: dict[str, float], wall_s: float | None = None
+    records: list[dict],
+    mode: str,
+    shortest: dict[tuple[str, str], float],
+    wall_s: float | None = None,
 ) -> tuple[str, list[Row]]:
     """(Markdown, CSV rows) for one run's records (one dict per trials.jsonl line)."""
     rows: list[Row] = []
@@ -158,7 +161,7 @@ def build(
         value = (
             spl(
                 [bool(r["success"]) for r in sel],
-                [shortest[r["scenario"]] for r in sel],
+                [shortest[(r["world"], r["scenario"])] for r in sel],
                 [r["path_length_m"] for r in sel],
             )
             if sel

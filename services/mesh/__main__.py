@@ -7,8 +7,10 @@ import json
 import sys
 import time
 
-from services.mesh.processes import DEFAULT_RUN_DIR, Launcher, load_mesh, stop_pids
+from services.mesh.processes import DEFAULT_RUN_DIR, Launcher, stop_pids
 from shared.bus import open_client, router_endpoint
+from shared.graph import load_graph
+from shared.world import DEFAULT_WORLD
 
 
 def alive_services(router: str) -> set[str]:
@@ -42,6 +44,11 @@ def main(argv: list[str] | None = None) -> int:
     sub = parser.add_subparsers(dest="cmd", required=True)
     up = sub.add_parser("up", help="start the router and the services in the background")
     up.add_argument("--port", type=int, default=7447)
+    up.add_argument("--world", default=str(DEFAULT_WORLD), help="the default home's world file")
+    up.add_argument("--homes", default="", help="a folder of more homes a trial may name")
+    up.add_argument(
+        "--scenario", default="", help="scenario of a plain-text instruction (the zenoh CLI)"
+    )
     sub.add_parser("down", help="stop what 'up' started")
     st = sub.add_parser("status", help="which services are alive (liveliness tokens)")
     st.add_argument("--router", default=None)
@@ -49,15 +56,16 @@ def main(argv: list[str] | None = None) -> int:
     lg.add_argument("-n", type=int, default=20)
     args = parser.parse_args(argv)
     pid_file = DEFAULT_RUN_DIR / "mesh.json"
-    _, services = load_mesh()
-    expected = [s.name for s in services]
+    expected = [n.id for n in load_graph().launched]
 
     if args.cmd == "up":
         if pid_file.exists():
             print(f"mesh already up ({pid_file}); run 'make down' first", file=sys.stderr)
             return 1
         endpoint = f"tcp/127.0.0.1:{args.port}"
-        launcher = Launcher(endpoint)
+        launcher = Launcher(
+            endpoint, world=args.world, homes=args.homes or None, scenario=args.scenario
+        )
         launcher.start()
         alive = wait_alive(endpoint, expected)
         missing = sorted(set(expected) - alive)
@@ -88,7 +96,7 @@ def main(argv: list[str] | None = None) -> int:
         for name in expected:
             print(f"{name:12s} {'alive' if name in alive else 'MISSING'}")
         for name in sorted(alive - set(expected)):
-            print(f"{name:12s} alive (not in deploy/mesh.toml)")
+            print(f"{name:12s} alive (not in deploy/graph.yaml)")
         return 0 if set(expected) <= alive else 1
     if args.cmd == "logs":
         for log in sorted((DEFAULT_RUN_DIR / "logs").glob("*.log")):

@@ -1,4 +1,4 @@
-"""The process list (``deploy/mesh.toml``) and a launcher for it; no Zenoh here."""
+"""A launcher for the processes of the graph file (``deploy/graph.yaml``); no Zenoh here."""
 
 from __future__ import annotations
 
@@ -7,37 +7,28 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import time
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
+from shared.graph import Graph, load_graph
 from shared.world import DEFAULT_WORLD
 
 REPO = Path(__file__).resolve().parents[2]
-DEFAULT_MESH = REPO / "deploy" / "mesh.toml"
 DEFAULT_RUN_DIR = REPO / ".run"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ProcessSpec:
     name: str
-    module: str
-    args: tuple[str, ...]
-
-    def command(self, **values: str) -> list[str]:
-        return [sys.executable, "-m", self.module, *(a.format(**values) for a in self.args)]
+    command: tuple[str, ...]
 
 
-def load_mesh(path: Path = DEFAULT_MESH) -> tuple[ProcessSpec, list[ProcessSpec]]:
-    """(router, services) from the process list."""
-    data = tomllib.loads(path.read_text(encoding="utf-8"))
-    router = ProcessSpec("router", data["router"]["module"], tuple(data["router"]["args"]))
-    services = [
-        ProcessSpec(s["name"], s["module"], tuple(s.get("args", []))) for s in data["service"]
-    ]
-    return router, services
+def mesh_processes(graph: Graph, **values: str) -> tuple[ProcessSpec, list[ProcessSpec]]:
+    """(router, launched nodes) of the graph file, placeholders filled from ``values``."""
+    router = ProcessSpec(name="router", command=tuple(graph.router_command(**values)))
+    nodes = [ProcessSpec(name=n.id, command=tuple(n.command(**values))) for n in graph.launched]
+    return router, nodes
 
 
 class Launcher:
@@ -49,7 +40,9 @@ class Launcher:
         run_dir: Path = DEFAULT_RUN_DIR,
         recordings: Path | None = None,
         world: Path = DEFAULT_WORLD,
-        mesh_file: Path = DEFAULT_MESH,
+        homes: Path | None = None,
+        scenario: str = "",
+        graph: Graph | None = None,
         with_router: bool = True,
     ) -> None:
         self.run_dir = Path(run_dir)
@@ -57,8 +50,10 @@ class Launcher:
             "router": router_endpoint,
             "recordings": str(recordings or self.run_dir / "recordings"),
             "world": str(world),
+            "homes": str(homes or ""),
+            "scenario": scenario,
         }
-        self.router, self.services = load_mesh(mesh_file)
+        self.router, self.services = mesh_processes(graph or load_graph(), **self.values)
         self.with_router = with_router
         self.procs: dict[str, subprocess.Popen] = {}
 
@@ -77,7 +72,7 @@ class Launcher:
                 continue
             with open(self.log_path(spec.name), "ab") as log:
                 self.procs[spec.name] = subprocess.Popen(
-                    spec.command(**self.values),
+                    list(spec.command),
                     cwd=REPO,
                     stdout=log,
                     stderr=subprocess.STDOUT,
@@ -90,6 +85,9 @@ class Launcher:
             json.dumps(
                 {
                     "router": self.values["router"],
+                    "world": self.values["world"],
+                    "homes": self.values["homes"],
+                    "scenario": self.values["scenario"],
                     "pids": {name: p.pid for name, p in self.procs.items()},
                 },
                 indent=1,

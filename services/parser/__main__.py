@@ -10,11 +10,12 @@ import argparse
 import json
 
 from services.parser.chunker import chunk_text
-from services.parser.service import ParserService
+from services.parser.node import ParserNode
 from services.parser.vocabulary import Names
-from shared.bus import Service, add_bus_arguments, setup_logging
+from shared.bus import add_bus_arguments, setup_logging
 from shared.codec import to_dict
-from shared.world import DEFAULT_WORLD, load_world_or_exit
+from shared.runtime import Runtime
+from shared.worlds import add_world_arguments, worlds_or_exit
 
 
 def _pretty(chunks, depth: int = 0) -> list[str]:
@@ -33,10 +34,19 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("text", nargs="?", help="a description to chunk (omit to serve)")
     parser.add_argument("--pretty", action="store_true", help="readable indented tree")
-    parser.add_argument("--world", default=str(DEFAULT_WORLD))
+    add_world_arguments(parser)
+    parser.add_argument(
+        "--scenario",
+        default="",
+        help="scenario of the default home for an instruction that names none (plain text)",
+    )
     add_bus_arguments(parser)
     args = parser.parse_args(argv)
-    world = load_world_or_exit(args.world)
+    worlds = worlds_or_exit(args, "parser")
+    world = worlds.load_default()
+    if args.scenario and args.scenario not in {s.id for s in world.scenarios}:
+        known = ", ".join(s.id for s in world.scenarios)
+        parser.error(f"unknown scenario {args.scenario!r} of {worlds.default} (known: {known})")
     if args.text is not None:
         result = chunk_text(args.text, Names.from_world(world))
         if args.pretty:
@@ -56,9 +66,7 @@ def main(argv: list[str] | None = None) -> int:
             )
         return 0 if result.ok else 1
     setup_logging(args.log_level)
-    service = Service("parser", args.router, args.zenoh_config)
-    ParserService(service, world)
-    service.run()
+    Runtime([ParserNode(worlds, args.scenario)], args.router, args.zenoh_config).run()
     return 0
 
 

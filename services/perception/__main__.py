@@ -1,4 +1,4 @@
-"""``python -m services.perception [--world FILE] [--scenario fork] [--router ...]``.
+"""``python -m services.perception [--world FILE] [--homes DIR] [--router ...]``.
 
 The perception oracle: publishes ``percepts`` for every ``odom`` tick and the
 ``trial/snapshot`` (which decides success) for every ``trial/end``; serves until SIGTERM.
@@ -8,29 +8,20 @@ from __future__ import annotations
 
 import argparse
 
-from services.perception.service import PerceptionService
+from services.perception.node import PerceptionNode
 from shared.bus import add_bus_arguments, setup_logging
-from shared.world import DEFAULT_WORLD, WorldFileError, load_world
+from shared.runtime import Runtime
+from shared.worlds import add_world_arguments, worlds_or_exit
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m services.perception", description=__doc__)
-    parser.add_argument("--world", default=str(DEFAULT_WORLD), help="fetch-world/1 YAML file")
-    parser.add_argument(
-        "--scenario", default="fork", help="scenario of a robot until its TrialStart names one"
-    )
+    add_world_arguments(parser)
     add_bus_arguments(parser)
     args = parser.parse_args(argv)
     setup_logging(args.log_level)
-    try:
-        world = load_world(args.world)
-    except WorldFileError as exc:
-        parser.error(str(exc))
-    try:
-        world.scenario(args.scenario)
-    except KeyError as exc:
-        parser.error(str(exc.args[0]))
-    PerceptionService(world, args.scenario, router=args.router, config_file=args.zenoh_config).run()
+    worlds = worlds_or_exit(args, "perception")
+    Runtime([PerceptionNode(worlds)], args.router, args.zenoh_config).run()
     return 0
 
 

@@ -1,10 +1,10 @@
 """Per-robot state of the perception oracle (pure logic, no bus): messages in, messages out.
 
-Each robot has a scenario (``TrialStart.scenario``; "" keeps the current one) and the pose of
-its last odometry tick. Every odometry tick yields one :class:`~shared.schema.Percepts` with
-that tick's pose (also when nothing is in view: the planner runs on it); a
-:class:`~shared.schema.TrialEnd` yields the :class:`~shared.schema.SensorSnapshot` taken at the
-last pose (the world's start pose when the trial has had no odometry yet).
+Each robot has the home and scenario of its trial (``TrialStart.world``, ``.scenario``) and
+the pose of its last odometry tick. Every odometry tick yields one ``Percepts`` with that
+tick's pose (also when nothing is in view: the planner runs on it); a ``TrialEnd`` yields the
+``SensorSnapshot`` taken at the last pose (the world's start pose when the trial has had no
+odometry yet).
 """
 
 from __future__ import annotations
@@ -16,14 +16,12 @@ from services.perception.snapshot import Caption, render_png
 from services.perception.visibility import scene_for
 from shared.schema import Odometry, Percepts, SensorSnapshot, TrialEnd, TrialStart
 from shared.world import World
-
-
-class UnknownScenario(KeyError):
-    """A TrialStart names a scenario the world does not have."""
+from shared.worlds import Worlds
 
 
 @dataclass
 class RobotState:
+    world: World
     scenario: str
     trial: str = ""
     pose: tuple[float, float, float] | None = None  # (x_m, y_m, yaw_rad) of the last tick
@@ -31,35 +29,26 @@ class RobotState:
 
 
 class Oracle:
-    def __init__(self, world: World, default_scenario: str) -> None:
-        world.scenario(default_scenario)  # KeyError for an unknown default
-        self.world = world
-        self.default_scenario = default_scenario
+    def __init__(self, worlds: Worlds) -> None:
+        self.worlds = worlds
         self.robots: dict[str, RobotState] = {}
 
-    def state(self, robot: str) -> RobotState:
-        st = self.robots.get(robot)
-        if st is None:
-            st = self.robots[robot] = RobotState(scenario=self.default_scenario)
-        return st
+    def state(self, robot: str) -> RobotState | None:
+        return self.robots.get(robot)
 
     def start_trial(self, robot: str, msg: TrialStart) -> None:
-        """Adopt the trial's scenario; :class:`UnknownScenario` leaves the state unchanged."""
-        st = self.state(robot)
-        if msg.scenario:
-            try:
-                self.world.scenario(msg.scenario)
-            except KeyError as exc:
-                raise UnknownScenario(str(exc.args[0])) from None
-            st.scenario = msg.scenario
-        st.trial = msg.trial
-        if st.pose_trial != msg.trial:  # the new trial's odometry may already have arrived
-            st.pose, st.pose_trial = None, ""
+        """Adopt the trial's home and scenario; an unknown one raises its typed error
+        (:class:`~shared.errors.UnknownWorld`, :class:`~shared.errors.UnknownScenario`) and
+        leaves the robot without a trial."""
+        self.robots.pop(robot, None)
+        world = self.worlds.get(msg.world)
+        world.scenario(msg.scenario)
+        self.robots[robot] = RobotState(world=world, scenario=msg.scenario, trial=msg.trial)
 
     def percepts(self, robot: str, odom: Odometry) -> Percepts:
-        st = self.state(robot)
+        st = self.robots[robot]
         st.pose, st.pose_trial = (odom.x_m, odom.y_m, odom.yaw_rad), odom.trial
-        furniture, objects = scene_for(self.world, st.scenario).perceive(
+        furniture, objects = scene_for(st.world, st.scenario).perceive(
             odom.x_m, odom.y_m, odom.yaw_rad
         )
         return Percepts(
@@ -75,18 +64,18 @@ class Oracle:
         )
 
     def snapshot(self, robot: str, end: TrialEnd) -> SensorSnapshot:
-        st = self.state(robot)
-        r = self.world.robot
+        st = self.robots[robot]
+        r = st.world.robot
         x, y, yaw = st.pose if st.pose is not None else (r.start_x_m, r.start_y_m, r.start_yaw_rad)
-        furniture, objects = scene_for(self.world, st.scenario).perceive(x, y, yaw)
-        target = self.world.scenario(st.scenario).target
+        furniture, objects = scene_for(st.world, st.scenario).perceive(x, y, yaw)
+        target = st.world.scenario(st.scenario).target
         furniture_ids = [f.id for f in furniture]
         object_names = [o.name for o in objects]
         verdict = judge(
             end.status, end.message, target.object, target.on, end.target_furniture, object_names
         )
         png = render_png(
-            self.world,
+            st.world,
             st.scenario,
             x,
             y,

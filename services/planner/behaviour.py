@@ -24,7 +24,7 @@ import numpy as np
 from services.planner import control
 from services.planner.coverage import Coverage
 from services.planner.viewpoints import sees_top, viewpoints
-from shared.errors import QueryError, UnknownId
+from shared.errors import GroundingRefused, QueryError, UnknownId
 from shared.geometry import Box, pose_of, wrap_angle
 from shared.grounding import Candidate, Grounding, box_of, candidate_order, matches
 from shared.moves import LOOK_AHEAD_M, predict_pose, step_limit_m, toward_heading
@@ -140,7 +140,7 @@ class FetchBehaviour:
             self.outcome = stop.value
         except QueryError as exc:  # the reasoner did not answer: say so, never guess
             self.outcome = Outcome(Status.ABORTED, f"grounding failed: {exc}")
-        except UnknownId as exc:  # the chain names something this world lacks
+        except (UnknownId, GroundingRefused) as exc:  # the chain names what this home lacks
             self.outcome = Outcome(Status.UNGROUNDED, f"this home has no such place: {exc}")
         self.view.subtask, self.view.behaviour = Subtask.DONE, "stopped"
         return (0.0, 0.0)

@@ -8,21 +8,23 @@ import json
 
 from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
-from services.reasoner.service import ReasonerService
+from services.reasoner.node import ReasonerNode
 from services.reasoner.translator import Translator
-from shared.bus import Service, add_bus_arguments, setup_logging
+from shared.bus import add_bus_arguments, setup_logging
 from shared.codec import to_dict
+from shared.runtime import Runtime
 from shared.schema import Status
-from shared.world import DEFAULT_WORLD, load_world_or_exit
+from shared.worlds import add_world_arguments, worlds_or_exit
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m services.reasoner", description=__doc__)
     parser.add_argument("text", nargs="?", help="a description to translate (omit to serve)")
-    parser.add_argument("--world", default=str(DEFAULT_WORLD))
+    add_world_arguments(parser)
     add_bus_arguments(parser)
     args = parser.parse_args(argv)
-    world = load_world_or_exit(args.world)
+    worlds = worlds_or_exit(args, "reasoner")
+    world = worlds.load_default()
     if args.text is not None:
         chunks = chunk_text(args.text, Names.from_world(world))
         t = Translator(world).translate(chunks.chunks, args.text) if chunks.ok else None
@@ -42,9 +44,7 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(out, indent=1))
         return 0 if t and t.status == Status.RUNNING else 1
     setup_logging(args.log_level)
-    service = Service("reasoner", args.router, args.zenoh_config)
-    ReasonerService(service, world)
-    service.run()
+    Runtime([ReasonerNode(worlds)], args.router, args.zenoh_config).run()
     return 0
 
 

@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import argparse
 
+from services.recorder.node import RecorderNode
 from services.recorder.rerun_log import Recorder
-from services.recorder.service import RecorderService
-from shared.bus import Service, add_bus_arguments, setup_logging
-from shared.world import DEFAULT_WORLD, load_world_or_exit
+from shared.bus import add_bus_arguments, setup_logging
+from shared.runtime import Runtime
+from shared.worlds import add_world_arguments, worlds_or_exit
 
 DEFAULT_OUT_DIR = "results/recordings"
 
@@ -27,11 +28,7 @@ def main(argv: list[str] | None = None) -> int:
         default=DEFAULT_OUT_DIR,
         help=f"folder of the .rrd files (default {DEFAULT_OUT_DIR})",
     )
-    parser.add_argument(
-        "--world",
-        default=str(DEFAULT_WORLD),
-        help="world file whose map is drawn in every recording",
-    )
+    add_world_arguments(parser)
     parser.add_argument(
         "--every-tick",
         action="store_true",
@@ -40,10 +37,12 @@ def main(argv: list[str] | None = None) -> int:
     )
     add_bus_arguments(parser)
     args = parser.parse_args(argv)
-    world = load_world_or_exit(args.world)
+    worlds = worlds_or_exit(args, "recorder")
     setup_logging(args.log_level)
-    service = Service("recorder", args.router, args.zenoh_config)
-    RecorderService(service, Recorder(args.out_dir, world, sparse=not args.every_tick)).run()
+    recorder = Recorder(
+        args.out_dir, worlds.load_default(), sparse=not args.every_tick, worlds=worlds
+    )
+    Runtime([RecorderNode(recorder)], args.router, args.zenoh_config).run()
     return 0
 
 

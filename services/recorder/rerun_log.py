@@ -25,9 +25,10 @@ from services.recorder.raw_samples import RAW_MAX_BYTES
 from services.recorder.recording_file import RecordingFile
 from services.recorder.streams import decoder_for, is_error_stream
 from shared import keys
-from shared.codec import DecodeError
+from shared.errors import DecodeError, UnknownId, WorldFileError
 from shared.schema import ErrorEvent, Message, RecordingSaved, TrialRecord, TrialStart
 from shared.world import World
+from shared.worlds import Worlds
 
 UNKNOWN_ROBOT = "unknown"
 
@@ -58,9 +59,11 @@ class Recorder:
         world: World | None = None,
         clock: Callable[[], float] = time.time,
         sparse: bool = False,
+        worlds: Worlds | None = None,
     ) -> None:
         self.out_dir = Path(out_dir)
         self.world = world
+        self.worlds = worlds
         self.display = Display.from_world(world)
         if sparse:  # a lighter recording for long runs: sparse trajectory, percepts on change
             self.display = dataclasses.replace(
@@ -147,7 +150,9 @@ class Recorder:
         current = self.trials.get(robot)
         if isinstance(msg, TrialStart) and (current is None or current.trial != msg.trial):
             self._close_trial(robot, out)
-            self.trials[robot] = RecordingFile.open(self.out_dir, robot, msg.trial, self.world)
+            self.trials[robot] = RecordingFile.open(
+                self.out_dir, robot, msg.trial, self._world_of(msg.world)
+            )
         target = self.trials.get(robot) or self._untracked(robot)
         has_stamp = msg is not None and not isinstance(msg, ErrorEvent)
         target.set_time(seq, msg.stamp_s if has_stamp else None)
@@ -179,6 +184,15 @@ class Recorder:
                     )
         if isinstance(msg, TrialRecord) and not target.untracked and msg.trial == target.trial:
             self._close_trial(robot, out, stamp_s=msg.stamp_s)
+
+    def _world_of(self, world_id: str) -> World | None:
+        """The trial's home, drawn as the recording's map (the default when unknown)."""
+        if self.worlds is None:
+            return self.world
+        try:
+            return self.worlds.get(world_id)
+        except (UnknownId, WorldFileError):
+            return self.world
 
     def _untracked(self, robot: str) -> RecordingFile:
         f = self.untracked.get(robot)

@@ -3,21 +3,16 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
-from services.simulator.service import SimulatorService
+from services.simulator.node import SimulatorNode
 from shared.bus import add_bus_arguments, setup_logging
-from shared.world import DEFAULT_WORLD, WorldFileError, load_world
+from shared.runtime import Runtime
+from shared.worlds import add_world_arguments, worlds_or_exit
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m services.simulator", description=__doc__)
-    parser.add_argument("--world", default=str(DEFAULT_WORLD), help="fetch-world/1 YAML file")
-    parser.add_argument(
-        "--scenario",
-        default="fork",
-        help="scenario of a trial start that names none (default fork)",
-    )
+    add_world_arguments(parser)
     parser.add_argument(
         "--realtime",
         action="store_true",
@@ -35,23 +30,12 @@ def main(argv: list[str] | None = None) -> int:
     setup_logging(args.log_level)
     if not args.max_sim_s > 0:
         parser.error(f"--max-sim-s must be positive, got {args.max_sim_s}")
-    try:
-        world = load_world(args.world)
-        world.scenario(args.scenario)
-    except WorldFileError as exc:
-        print(f"simulator: {exc}", file=sys.stderr)
-        return 2
-    except KeyError as exc:
-        print(f"simulator: {exc.args[0]}", file=sys.stderr)
-        return 2
-    SimulatorService(
-        world,
-        args.scenario,
-        args.max_sim_s,
-        realtime=args.realtime,
-        router=args.router,
-        config_file=args.zenoh_config,
-    ).run()
+    worlds = worlds_or_exit(args, "simulator")
+    node = SimulatorNode(worlds, args.max_sim_s, realtime=args.realtime)
+    node.log.info(
+        "%s mode, budget %g s", "real-time" if args.realtime else "lock-step", args.max_sim_s
+    )
+    Runtime([node], args.router, args.zenoh_config).run()
     return 0
 
 

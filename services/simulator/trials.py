@@ -24,6 +24,7 @@ from services.simulator.physics import TICK_S, RobotPhysics, RobotState
 from shared import keys
 from shared.schema import Message, Odometry, Status, TrialEnd, TrialStart, VelocityCommand
 from shared.world import World
+from shared.worlds import Worlds
 
 STALE_COMMAND_S = 0.5
 
@@ -32,15 +33,12 @@ Publication = tuple[str, Message]  # (stream, message)
 log = logging.getLogger("fetch.simulator")
 
 
-class UnknownScenario(ValueError):
-    """A trial start names a scenario the world does not have."""
-
-
 @dataclass
 class RobotTrial:
     """The simulator's state of one robot."""
 
     physics: RobotPhysics
+    world: World
     scenario: str
     trial: str = ""
     tick: int = 0
@@ -54,8 +52,7 @@ class Simulator:
 
     def __init__(
         self,
-        world: World,
-        scenario: str,
+        worlds: Worlds,
         max_sim_s: float,
         lockstep: bool = True,
         tick_s: float = TICK_S,
@@ -63,8 +60,7 @@ class Simulator:
     ) -> None:
         if not max_sim_s > 0:
             raise ValueError(f"max_sim_s must be positive, got {max_sim_s}")
-        world.scenario(scenario)  # KeyError for an unknown default scenario
-        self.world, self.default_scenario = world, scenario
+        self.worlds = worlds
         self.max_sim_s, self.lockstep = max_sim_s, lockstep
         self.tick_s, self.stale_after_s = tick_s, stale_after_s
         self.max_ticks = max(1, math.ceil(max_sim_s / tick_s - 1e-9))
@@ -72,19 +68,17 @@ class Simulator:
 
     # --- messages ------------------------------------------------------------------------
     def start(self, robot: str, msg: TrialStart) -> list[Publication]:
-        """Reset ``robot`` for trial ``msg.trial``; raises :class:`UnknownScenario`."""
+        """Reset ``robot`` for trial ``msg.trial`` in the home and scenario it names; an
+        unknown one raises its typed error (``shared.errors``) and stops the robot."""
         state = self.robots.get(robot)
-        current = state.scenario if state else self.default_scenario
-        scenario = msg.scenario or current
-        try:
-            self.world.scenario(scenario)
-        except KeyError as exc:
-            if state:
-                state.running = False  # the start replaces any trial, even when it fails
-            raise UnknownScenario(exc.args[0]) from None
-        if state is None:
+        if state:
+            state.running = False  # the start replaces any trial, even when it fails
+        world = self.worlds.get(msg.world)
+        world.scenario(msg.scenario)
+        scenario = msg.scenario
+        if state is None or state.world is not world:
             state = self.robots[robot] = RobotTrial(
-                physics=RobotPhysics(self.world, self.tick_s), scenario=scenario
+                physics=RobotPhysics(world, self.tick_s), world=world, scenario=scenario
             )
         else:
             state.physics.reset()

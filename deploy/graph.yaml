@@ -1,0 +1,114 @@
+# The dataflow of the fetch mesh: every node, the streams it reads and writes (with their
+# message types, shared/schema.py), and how to start it. One file for everything:
+#   - `make up` and the experiment runner start the `command` of every node with `launch: true`;
+#   - the runtime (shared/runtime.py) subscribes a node to its `inputs` only, and refuses to
+#     publish a stream that is not among its `outputs` (every node may also publish its error
+#     events, `error/<node id>`);
+#   - the in-memory bus (shared/memory_bus.py) wires the same node objects from this file;
+#   - the README's key table and docs/protocol.md are generated from it
+#     (`python -m shared.graph docs`; a test fails when they differ).
+# Streams are the part of the key after `fetch/<robot>/`. `"**"` means every sample of every
+# robot, undecoded (the recorder). Placeholders in `args`: {router} the router endpoint,
+# {world} the default home's world file, {homes} a folder of further world files,
+# {scenario} the default scenario, {recordings} the recording folder.
+format: fetch-graph/1
+
+router:
+  module: services.router
+  args: ["--listen", "{router}"]
+
+nodes:
+  - id: parser
+    about: chunks a description and announces the trial
+    module: services.parser
+    node: services.parser.node:ParserNode
+    launch: true
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--scenario", "{scenario}"]
+    inputs:
+      instruction: Instruction  # or plain UTF-8 text (the zenoh CLI)
+    outputs:
+      trial/start: TrialStart
+      chunks: ChunkTree
+
+  - id: reasoner
+    about: translates chunks into an RDT chain; ranks candidate furniture on request
+    module: services.reasoner
+    node: services.reasoner.node:ReasonerNode
+    launch: true
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}"]
+    inputs:
+      chunks: ChunkTree
+    outputs:
+      rdt: RdtChain
+    queryables:
+      ground: [GroundingQuery, GroundingReply]
+
+  - id: planner
+    about: the two-tier behaviour model; one velocity command per percept tick
+    module: services.planner
+    node: services.planner.node:PlannerNode
+    launch: true
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}"]
+    inputs:
+      trial/start: TrialStart
+      rdt: RdtChain
+      percepts: Percepts
+    outputs:
+      cmd_vel: VelocityCommand
+      behaviour: BehaviourState
+      trial/end: TrialEnd
+    queries:
+      ground: [GroundingQuery, GroundingReply]
+
+  - id: simulator
+    about: differential-drive physics (pymunk), lock-step or real time
+    module: services.simulator
+    node: services.simulator.node:SimulatorNode
+    launch: true
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}"]
+    inputs:
+      trial/start: TrialStart
+      cmd_vel: VelocityCommand
+      trial/end: TrialEnd
+    outputs:
+      odom: Odometry
+      trial/end: TrialEnd  # on timeout
+
+  - id: perception
+    about: the perception oracle (Kinect viewing cone); judges the final snapshot
+    module: services.perception
+    node: services.perception.node:PerceptionNode
+    launch: true
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}"]
+    inputs:
+      trial/start: TrialStart
+      odom: Odometry
+      trial/end: TrialEnd
+    outputs:
+      percepts: Percepts
+      trial/snapshot: SensorSnapshot
+
+  - id: recorder
+    about: writes every sample of a trial to one Rerun .rrd file
+    module: services.recorder
+    node: services.recorder.node:RecorderNode
+    launch: true
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--out-dir", "{recordings}"]
+    inputs:
+      "**": raw
+    outputs:
+      recording: RecordingSaved
+
+  - id: runner
+    about: the experiment runner and `fetch` (a client, not launched by the mesh)
+    module: services.experiment
+    launch: false
+    inputs:
+      odom: Odometry
+      trial/end: TrialEnd
+      trial/snapshot: SensorSnapshot
+      recording: RecordingSaved
+    outputs:
+      instruction: Instruction
+      trial/record: TrialRecord
+      trial/end: TrialEnd  # ends a stalled trial (aborted)

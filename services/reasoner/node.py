@@ -1,0 +1,77 @@
+"""The reasoner node: ``chunks`` in, ``rdt`` out; answers the ``ground`` queryable.
+
+Both work in the trial's home, named by the message (``ChunkTree.world``,
+``GroundingQuery.world``); a home or room the mesh does not know is answered as
+``ungrounded`` with its name, never guessed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from services.reasoner.grounding import ground
+from services.reasoner.translator import Translation, Translator
+from shared import keys
+from shared.errors import UnknownId, WorldFileError
+from shared.grounding import to_reply
+from shared.node import Node, Out
+from shared.schema import ChunkTree, GroundingQuery, GroundingReply, Status
+from shared.worlds import Worlds
+
+
+class ReasonerNode(Node):
+    id = "reasoner"
+
+    def __init__(self, worlds: Worlds) -> None:
+        super().__init__()
+        self.worlds = worlds
+        self._translators: dict[str, Translator] = {}
+
+    def translator(self, world_id: str) -> Translator:
+        t = self._translators.get(world_id)
+        if t is None:
+            t = self._translators[world_id] = Translator(self.worlds.get(world_id))
+        return t
+
+    def answer_ground(self, q: GroundingQuery) -> GroundingReply:
+        """Rank the candidate target furniture of a node chain, in both reference frames."""
+        try:
+            room = self.worlds.get(q.world).room(q.room)
+        except (UnknownId, WorldFileError) as exc:
+            return GroundingReply(
+                robot=q.robot,
+                trial=q.trial,
+                stamp_s=q.stamp_s,
+                status=Status.UNGROUNDED,
+                message=str(exc),
+                candidates=[],
+                intrinsic=[],
+                relative=[],
+                ambiguous=False,
+                frame_sensitive=False,
+                references_seen=False,
+            )
+        if len(q.probe_x_m) != len(q.probe_y_m):
+            raise ValueError(f"{len(q.probe_x_m)} probe x values but {len(q.probe_y_m)} y values")
+        probes = np.column_stack([q.probe_x_m, q.probe_y_m]) if q.probe_x_m else None
+        g = ground(
+            q.target,
+            q.nodes,
+            q.furniture,
+            q.entry,
+            room.bounds,
+            q.current,
+            lambda f: room.contains(f.center_x_m, f.center_y_m),
+            probes,
+        )
+        return to_reply(g, q.robot, q.trial, q.stamp_s)
+
+    def on_chunks(self, tree: ChunkTree) -> list[Out]:
+        if tree.status != Status.RUNNING:
+            t = Translation(status=tree.status, message=tree.message, instruction_kind="")
+        else:
+            try:
+                t = self.translator(tree.world).translate(tree.chunks, tree.text)
+            except (UnknownId, WorldFileError) as exc:
+                t = Translation(status=Status.UNGROUNDED, message=str(exc), instruction_kind="")
+        return [(keys.RDT, t.chain(tree.robot, tree.trial, tree.stamp_s))]

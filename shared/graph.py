@@ -1,0 +1,173 @@
+"""The dataflow graph (``deploy/graph.yaml``): nodes, their streams and message types.
+
+``load_graph()`` reads and checks the file (:class:`~shared.errors.GraphFileError` names the
+node and the field); :class:`NodeSpec` answers what a node may read and write. The runtime,
+the in-memory bus, the mesh launcher and the docs all read this one file.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from shared import keys
+from shared.errors import GraphFileError, UndeclaredKey, UnknownNode
+from shared.schema import MESSAGE_TYPES, Message
+
+FORMAT = "fetch-graph/1"
+DEFAULT_GRAPH = Path(__file__).resolve().parent.parent / "deploy" / "graph.yaml"
+RAW = "raw"  # the message type of an undecoded input ("**")
+ALL = "**"
+TYPES: dict[str, type[Message]] = {t.__name__: t for t in MESSAGE_TYPES}
+
+
+@dataclass(frozen=True, kw_only=True)
+class NodeSpec:
+    id: str
+    about: str
+    module: str  # ``python -m <module>`` runs it as a process
+    node: str  # ``package.module:Class`` of the pure node ("" for an external client)
+    launch: bool
+    args: tuple[str, ...]
+    inputs: dict[str, str]  # stream -> message type name (or "raw")
+    outputs: dict[str, str]
+    queryables: dict[str, tuple[str, str]]  # stream -> (request, reply) type names
+    queries: dict[str, tuple[str, str]]
+
+    @property
+    def error_stream(self) -> str:
+        return f"{keys.ERROR}/{self.id}"
+
+    def input_type(self, stream: str) -> type[Message] | None:
+        """The message class of an input (None for a raw input)."""
+        name = self.inputs[stream]
+        return None if name == RAW else TYPES[name]
+
+    def check_output(self, stream: str) -> None:
+        """Raise :class:`UndeclaredKey` unless the node may publish ``stream``."""
+        if stream not in self.outputs and stream != self.error_stream:
+            raise UndeclaredKey(
+                f"node {self.id!r} may not publish {stream!r}: its outputs in the graph file "
+                f"are {sorted(self.outputs)} (and {self.error_stream})"
+            )
+
+    def check_query(self, stream: str) -> None:
+        if stream not in self.queries:
+            raise UndeclaredKey(
+                f"node {self.id!r} may not query {stream!r}: its queries in the graph file "
+                f"are {sorted(self.queries)}"
+            )
+
+    def command(self, **values: str) -> list[str]:
+        return [sys.executable, "-m", self.module, *(a.format(**values) for a in self.args)]
+
+    def node_class(self) -> type:
+        """The pure node class (imported by path: the runner may load what it runs)."""
+        module, _, cls = self.node.partition(":")
+        return getattr(importlib.import_module(module), cls)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Graph:
+    router_module: str
+    router_args: tuple[str, ...]
+    nodes: tuple[NodeSpec, ...]
+
+    def node(self, node_id: str) -> NodeSpec:
+        for n in self.nodes:
+            if n.id == node_id:
+                return n
+        raise UnknownNode(node_id, [n.id for n in self.nodes])
+
+    @property
+    def launched(self) -> tuple[NodeSpec, ...]:
+        return tuple(n for n in self.nodes if n.launch)
+
+    def router_command(self, **values: str) -> list[str]:
+        return [
+            sys.executable,
+            "-m",
+            self.router_module,
+            *(a.format(**values) for a in self.router_args),
+        ]
+
+    def publishers(self, stream: str) -> list[str]:
+        return [n.id for n in self.nodes if stream in n.outputs]
+
+    def subscribers(self, stream: str) -> list[str]:
+        return [n.id for n in self.nodes if stream in n.inputs or ALL in n.inputs]
+
+
+def _fail(file: Path, where: str, reason: str):
+    raise GraphFileError(f"{file}: {where}: {reason}")
+
+
+def _streams(file: Path, where: str, value: Any, pairs: bool) -> dict:
+    if value is None:
+        return {}
+    if not isinstance(value, dict):
+        _fail(file, where, f"expected a mapping of stream to message type, got {value!r}")
+    out = {}
+    for stream, typ in value.items():
+        if stream != ALL:
+            try:
+                keys.key(keys.ANY, str(stream))
+            except ValueError as exc:
+                _fail(file, f"{where}.{stream}", str(exc))
+        names = list(typ) if pairs and isinstance(typ, list) else [typ]
+        if pairs and len(names) != 2:
+            _fail(file, f"{where}.{stream}", "expected [request type, reply type]")
+        for name in names:
+            if name not in TYPES and not (name == RAW and stream == ALL):
+                _fail(file, f"{where}.{stream}", f"unknown message type {name!r}")
+        out[str(stream)] = tuple(names) if pairs else names[0]
+    return out
+
+
+@cache
+def load_graph(path: Path = DEFAULT_GRAPH) -> Graph:
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise GraphFileError(f"{path}: cannot read: {exc}") from None
+    except yaml.YAMLError as exc:
+        raise GraphFileError(f"{path}: not valid YAML: {exc}") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        _fail(path, "(top)", f"expected format {FORMAT!r}")
+    router = data.get("router") or {}
+    nodes, seen = [], set()
+    for i, item in enumerate(data.get("nodes") or []):
+        where = f"nodes[{i}]"
+        if not isinstance(item, dict) or not isinstance(item.get("id"), str):
+            _fail(path, where, "expected a mapping with an 'id'")
+        nid = item["id"]
+        if nid in seen:
+            _fail(path, where, f"duplicate node id {nid!r}")
+        seen.add(nid)
+        spec = NodeSpec(
+            id=nid,
+            about=str(item.get("about", "")),
+            module=str(item.get("module", "")),
+            node=str(item.get("node", "")),
+            launch=bool(item.get("launch", False)),
+            args=tuple(str(a) for a in item.get("args") or []),
+            inputs=_streams(path, f"{where}.inputs", item.get("inputs"), False),
+            outputs=_streams(path, f"{where}.outputs", item.get("outputs"), False),
+            queryables=_streams(path, f"{where}.queryables", item.get("queryables"), True),
+            queries=_streams(path, f"{where}.queries", item.get("queries"), True),
+        )
+        if spec.launch and not (spec.module and spec.node):
+            _fail(path, where, "a launched node needs 'module' and 'node'")
+        nodes.append(spec)
+    return Graph(
+        router_module=str(router.get("module", "services.router")),
+        router_args=tuple(str(a) for a in router.get("args") or []),
+        nodes=tuple(nodes),
+    )

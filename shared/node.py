@@ -1,0 +1,178 @@
+"""Pure nodes and the one dispatch path every bus uses.
+
+A node holds one service's logic and no Zenoh. It has one method per input stream of the
+graph file, named ``on_<stream>`` (``trial/start`` -> ``on_trial_start``), that takes the
+decoded message and returns the messages to send as ``(stream, message)`` pairs; the key is
+``fetch/<message.robot>/<stream>``. A queryable stream is answered by ``answer_<stream>``
+(request -> reply). A raw input (``"**"``, the recorder) is ``on_sample(key, payload)``.
+Queries the node makes go through ``self.ctx.query(...)``, which the bus provides.
+
+:func:`dispatch` is the only place a payload becomes a handler call: decoding, the check
+that the message's robot is the key's, and turning a handler fault into an error event. The
+Zenoh runtime (:mod:`shared.runtime`) and the in-memory bus (:mod:`shared.memory_bus`) both
+call it, so a node behaves the same on either.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from typing import Any, Protocol, TypeVar
+
+from shared import keys
+from shared.codec import decode, decode_instruction, encode
+from shared.errors import DecodeError, UndeclaredKey
+from shared.graph import ALL, TYPES, NodeSpec
+from shared.schema import ErrorEvent, Instruction, Message
+
+Out = tuple[str, Message]  # (stream, message)
+T = TypeVar("T", bound=Message)
+UNKNOWN_ROBOT = "unknown"
+MAX_DETAIL = 4000
+
+
+class Context(Protocol):
+    """What a bus offers a node besides delivering its inputs."""
+
+    log: logging.Logger
+
+    def query(
+        self, robot: str, stream: str, request: Message, reply_cls: type[T], timeout_s: float = 5.0
+    ) -> T:
+        """The reply of the node answering ``stream``; :class:`~shared.errors.QueryError`
+        when none answers in time or the reply is bad."""
+        ...
+
+
+class Node:
+    """Base of every node: its graph id, its bus context, and error events."""
+
+    id = ""
+
+    def __init__(self) -> None:
+        self.ctx: Context | None = None
+        self.log = logging.getLogger(f"fetch.{self.id}")
+
+    def attach(self, ctx: Context) -> None:
+        self.ctx = ctx
+        self.log = ctx.log
+
+    def error(
+        self, robot: str, key_expr: str, error: str, detail: str = "", trial: str = ""
+    ) -> Out:
+        """An error event about ``key_expr`` (published on ``error/<node id>``)."""
+        self.log.warning("error on %s: %s %s", key_expr, error, detail)
+        robot = robot if robot and robot != keys.ANY else UNKNOWN_ROBOT
+        return (
+            f"{keys.ERROR}/{self.id}",
+            ErrorEvent(
+                robot=robot,
+                trial=trial,
+                service=self.id,
+                key=key_expr,
+                error=error[:MAX_DETAIL],
+                detail=detail[:MAX_DETAIL],
+            ),
+        )
+
+    def timers(self) -> list[tuple[float, Callable[[float], list[Out]]]]:
+        """``(period_s, fn(now_s))`` pairs for a bus that runs on the wall clock (the Zenoh
+        runtime); the lock-step in-memory bus needs none."""
+        return []
+
+    def close(self) -> list[Out]:
+        """Called once when the bus stops; what it returns is still sent."""
+        return []
+
+
+def handler_name(stream: str) -> str:
+    return "on_" + stream.replace("/", "_")
+
+
+def answer_name(stream: str) -> str:
+    return "answer_" + stream.replace("/", "_")
+
+
+def check_handlers(spec: NodeSpec, node: Node) -> None:
+    """Every declared input and queryable has its method (else the graph and code differ)."""
+    missing = [
+        name
+        for name in (
+            *("on_sample" if s == ALL else handler_name(s) for s in spec.inputs),
+            *(answer_name(s) for s in spec.queryables),
+        )
+        if not callable(getattr(node, name, None))
+    ]
+    if missing:
+        raise UndeclaredKey(f"node {spec.id!r} lacks {missing} for the inputs the graph declares")
+
+
+def _decoder(cls: type[Message]) -> Callable[[bytes, str, str], Message]:
+    if cls is Instruction:
+        return decode_instruction
+    return lambda payload, _robot, key_expr: decode(payload, cls, key_expr)
+
+
+def dispatch(spec: NodeSpec, node: Node, key_expr: str, payload: bytes) -> list[Out]:
+    """Deliver one sample to ``node``; what it answers, or an error event. Never raises."""
+    if ALL in spec.inputs:
+        return _call(node, key_expr, "", lambda: node.on_sample(key_expr, payload))
+    try:
+        robot, stream = keys.parse(key_expr)
+        keys.key(robot, stream)
+    except ValueError as exc:
+        return [node.error("", key_expr, "bad_key", str(exc))]
+    if stream not in spec.inputs:
+        return []
+    cls = spec.input_type(stream)
+    try:
+        msg = _decoder(cls)(payload, robot, key_expr)
+    except DecodeError as exc:
+        return [node.error(robot, key_expr, "decode_error", str(exc))]
+    if msg.robot != robot:
+        return [
+            node.error(
+                robot,
+                key_expr,
+                "decode_error",
+                f"message robot {msg.robot!r} does not match the key's robot {robot!r}",
+                msg.trial,
+            )
+        ]
+    handler = getattr(node, handler_name(stream))
+    return _call(node, key_expr, msg.trial, lambda: handler(msg), robot)
+
+
+def _call(
+    node: Node, key_expr: str, trial: str, fn: Callable[[], Any], robot: str = ""
+) -> list[Out]:
+    try:
+        return list(fn() or [])
+    except Exception as exc:  # a handler fault is reported, never fatal
+        node.log.exception("handler failed on %s", key_expr)
+        return [node.error(robot, key_expr, "handler_error", f"{type(exc).__name__}: {exc}", trial)]
+
+
+def answer(spec: NodeSpec, node: Node, key_expr: str, payload: bytes) -> bytes:
+    """The encoded reply of ``node`` to a query on ``key_expr``; raises on a bad request
+    (:class:`DecodeError`) or a handler fault (the bus replies with the error)."""
+    robot, stream = keys.parse(key_expr)
+    request_cls = TYPES[spec.queryables[stream][0]]
+    request = decode(payload, request_cls, key_expr)
+    if request.robot != robot:
+        raise DecodeError(key_expr, "robot", f"{request.robot!r} does not match the key")
+    return encode(getattr(node, answer_name(stream))(request))
+
+
+def checked(spec: NodeSpec, node: Node, outs: list[Out]) -> list[tuple[str, bytes]]:
+    """``(key, payload)`` of each output; an undeclared stream becomes an error event."""
+    ready: list[tuple[str, bytes]] = []
+    for stream, msg in outs:
+        try:
+            spec.check_output(stream)
+            key_expr = keys.key(msg.robot, stream)
+        except (UndeclaredKey, ValueError) as exc:
+            stream, msg = node.error(msg.robot, stream, "undeclared_output", str(exc), msg.trial)
+            key_expr = keys.key(msg.robot, stream)
+        ready.append((key_expr, encode(msg)))
+    return ready
