@@ -17,7 +17,8 @@ from shared import keys
 from shared.graph import Graph, load_graph
 from shared.memory_bus import MemoryBus
 from shared.node import Node
-from shared.schema import Instruction, Status, TrialEnd, TrialRecord
+from shared.schema import Instruction, Odometry, Status, TrialEnd, TrialRecord
+from shared.world import World
 from shared.worlds import Worlds
 
 NODES = ("parser", "reasoner", "planner", "simulator", "perception")
@@ -64,6 +65,7 @@ class InMemoryMesh:
         graph = graph or load_graph()
         self.bus = MemoryBus(graph, build_nodes(graph, worlds, max_sim_s, recordings, without))
         self._watch: TrialWatch | None = None
+        self.last: TrialWatch | None = None  # the last trial's samples (its odometry)
         self.bus.tap(self._on)
 
     def _on(self, key_expr: str, payload: bytes) -> None:
@@ -106,8 +108,36 @@ class InMemoryMesh:
         self.bus.run()
         if watch.recording is not None:
             record = dataclasses.replace(record, recording=watch.recording.path)
-        self._watch = None
+        self._watch, self.last = None, watch
         return record
 
     def close(self) -> None:
         self.bus.close()
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class LocalTrial:
+    """One trial's record and its odometry stream."""
+
+    record: TrialRecord
+    odometry: list[Odometry]
+
+    def __getattr__(self, name: str):  # the record's fields: status, message, success, ...
+        return getattr(self.record, name)
+
+
+def run_local(
+    world: World,
+    scenario: str,
+    text: str,
+    mode: str = "paper",
+    trial: str = "t",
+    max_sim_s: float = 300.0,
+) -> LocalTrial:
+    """One trial in ``world`` on a fresh in-memory mesh (tests and benchmarks)."""
+    mesh = InMemoryMesh(Worlds.of(world), max_sim_s=max_sim_s)
+    try:
+        rec = mesh.run(TrialRequest(id=trial, scenario=scenario, text=text, mode=mode))
+        return LocalTrial(record=rec, odometry=sorted(mesh.last.odom, key=lambda o: o.tick))
+    finally:
+        mesh.close()

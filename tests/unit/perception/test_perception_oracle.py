@@ -8,10 +8,12 @@ import cv2
 import numpy as np
 import pytest
 
-from services.perception.oracle import Oracle, UnknownScenario
+from services.perception.oracle import Oracle
+from shared.errors import UnknownScenario, UnknownWorld
 from services.perception.outcome import judge
 from shared.schema import Odometry, Status, TrialEnd, TrialStart
 from shared.world import World, load_world
+from shared.worlds import Worlds
 
 FORK_POSE = (10.1, 4.95, -math.pi / 2)
 
@@ -21,8 +23,15 @@ def world() -> World:
     return load_world()
 
 
-def start(trial: str = "t1", scenario: str = "") -> TrialStart:
-    return TrialStart(robot="r1", trial=trial, text="find it", scenario=scenario)
+def start(trial: str = "t1", scenario: str = "fork", world: str = "two_room_home") -> TrialStart:
+    return TrialStart(robot="r1", trial=trial, text="find it", world=world, scenario=scenario)
+
+
+def oracle(world: World, trial: str = "t1", scenario: str = "fork") -> Oracle:
+    """An oracle with robot r1 in trial ``trial`` of ``scenario``."""
+    o = Oracle(Worlds.of(world))
+    o.start_trial("r1", start(trial, scenario))
+    return o
 
 
 def odom(tick: int, x: float, y: float, yaw: float, trial: str = "t1") -> Odometry:
@@ -51,8 +60,7 @@ def end(status: str = Status.ARRIVED, furniture: str = "sofa_table", trial: str 
 
 
 def test_percepts_for_every_tick_even_when_nothing_is_in_view(world: World) -> None:
-    o = Oracle(world, "fork")
-    o.start_trial("r1", start())
+    o = oracle(world)
     p = o.percepts("r1", odom(0, 6.0, 0.6, math.pi / 2))
     assert (p.tick, p.x_m, p.y_m, p.stamp_s, p.trial) == (0, 6.0, 0.6, 0.0, "t1")
     assert p.furniture == [] and p.objects == []
@@ -63,8 +71,7 @@ def test_percepts_for_every_tick_even_when_nothing_is_in_view(world: World) -> N
 
 
 def test_snapshot_success_at_the_last_pose(world: World) -> None:
-    o = Oracle(world, "fork")
-    o.start_trial("r1", start())
+    o = oracle(world)
     o.percepts("r1", odom(0, 6.0, 0.6, math.pi / 2))
     o.percepts("r1", odom(1, *FORK_POSE))
     s = o.snapshot("r1", end())
@@ -77,7 +84,7 @@ def test_snapshot_success_at_the_last_pose(world: World) -> None:
 
 
 def test_arrived_without_the_target_in_view(world: World) -> None:
-    o = Oracle(world, "fork")
+    o = oracle(world)
     o.percepts("r1", odom(3, 7.0, 4.5, 0.0))  # doorway: couch and sofa table, fork too far
     s = o.snapshot("r1", end(furniture="coffee_table"))
     assert not s.success and s.status == Status.TARGET_NOT_IN_VIEW
@@ -85,44 +92,35 @@ def test_arrived_without_the_target_in_view(world: World) -> None:
 
 
 def test_other_end_statuses_pass_through_unchanged(world: World) -> None:
-    o = Oracle(world, "fork")
+    o = oracle(world)
     o.percepts("r1", odom(3, *FORK_POSE))
     s = o.snapshot("r1", end(status=Status.TIMEOUT))
     assert not s.success and s.status == Status.TIMEOUT  # in view, but the robot never arrived
     assert "timeout" in s.message and "fork is in view" in s.message
 
 
-def test_scenario_switch_keep_and_unknown(world: World) -> None:
-    o = Oracle(world, "fork")
-    o.start_trial("r1", start("t1", "mug"))
-    assert o.state("r1").scenario == "mug"
-    o.start_trial("r1", start("t2", ""))
+def test_each_trial_names_its_scenario_and_unknown_ones_are_refused(world: World) -> None:
+    o = oracle(world, "t1", "mug")
     assert o.state("r1").scenario == "mug"
     with pytest.raises(UnknownScenario):
         o.start_trial("r1", start("t3", "unicorn"))
-    assert o.state("r1").scenario == "mug"
-    assert o.state("r2").scenario == "fork"  # per robot
+    assert o.state("r1") is None  # a refused start leaves no trial behind
+    with pytest.raises(UnknownWorld):
+        o.start_trial("r1", start("t4", "fork", world="castle"))
+    assert o.state("r2") is None  # per robot
+    o.start_trial("r1", start("t2", "mug"))
     o.percepts("r1", odom(1, *FORK_POSE, trial="t2"))
     s = o.snapshot("r1", end(trial="t2"))
     assert s.target_object == "mug" and not s.success and "fork" not in s.objects_in_view
 
 
 def test_new_trial_forgets_the_old_pose(world: World) -> None:
-    o = Oracle(world, "fork")
+    o = oracle(world, "t1")
     o.percepts("r1", odom(5, *FORK_POSE, trial="t1"))
     o.start_trial("r1", start("t2"))
     s = o.snapshot("r1", end(trial="t2"))
     r = world.robot
     assert (s.x_m, s.y_m, s.yaw_rad) == (r.start_x_m, r.start_y_m, r.start_yaw_rad)
-    # odometry of the new trial that overtook its TrialStart is kept
-    o.percepts("r1", odom(0, *FORK_POSE, trial="t3"))
-    o.start_trial("r1", start("t3"))
-    assert o.snapshot("r1", end(trial="t3")).success
-
-
-def test_unknown_default_scenario_is_rejected(world: World) -> None:
-    with pytest.raises(KeyError):
-        Oracle(world, "unicorn")
 
 
 def test_judge_only_arrival_can_succeed() -> None:

@@ -2,6 +2,8 @@
 
 import contextlib
 
+import re
+
 import msgpack
 import pytest
 from hypothesis import given, settings
@@ -39,6 +41,7 @@ def test_round_trip_nested():
         robot="r1",
         trial="t",
         text="x",
+        world="two_room_home",
         chunks=[
             Chunk(
                 type="FURTP",
@@ -81,7 +84,7 @@ def test_round_trip_nested():
 
 def test_every_schema_is_registered_and_versioned():
     for name, cls in BY_SCHEMA.items():
-        assert name.startswith("fetch.") and name.endswith("/1") and name == cls.SCHEMA
+        assert re.fullmatch(r"fetch\.[A-Z][A-Za-z]+/[1-9][0-9]*", name) and name == cls.SCHEMA
 
 
 @pytest.mark.parametrize(
@@ -145,7 +148,11 @@ def test_bad_payloads_name_key_and_field(payload, field, reason):
 def test_nested_field_path_in_error():
     bad = to_dict(
         ChunkTree(
-            robot="r", trial="t", text="x", chunks=[Chunk(type="OBTP", text="a", start=0, end=1)]
+            robot="r",
+            trial="t",
+            text="x",
+            world="w",
+            chunks=[Chunk(type="OBTP", text="a", start=0, end=1)],
         )
     )
     bad["chunks"][0]["start"] = "zero"

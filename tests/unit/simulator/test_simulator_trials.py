@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from services.simulator.trials import Simulator, UnknownScenario
+from services.simulator.trials import Simulator
+from shared.errors import UnknownScenario
+from shared.worlds import Worlds
 from shared import keys
 from shared.schema import Odometry, Status, TrialEnd, TrialStart, VelocityCommand
 from shared.world import load_world
@@ -13,8 +15,10 @@ WORLD = load_world()
 SPEC = WORLD.robot
 
 
-def start(robot: str = "r1", trial: str = "t1", scenario: str = "") -> TrialStart:
-    return TrialStart(robot=robot, trial=trial, text="find the fork", scenario=scenario)
+def start(robot: str = "r1", trial: str = "t1", scenario: str = "fork") -> TrialStart:
+    return TrialStart(
+        robot=robot, trial=trial, text="find the fork", world="two_room_home", scenario=scenario
+    )
 
 
 def cmd(tick: int, v: float = 0.5, w: float = 0.0, trial: str = "t1") -> VelocityCommand:
@@ -32,7 +36,7 @@ def only_odom(pubs) -> Odometry:
 
 @pytest.fixture()
 def sim() -> Simulator:
-    return Simulator(WORLD, "fork", max_sim_s=300.0)
+    return Simulator(Worlds.of(WORLD), max_sim_s=300.0)
 
 
 def test_start_publishes_tick_zero_at_start_pose(sim):
@@ -77,18 +81,13 @@ def test_new_trial_resets_pose_tick_and_contacts(sim):
     assert only_odom(sim.command("r1", cmd(0, trial="t2"))).tick == 1
 
 
-def test_scenario_empty_keeps_current_unknown_raises(sim):
+def test_each_start_names_its_scenario_and_unknown_ones_raise(sim):
     sim.start("r1", start(scenario="mug"))
-    assert sim.robots["r1"].scenario == "mug"
-    sim.start("r1", start(trial="t2"))
     assert sim.robots["r1"].scenario == "mug"
     with pytest.raises(UnknownScenario, match="no_such"):
         sim.start("r1", start(trial="t3", scenario="no_such"))
     assert not sim.robots["r1"].running  # no trial after a failed start
     assert sim.command("r1", cmd(0, trial="t3")) == []
-    assert sim.command("r1", cmd(0, trial="t2")) == []
-    sim.start("r9", start(robot="r9"))
-    assert sim.robots["r9"].scenario == "fork"  # the default
 
 
 def test_unknown_scenario_for_new_robot_creates_no_trial(sim):
@@ -97,11 +96,9 @@ def test_unknown_scenario_for_new_robot_creates_no_trial(sim):
     assert "r1" not in sim.robots
 
 
-def test_unknown_default_scenario_rejected():
-    with pytest.raises(KeyError):
-        Simulator(WORLD, "nope", max_sim_s=10.0)
+def test_a_budget_must_be_positive():
     with pytest.raises(ValueError):
-        Simulator(WORLD, "fork", max_sim_s=0.0)
+        Simulator(Worlds.of(WORLD), max_sim_s=0.0)
 
 
 def test_trial_end_stops_ticking(sim):
@@ -115,7 +112,7 @@ def test_trial_end_stops_ticking(sim):
 
 
 def test_budget_exhausted_ends_with_timeout():
-    sim = Simulator(WORLD, "fork", max_sim_s=1.0)
+    sim = Simulator(Worlds.of(WORLD), max_sim_s=1.0)
     sim.start("r1", start())
     for k in range(9):
         only_odom(sim.command("r1", cmd(k, v=0.0)))
@@ -131,7 +128,7 @@ def test_budget_exhausted_ends_with_timeout():
 
 
 def test_realtime_ticks_with_latest_fresh_command():
-    sim = Simulator(WORLD, "fork", max_sim_s=300.0, lockstep=False)
+    sim = Simulator(Worlds.of(WORLD), max_sim_s=300.0, lockstep=False)
     sim.start("r1", start())
     assert sim.command("r1", cmd(0, v=0.5), now_s=100.0) == []  # stored, not applied
     [(robot, (stream, odom))] = sim.tick_all(100.1)
@@ -152,7 +149,7 @@ def test_realtime_ticks_with_latest_fresh_command():
 
 
 def test_realtime_without_command_stands_still():
-    sim = Simulator(WORLD, "fork", max_sim_s=300.0, lockstep=False)
+    sim = Simulator(Worlds.of(WORLD), max_sim_s=300.0, lockstep=False)
     sim.start("r1", start())
     for _ in range(5):
         [(_robot, (_stream, odom))] = sim.tick_all(0.0)
