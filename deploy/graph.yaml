@@ -112,3 +112,10 @@ nodes:
       instruction: Instruction
       trial/record: TrialRecord
       trial/end: TrialEnd  # ends a stalled trial (aborted)
+
+  - id: cli
+    about: "a person with the `zenoh` command-line tool (`make fetch`), plain text or msgpack"
+    module: zenoh
+    launch: false
+    outputs:
+      instruction: Instruction

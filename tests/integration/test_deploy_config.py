@@ -23,7 +23,7 @@ def test_service_from_a_client_config_file(router, client, tmp_path):
     env.pop("FETCH_ROUTER", None)
     log = open(tmp_path / "parser.log", "wb")  # noqa: SIM115 - closed below
     proc = subprocess.Popen(
-        [sys.executable, "-m", "services.parser"],
+        [sys.executable, "-m", "services.parser", "--scenario", "mug"],
         cwd=REPO,
         env=env,
         stdout=log,

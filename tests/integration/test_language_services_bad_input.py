@@ -24,7 +24,9 @@ BLOCK = zenoh.CongestionControl.BLOCK  # never let a test's own input be dropped
 def services(router, tmp_path_factory):
     logs = tmp_path_factory.mktemp("logs")
     procs = {
-        n: start_process(["-m", f"services.{n}", "--router", router], logs / f"{n}.log")
+        n: start_process(
+            ["-m", f"services.{n}", "--router", router, *EXTRA.get(n, [])], logs / f"{n}.log"
+        )
         for n in SERVICES
     }
     from shared.bus import open_client
@@ -50,11 +52,15 @@ def fig1_tree(r: str, trial: str) -> ChunkTree:
         robot=r,
         trial=trial,
         text="the fork is in the living room",
+        world="two_room_home",
         chunks=[
             Chunk(type="OBTP", text="the fork is in", start=0, end=14),
             Chunk(type="ORMTP", text="the living room", start=15, end=30),
         ],
     )
+
+
+EXTRA = {"parser": ["--scenario", "fork"]}  # plain text runs the mesh's scenario
 
 
 def percepts(r: str, trial: str, tick: int = 0) -> Percepts:
@@ -84,7 +90,9 @@ def chain(r: str, trial: str) -> RdtChain:
 
 
 def wrong_schema(r: str) -> bytes:
-    return encode(TrialStart(robot=r, trial="x", text="hello"))
+    return encode(
+        TrialStart(robot=r, trial="x", text="hello", world="two_room_home", scenario="fork")
+    )
 
 
 def oversized(n: int) -> bytes:
@@ -94,7 +102,7 @@ def oversized(n: int) -> bytes:
 def planner_trial(r: str) -> list[bytes]:
     """A trial's start, its chain and its first percepts: the planner answers a command."""
     return [
-        encode(TrialStart(robot=r, trial="t1", text="x")),
+        encode(TrialStart(robot=r, trial="t1", text="x", world="two_room_home", scenario="fork")),
         encode(chain(r, "t1")),
         encode(percepts(r, "t1")),
     ]
@@ -190,6 +198,7 @@ def test_reasoner_grounding_queryable(services, client):
     q = GroundingQuery(
         robot=r,
         trial="t1",
+        world="two_room_home",
         target="table",
         room="living_room",
         nodes=[

@@ -49,7 +49,7 @@ def start_service(router: str, log_path: Path) -> subprocess.Popen:
     log = open(log_path, "wb")  # noqa: SIM115 - the child holds it; closed when we exit
     try:
         return subprocess.Popen(
-            [sys.executable, "-m", "services.perception", "--router", router, "--scenario", "fork"],
+            [sys.executable, "-m", "services.perception", "--router", router],
             cwd=REPO,
             stdout=log,
             stderr=subprocess.STDOUT,
@@ -160,7 +160,12 @@ def put(session: zenoh.Session, robot: str, stream: str, payload: bytes | Messag
 def connect(session: zenoh.Session, robot: str, inbox: Inbox) -> None:
     """Publish odometry until percepts come back: routes exist both ways from here on."""
 
+    warmup = TrialStart(
+        robot=robot, trial="warmup", text="x", world="two_room_home", scenario="fork"
+    )
+
     def answered() -> bool:
+        put(session, robot, keys.TRIAL_START, warmup)
         put(session, robot, keys.ODOM, odom(robot, 0, START_POSE, trial="warmup"))
         return wait_until(
             lambda: bool(inbox.messages(keys.key(robot, keys.PERCEPTS), Percepts)), 0.3
@@ -211,7 +216,7 @@ def test_percepts_for_every_tick_with_the_odometry_pose(
         client,
         robot,
         keys.TRIAL_START,
-        TrialStart(robot=robot, trial="t1", text="fork", scenario="fork"),
+        TrialStart(robot=robot, trial="t1", text="fork", world="two_room_home", scenario="fork"),
     )
     put(client, robot, keys.ODOM, odom(robot, 1, START_POSE))
     p = inbox.percepts(lambda m: m.tick == 1 and m.trial == "t1")
@@ -233,7 +238,7 @@ def test_trial_end_arrived_with_the_fork_in_view_succeeds(
         client,
         robot,
         keys.TRIAL_START,
-        TrialStart(robot=robot, trial="t2", text="fork", scenario="fork"),
+        TrialStart(robot=robot, trial="t2", text="fork", world="two_room_home", scenario="fork"),
     )
     put(client, robot, keys.ODOM, odom(robot, 5, FORK_POSE, trial="t2"))
     inbox.percepts(lambda m: m.tick == 5 and m.trial == "t2")
@@ -259,7 +264,7 @@ def test_trial_end_arrived_with_the_fork_in_view_succeeds(
     assert img is not None and img.shape[2] == 3
 
 
-def test_unknown_scenario_is_an_error_event_and_keeps_the_scenario(
+def test_unknown_scenario_is_an_error_event_and_starts_no_trial(
     client: zenoh.Session, inbox_for: Callable
 ) -> None:
     robot = "scenario_robot"
@@ -268,7 +273,7 @@ def test_unknown_scenario_is_an_error_event_and_keeps_the_scenario(
         client,
         robot,
         keys.TRIAL_START,
-        TrialStart(robot=robot, trial="t3", text="x", scenario="unicorn"),
+        TrialStart(robot=robot, trial="t3", text="x", world="two_room_home", scenario="unicorn"),
     )
     err = inbox.error()
     assert (err.service, err.error, err.trial) == (SERVICE, "unknown_scenario", "t3")
@@ -276,10 +281,16 @@ def test_unknown_scenario_is_an_error_event_and_keeps_the_scenario(
     put(
         client,
         robot,
-        keys.TRIAL_END,
-        TrialEnd(robot=robot, trial="t3", status=Status.ARRIVED, message=""),
+        keys.TRIAL_START,
+        TrialStart(robot=robot, trial="t4", text="x", world="two_room_home", scenario="mug"),
     )
-    assert inbox.snapshot().target_object == "fork"
+    put(
+        client,
+        robot,
+        keys.TRIAL_END,
+        TrialEnd(robot=robot, trial="t4", status=Status.ARRIVED, message=""),
+    )
+    assert inbox.snapshot().target_object == "mug"  # the next trial runs as it names
 
 
 # --- bad input ---------------------------------------------------------------------------------
@@ -289,7 +300,9 @@ def valid(stream: str, robot: str) -> Message:
     if stream == keys.ODOM:
         return odom(robot, 9, FORK_POSE, trial="after")
     if stream == keys.TRIAL_START:
-        return TrialStart(robot=robot, trial="after", text="mug", scenario="mug")
+        return TrialStart(
+            robot=robot, trial="after", text="mug", world="two_room_home", scenario="mug"
+        )
     return TrialEnd(robot=robot, trial="after", status=Status.ARRIVED, message="")
 
 
@@ -324,6 +337,11 @@ def test_bad_payload_is_reported_and_the_service_keeps_going(
     assert REASON[kind] in err.detail
     assert token_present(client)
 
+    if stream != keys.TRIAL_START:  # odometry and ends of a trial that has started
+        after = TrialStart(
+            robot=robot, trial="after", text="x", world="two_room_home", scenario="fork"
+        )
+        put(client, robot, keys.TRIAL_START, after)
     put(client, robot, stream, good)  # the next valid message is handled
     if stream == keys.ODOM:
         p = inbox.percepts(lambda m: m.trial == "after")

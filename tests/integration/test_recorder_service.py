@@ -94,7 +94,15 @@ def test_recorder_records_trials_and_survives_bad_input(recorder, client: zenoh.
     collector = synced_collector(client)
     try:
         odom = keys.key(ROBOT, keys.ODOM)
-        wrong_schema = encode(TrialStart(robot=ROBOT, trial="it1", text="not odometry"))
+        wrong_schema = encode(
+            TrialStart(
+                robot=ROBOT,
+                trial="it1",
+                text="not odometry",
+                world="two_room_home",
+                scenario="fork",
+            )
+        )
         oversized = b"\x00" * (Odometry.MAX_BYTES + 100)
         trial = trial_samples("it1", robot=ROBOT)  # its garbage odometry is sample 3
         trial[4:4] = [(odom, wrong_schema), (odom, oversized)]

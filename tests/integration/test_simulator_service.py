@@ -154,8 +154,10 @@ def put(session: zenoh.Session, robot: str, stream: str, payload: Message | byte
     )
 
 
-def trial_start(robot: str, trial: str, scenario: str = "") -> TrialStart:
-    return TrialStart(robot=robot, trial=trial, text="find the fork", scenario=scenario)
+def trial_start(robot: str, trial: str, scenario: str = "fork") -> TrialStart:
+    return TrialStart(
+        robot=robot, trial=trial, text="find the fork", world="two_room_home", scenario=scenario
+    )
 
 
 def command(robot: str, trial: str, tick: int, v: float = 0.5, w: float = 0.0):

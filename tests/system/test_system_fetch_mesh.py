@@ -10,7 +10,8 @@ import pyarrow as pa
 import pytest
 from rerun.chunk import RrdReader
 
-from services.experiment.client import MeshClient, TrialRequest
+from services.experiment.client import MeshClient
+from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import wait_alive
 from services.mesh.processes import Launcher
 from services.recorder.raw_samples import read_raw_samples
@@ -27,7 +28,7 @@ FIG1 = "the fork is in the living room on the right on the table to the right si
 def mesh(tmp_path_factory):
     run_dir = tmp_path_factory.mktemp("mesh")
     router = f"tcp/127.0.0.1:{free_port()}"
-    launcher = Launcher(router, run_dir=run_dir, recordings=run_dir / "recordings")
+    launcher = Launcher(router, run_dir=run_dir, recordings=run_dir / "recordings", scenario="fork")
     launcher.start()
     try:
         alive = wait_alive(router, launcher.expected(), timeout_s=60)
@@ -63,7 +64,7 @@ def positions(path: Path, entity: str, component: str) -> list[list[float]]:
 
 
 def test_figure_1_fetch_end_to_end_with_recording(session):
-    client = MeshClient(session, "sysrobot")
+    client = MeshClient(session, "sysrobot", "two_room_home")
     try:
         rec = client.run(TrialRequest(id="fig1-system", scenario="fork", text=FIG1), timeout_s=90)
     finally:
@@ -142,7 +143,7 @@ def test_description_from_the_zenoh_cli_reaches_the_planner(mesh, session):
 
 
 def test_unparseable_description_ends_with_a_clear_status(session):
-    client = MeshClient(session, "sysrobot2")
+    client = MeshClient(session, "sysrobot2", "two_room_home")
     try:
         rec = client.run(
             TrialRequest(id="garble", scenario="mug", text="blorp zzz quux"), timeout_s=60

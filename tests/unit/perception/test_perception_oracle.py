@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from services.perception.oracle import Oracle
-from shared.errors import UnknownScenario, UnknownWorld
 from services.perception.outcome import judge
+from shared.errors import UnknownScenario, UnknownWorld
 from shared.schema import Odometry, Status, TrialEnd, TrialStart
 from shared.world import World, load_world
 from shared.worlds import Worlds

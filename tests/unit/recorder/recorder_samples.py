@@ -52,7 +52,11 @@ def trial_samples(
     out = [
         (
             k(keys.TRIAL_START),
-            encode(TrialStart(robot=robot, trial=trial, text=TEXT, world="two_room_home", scenario="fork")),
+            encode(
+                TrialStart(
+                    robot=robot, trial=trial, text=TEXT, world="two_room_home", scenario="fork"
+                )
+            ),
         )
     ]
     chunk = Chunk(
@@ -63,7 +67,14 @@ def trial_samples(
         children=[Chunk(type="FURRP", text="behind the couch", start=44, end=60)],
     )
     out.append(
-        (k(keys.CHUNKS), encode(ChunkTree(robot=robot, trial=trial, text=TEXT, world="two_room_home", chunks=[chunk])))
+        (
+            k(keys.CHUNKS),
+            encode(
+                ChunkTree(
+                    robot=robot, trial=trial, text=TEXT, world="two_room_home", chunks=[chunk]
+                )
+            ),
+        )
     )
     out.append(
         (

@@ -249,7 +249,9 @@ def test_a_new_trial_closes_the_previous_one(tmp_path: Path):
     assert problems == [] and saved == []
     start2 = (
         keys.key(ROBOT, keys.TRIAL_START),
-        encode(TrialStart(robot=ROBOT, trial="t2", text="x", world="two_room_home", scenario="fork")),
+        encode(
+            TrialStart(robot=ROBOT, trial="t2", text="x", world="two_room_home", scenario="fork")
+        ),
     )
     out = recorder.handle(*start2)
     assert [(s.trial, s.samples) for s in out.saved] == [("t1", 5)]
@@ -283,7 +285,9 @@ def test_hostile_trial_ids_stay_in_the_out_dir(tmp_path: Path):
     path = recording_path(tmp_path, "robot1", "../../etc/passwd")
     assert path.parent == tmp_path and path.name == "robot1-_.._etc_passwd.rrd"
     recorder = Recorder(tmp_path / "out", WORLD)
-    start = encode(TrialStart(robot=ROBOT, trial="../x y", text="t", world="two_room_home", scenario="fork"))
+    start = encode(
+        TrialStart(robot=ROBOT, trial="../x y", text="t", world="two_room_home", scenario="fork")
+    )
     recorder.handle(keys.key(ROBOT, keys.TRIAL_START), start)
     recorder.close_all()
     assert [p.name for p in (tmp_path / "out").iterdir()] == [f"{ROBOT}-_x_y.rrd"]

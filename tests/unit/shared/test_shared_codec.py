@@ -1,7 +1,6 @@
 """The codec validates on decode and raises one error type naming the key and the field."""
 
 import contextlib
-
 import re
 
 import msgpack

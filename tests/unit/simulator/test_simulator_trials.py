@@ -5,11 +5,11 @@ from __future__ import annotations
 import pytest
 
 from services.simulator.trials import Simulator
-from shared.errors import UnknownScenario
-from shared.worlds import Worlds
 from shared import keys
+from shared.errors import UnknownScenario
 from shared.schema import Odometry, Status, TrialEnd, TrialStart, VelocityCommand
 from shared.world import load_world
+from shared.worlds import Worlds
 
 WORLD = load_world()
 SPEC = WORLD.robot
