@@ -170,6 +170,12 @@ def checked(spec: NodeSpec, node: Node, outs: list[Out]) -> list[tuple[str, byte
     for stream, msg in outs:
         try:
             spec.check_output(stream)
+            declared = spec.outputs.get(stream, "ErrorEvent")
+            if type(msg).__name__ != declared:
+                raise UndeclaredKey(
+                    f"node {spec.id!r} sent a {type(msg).__name__} on {stream!r}, "
+                    f"which the graph file types {declared}"
+                )
             key_expr = keys.key(msg.robot, stream)
         except (UndeclaredKey, ValueError) as exc:
             stream, msg = node.error(msg.robot, stream, "undeclared_output", str(exc), msg.trial)

@@ -12,6 +12,7 @@ import zenoh
 from services.experiment.watch import WATCHED, TrialRequest, TrialWatch
 from shared import keys
 from shared.codec import encode
+from shared.graph import load_graph
 from shared.schema import Instruction, Status, TrialEnd, TrialRecord
 
 
@@ -73,6 +74,20 @@ class MeshClient:
                 self._changed.wait(0.2)
         return ""
 
+    def _missing_nodes(self) -> str:
+        """Which of the graph's launched nodes hold no liveliness token now (", not alive:
+        reasoner"), so a trial that got no outcome names the node that is down."""
+        try:
+            alive = {
+                str(r.ok.key_expr).rsplit("/", 1)[-1]
+                for r in self.session.liveliness().get(keys.alive_all(), timeout=2.0)
+                if r.ok is not None
+            }
+        except Exception:  # noqa: BLE001 - a report about a fault must not add one
+            return ""
+        missing = [n.id for n in load_graph().launched if n.id not in alive]
+        return f"; not alive: {', '.join(missing)}" if missing else ""
+
     def run(
         self,
         req: TrialRequest,
@@ -112,6 +127,8 @@ class MeshClient:
                 )
             )
             self._wait(watch, lambda: watch.done, 2.0, stall_s)
+        if lost:
+            lost += self._missing_nodes()
         record = watch.record(req, world, time.monotonic() - t0, lost)
         self._pubs[keys.TRIAL_RECORD].put(encode(record))
         self._wait(watch, lambda: watch.recording is not None, recording_wait_s, recording_wait_s)

@@ -1,0 +1,44 @@
+"""One node, two buses: the same corpus sample through the real mesh (router + six service
+processes) and on the in-memory bus gives identical trial records."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from tests.busutil import REPO
+
+CORPUS = REPO / "scenarios" / "corpus" / "fetch_corpus.jsonl"
+NOT_COMPARED = ("wall_duration_s", "recording", "robot")
+
+
+def sample(tmp_path, every: int = 12):
+    lines = CORPUS.read_text().splitlines()[::every]
+    path = tmp_path / "sample.jsonl"
+    path.write_text("\n".join(lines) + "\n")
+    return path, len(lines)
+
+
+def records(out, mode):
+    rows = [json.loads(x) for x in (out / mode / "trials.jsonl").read_text().splitlines()]
+    return {r["id"]: {k: v for k, v in r.items() if k not in NOT_COMPARED} for r in rows}
+
+
+def run(corpus, out, *extra):
+    cmd = [sys.executable, "-m", "services.experiment", "--corpus", str(corpus)]
+    cmd += ["--mode", "both", "--out", str(out), "--no-progress", *extra]
+    done = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_mesh_and_memory_bus_give_identical_records(tmp_path):
+    corpus, n = sample(tmp_path)
+    run(corpus, tmp_path / "mesh")
+    run(corpus, tmp_path / "memory", "--in-process")
+    for mode in ("paper", "verified"):
+        mesh, memory = records(tmp_path / "mesh", mode), records(tmp_path / "memory", mode)
+        assert len(mesh) == n and mesh.keys() == memory.keys()
+        for rid in mesh:
+            assert mesh[rid] == memory[rid], rid
+        assert sum(r["success"] for r in mesh.values()) >= n // 2  # real fetches, not no-ops
