@@ -7,6 +7,7 @@
     │   ├── UnknownRoom             World.room(), entry poses, doors of a room
     │   ├── UnknownDoor             World.door()
     │   ├── UnknownFurniture        World.furniture_by_id(), placements
+    │   ├── UnknownKind             World.kind(): a furniture kind the world does not know
     │   ├── UnknownScenario         World.scenario(), a trial start naming no scenario of its world
     │   ├── UnknownWorld            a trial naming a world the mesh was not given
     │   └── UnknownNode             the graph file has no node of that name
@@ -58,6 +59,10 @@ class UnknownDoor(UnknownId):
 
 class UnknownFurniture(UnknownId):
     kind = "furniture"
+
+
+class UnknownKind(UnknownId):
+    kind = "furniture kind"
 
 
 class UnknownScenario(UnknownId):

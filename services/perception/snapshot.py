@@ -183,9 +183,7 @@ def render(
     for a, b in world.walls:
         cv2.line(img, c.px(*a), c.px(*b), WALL, 3, cv2.LINE_AA)
     for d in world.doors:
-        cv2.line(
-            img, c.px(d.wall_x_m, d.y_from_m), c.px(d.wall_x_m, d.y_to_m), DOOR, 1, cv2.LINE_AA
-        )
+        cv2.line(img, c.px(*d.a), c.px(*d.b), DOOR, 1, cv2.LINE_AA)
 
     objects_seen = set(objects_in_view)
     try:

@@ -220,6 +220,7 @@ class Scene:
                     category=f.category,
                     names=list(f.names),
                     table_like=f.table_like,
+                    has_top=f.has_top,
                     center_x_m=cx,
                     center_y_m=cy,
                     size_x_m=f.size_m[0],

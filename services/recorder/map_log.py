@@ -69,7 +69,7 @@ def log_map(rec: rr.RecordingStream, world: World) -> None:
         rec.log(
             "world/map/doors",
             rr.LineStrips2D(
-                [[(d.wall_x_m, d.y_from_m), (d.wall_x_m, d.y_to_m)] for d in world.doors],
+                [[d.a, d.b] for d in world.doors],
                 radii=0.06,
                 colors=DOOR_COLOR,
                 labels=[d.id for d in world.doors],

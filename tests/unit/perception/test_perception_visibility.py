@@ -134,6 +134,10 @@ def test_living_room_doorway_facing_east_sees_the_couch_back(world: World) -> No
     assert couch.bearing_rad == pytest.approx(math.atan2(2.9 - 4.5, 9.8 - 7.0))  # right: < 0
     assert couch.range_m == pytest.approx(math.hypot(2.8, 1.6))
     assert couch.names == ["couch", "sofa"] and not couch.table_like
+    # a top that holds objects comes from the furniture's kind: a couch has none, a table has
+    assert not couch.has_top
+    tables = [f for f in furniture if f.table_like]
+    assert tables and all(f.has_top for f in tables)
     # the couch back faces the doorway (its seating side faces south)
     assert couch.front_yaw_rad == pytest.approx(SOUTH)
 
