@@ -155,92 +155,118 @@ def _boxes_overlap(a: Box, b: Box) -> bool:
 
 def check_world(path: Path | str, world: World) -> None:
     """Raise :class:`WorldFileError` for the first insane thing in ``world`` (module doc)."""
+    for check in (
+        _check_rooms,
+        _check_doors,
+        _check_furniture,
+        _check_start,
+        _check_placements,
+        _check_reachable,
+    ):
+        problem = check(world)
+        if problem is not None:
+            raise WorldFileError(path, *problem)
 
-    def fail(entry: str, field: str, reason: str):
-        raise WorldFileError(path, entry, field, reason)
 
+Problem = tuple[str, str, str] | None  # (entry, field, reason)
+
+
+def _check_rooms(world: World) -> Problem:
+    for j, b in enumerate(world.rooms):
+        for i, a in enumerate(world.rooms[:j]):
+            at = _room_overlap(a, b)
+            if at is not None:
+                return (f"rooms[{j}]", "polygon_m", f"overlaps room {a.id!r} (rooms[{i}]) at {at}")
+    return None
+
+
+def _check_doors(world: World) -> Problem:
     rooms = {r.id: r for r in world.rooms}
-    robot = world.robot
-    min_width = 2 * robot.radius_m + DOOR_MARGIN_M
+    min_width = 2 * world.robot.radius_m + DOOR_MARGIN_M
     for i, d in enumerate(world.doors):
-        wall, lo_f, hi_f = (
-            ("wall_x_m", "y_from_m", "y_to_m")
-            if d.axis == "x"
-            else ("wall_y_m", "x_from_m", "x_to_m")
-        )
+        entry = f"doors[{i}]"
+        wall, span_to = ("wall_x_m", "y_to_m") if d.axis == "x" else ("wall_y_m", "x_to_m")
         if d.width_m < min_width - EPS_M:
-            fail(
-                f"doors[{i}]",
-                hi_f,
+            return (
+                entry,
+                span_to,
                 f"the door is {d.width_m:.2f} m wide, narrower than the "
                 f"robot's diameter + {DOOR_MARGIN_M} m ({min_width:.2f} m)",
             )
         for rid in d.between:
             if not _covered(rooms[rid], d):
-                fail(
-                    f"doors[{i}]", wall, f"the gap {d.a} to {d.b} is not on a wall of room {rid!r}"
-                )
+                return (entry, wall, f"the gap {d.a} to {d.b} is not on a wall of room {rid!r}")
         p, q = _sides(d)
         a, b = (rooms[r] for r in d.between)
         if not ((a.contains(*p) and b.contains(*q)) or (a.contains(*q) and b.contains(*p))):
-            fail(
-                f"doors[{i}]",
+            return (
+                entry,
                 wall,
-                f"rooms {d.between[0]!r} and {d.between[1]!r} are not on "
-                "the two sides of this wall",
+                f"rooms {d.between[0]!r} and {d.between[1]!r} are not on the "
+                "two sides of this wall",
             )
+    return None
 
-    for j, b in enumerate(world.rooms):
-        for i, a in enumerate(world.rooms[:j]):
-            at = _room_overlap(a, b)
-            if at is not None:
-                fail(f"rooms[{j}]", "polygon_m", f"overlaps room {a.id!r} (rooms[{i}]) at {at}")
 
+def _check_furniture(world: World) -> Problem:
+    rooms = {r.id: r for r in world.rooms}
     for j, f in enumerate(world.furniture):
         if not _furniture_in_room(f, rooms[f.room]):
-            fail(
+            return (
                 f"furniture[{j}]",
                 "center_m",
                 f"the footprint {_box_text(f.box)} is not inside its room {f.room!r}",
             )
         for i, g in enumerate(world.furniture[:j]):
             if _boxes_overlap(f.box, g.box):
-                fail(
+                return (
                     f"furniture[{j}]",
                     "center_m",
-                    f"the footprint {_box_text(f.box)} overlaps "
-                    f"furniture {g.id!r} (furniture[{i}]) {_box_text(g.box)}",
+                    f"the footprint {_box_text(f.box)} "
+                    f"overlaps furniture {g.id!r} (furniture[{i}]) {_box_text(g.box)}",
                 )
+    return None
 
-    sx, sy = robot.start_x_m, robot.start_y_m
-    start = world.room_at(sx, sy)
-    if start is None:
-        fail("(top).robot", "start", f"({sx}, {sy}) is outside every room")
+
+def _check_start(world: World) -> Problem:
+    r = world.robot
+    sx, sy = r.start_x_m, r.start_y_m
+    if world.room_at(sx, sy) is None:
+        return ("(top).robot", "start", f"({sx}, {sy}) is outside every room")
     for f in world.furniture:
-        if f.box.distance(sx, sy) < robot.radius_m - EPS_M:
-            fail(
-                "(top).robot", "start", f"a robot at ({sx}, {sy}) stands inside furniture {f.id!r}"
+        if f.box.distance(sx, sy) < r.radius_m - EPS_M:
+            return (
+                "(top).robot",
+                "start",
+                f"a robot at ({sx}, {sy}) stands inside furniture {f.id!r}",
             )
+    return None
 
+
+def _check_placements(world: World) -> Problem:
     placed = [(f"scenarios[{i}]", s.target) for i, s in enumerate(world.scenarios)]
     placed += [(f"distractors[{i}]", p) for i, p in enumerate(world.distractors)]
     for entry, p in placed:
         f = world.furniture_by_id(p.on)
         if not f.has_top:
-            fail(
+            return (
                 entry,
                 "on",
                 f"furniture {p.on!r} (kind {f.category!r}) has no top to hold an object",
             )
-        ox, oy = p.offset_m
-        if abs(ox) > f.size_m[0] / 2 + EPS_M or abs(oy) > f.size_m[1] / 2 + EPS_M:
-            fail(
+        (ox, oy), (hx, hy) = p.offset_m, (f.size_m[0] / 2, f.size_m[1] / 2)
+        if abs(ox) > hx + EPS_M or abs(oy) > hy + EPS_M:
+            return (
                 entry,
                 "offset_m",
                 f"{list(p.offset_m)} puts the object off the top of "
-                f"{p.on!r} (half extents {f.size_m[0] / 2:.2f} x {f.size_m[1] / 2:.2f} m)",
+                f"{p.on!r} (half extents {hx:.2f} x {hy:.2f} m)",
             )
+    return None
 
+
+def _check_reachable(world: World) -> Problem:
+    start = world.start_room()
     seen, todo = {start.id}, [start.id]
     while todo:
         here = todo.pop()
@@ -250,12 +276,13 @@ def check_world(path: Path | str, world: World) -> None:
                 todo.append(d.other(here))
     for i, r in enumerate(world.rooms):
         if r.id not in seen:
-            fail(
+            return (
                 f"rooms[{i}]",
                 "id",
-                f"room {r.id!r} cannot be reached through the doors from "
-                f"the start room {start.id!r}",
+                f"room {r.id!r} cannot be reached through the doors "
+                f"from the start room {start.id!r}",
             )
+    return None
 
 
 def _box_text(b: Box) -> str:
