@@ -62,7 +62,7 @@ furniture:
   - {id: armchair, room: great_room, category: armchair, names: [armchair, chair],
      center_m: [7.5, 1.2], size_m: [0.8, 0.8], front_yaw_rad: 3.1415927}
   - {id: side_table, room: great_room, category: side table,
-     names: [side table, small table, table], center_m: [7.65, 0.35], size_m: [0.5, 0.5],
+     names: [side table, small table, table], center_m: [7.65, 2.0], size_m: [0.5, 0.5],
      front_yaw_rad: 3.1415927}
   # --- great room: dining (south-west) ---
   - {id: dining_table, room: great_room, category: dining table, names: [dining table, table],
@@ -124,4 +124,4 @@ distractors:
   - {object: lamp, 'on': nightstand_east, offset_m: [0.0, 0.0], object_height_m: 0.45}
   - {object: fruit bowl, 'on': counter, offset_m: [0.0, 0.5], object_height_m: 0.15}
   - {object: vase, 'on': tv_stand, offset_m: [0.5, 0.0], object_height_m: 0.3}
-  - {object: newspaper, 'on': dining_table, offset_m: [0.4, -0.1], object_height_m: 0.01}
+  - {object: newspaper, 'on': dining_table, offset_m: [0.45, 0.25], object_height_m: 0.01}

@@ -76,11 +76,16 @@ def _reachable(grid, start) -> np.ndarray:
     return free == 2
 
 
+# an object must be seen from at least this many places of a 0.2 m grid (0.2 m^2), not from
+# one lucky spot
+MIN_VIEWING_PLACES = 5
+
+
 @pytest.mark.parametrize("path", HOMES, ids=lambda p: p.stem)
-def test_every_object_is_seen_from_a_place_the_robot_reaches(path: Path):
+def test_every_object_is_seen_from_places_the_robot_reaches(path: Path):
     world = load_world(path)
     r = world.robot
-    grid = world_grid(world, inflation_m=r.radius_m + 0.05, furniture=True)
+    grid = world_grid(world, inflation_m=0.35, furniture=True)  # as the planner keeps
     reach = _reachable(grid, (r.start_x_m, r.start_y_m))
     scenes = {s.id: Scene(world, s.id) for s in world.scenarios}
     placed = [(s.id, s.target) for s in world.scenarios]
@@ -89,7 +94,7 @@ def test_every_object_is_seen_from_a_place_the_robot_reaches(path: Path):
         ox, oy, _ = world.object_position(p)
         room = world.room(world.furniture_by_id(p.on).room)
         b = room.bounds
-        seen = False
+        places = 0
         for x in np.arange(b.xmin + 0.15, b.xmax, 0.2):
             for y in np.arange(b.ymin + 0.15, b.ymax, 0.2):
                 if not (room.contains(x, y) and reach[grid.cell(x, y)]):
@@ -97,12 +102,12 @@ def test_every_object_is_seen_from_a_place_the_robot_reaches(path: Path):
                 if not 0.8 <= math.hypot(ox - x, oy - y) <= 2.4:
                     continue
                 _, objects = scenes[sid].perceive(x, y, math.atan2(oy - y, ox - x))
-                if any(o.name == p.object for o in objects):
-                    seen = True
-                    break
-            if seen:
+                places += any(o.name == p.object for o in objects)
+            if places >= MIN_VIEWING_PLACES:
                 break
-        assert seen, f"{path.stem}: the {p.object} on {p.on} is seen from nowhere reachable"
+        assert places >= MIN_VIEWING_PLACES, (
+            f"{path.stem}: the {p.object} on {p.on} is seen from {places} reachable places"
+        )
 
 
 def run_picture(*args: str) -> subprocess.CompletedProcess:
