@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -85,7 +86,12 @@ def _fields(file: Path | str, entry: str, data: Any, required: tuple[str, ...]) 
 
 def read_kinds(path: Path | str = KINDS_FILE) -> dict[str, FurnitureKind]:
     """The kinds of a kinds file, by name; a broken file raises :class:`WorldFileError`."""
-    path = Path(path)
+    return dict(_read_kinds(str(Path(path).resolve())))
+
+
+@lru_cache(maxsize=8)
+def _read_kinds(file: str) -> dict[str, FurnitureKind]:
+    path = Path(file)
     try:
         raw = yaml.safe_load(path.read_text(encoding="utf-8"))
     except OSError as exc:

@@ -16,14 +16,13 @@ import numpy as np
 
 from shared.errors import WorldFileError
 from shared.geometry import Box, Point
-from shared.world_model import Door, Furniture, Room, World
+from shared.world_model import SIDE_PROBE_M, Door, Furniture, Room, World
 
 EPS_M = 1e-6
 # a door must leave the robot this much room besides its diameter
 DOOR_MARGIN_M = 0.2
 # rooms are compared on a raster this fine: an overlap thinner than it goes unnoticed
 OVERLAP_RES_M = 0.02
-_SIDE_PROBE_M = 0.05
 
 
 # --- walls ----------------------------------------------------------------------------------
@@ -131,8 +130,8 @@ def _covered(room: Room, door: Door) -> bool:
 def _sides(door: Door) -> tuple[Point, Point]:
     cx, cy = door.center
     if door.axis == "x":
-        return (door.wall_m - _SIDE_PROBE_M, cy), (door.wall_m + _SIDE_PROBE_M, cy)
-    return (cx, door.wall_m - _SIDE_PROBE_M), (cx, door.wall_m + _SIDE_PROBE_M)
+        return (door.wall_m - SIDE_PROBE_M, cy), (door.wall_m + SIDE_PROBE_M, cy)
+    return (cx, door.wall_m - SIDE_PROBE_M), (cx, door.wall_m + SIDE_PROBE_M)
 
 
 def _furniture_in_room(f: Furniture, room: Room) -> bool:

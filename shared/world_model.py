@@ -17,7 +17,7 @@ FORMAT = "fetch-world/1"
 ENTRY_DEPTH_M = 0.9
 DEFAULT_WORLD = Path(__file__).resolve().parent.parent / "scenarios" / "two_room_home.yaml"
 # how far off a door's wall a point is tested to tell which room lies on which side
-_SIDE_PROBE_M = 0.05
+SIDE_PROBE_M = 0.05
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -224,8 +224,8 @@ class World:
             raise UnknownDoor(door.id, [d.id for d in self.doors_of(room_id)])
         cx, cy = door.center
         if door.axis == "x":
-            return 0.0 if room.contains(door.wall_m + _SIDE_PROBE_M, cy) else math.pi
-        return math.pi / 2 if room.contains(cx, door.wall_m + _SIDE_PROBE_M) else -math.pi / 2
+            return 0.0 if room.contains(door.wall_m + SIDE_PROBE_M, cy) else math.pi
+        return math.pi / 2 if room.contains(cx, door.wall_m + SIDE_PROBE_M) else -math.pi / 2
 
     def entry_pose(self, room_id: str, door_id: str | None = None) -> Pose:
         """Where a robot stands after walking into ``room_id`` through ``door_id`` (default:

@@ -147,3 +147,9 @@ def test_picture_refuses_a_broken_world_with_exit_2(tmp_path: Path):
     missing = run_picture(str(tmp_path / "nowhere.yaml"), str(out))
     assert missing.returncode == 2 and "cannot read" in missing.stderr
     assert "Traceback" not in missing.stderr
+
+
+def test_picture_says_why_it_cannot_write(tmp_path: Path):
+    done = run_picture(str(FLAT), str(tmp_path / "no_such_folder" / "home.png"))
+    assert done.returncode == 2 and "cannot write" in done.stderr
+    assert "Traceback" not in done.stderr
