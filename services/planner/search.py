@@ -1,0 +1,100 @@
+"""Sub-task 2 of a static description, the active search: look where a better candidate
+could still be, until none could (grounding asked of the reasoner, through ``ground_fn``).
+
+Mixed into :class:`services.planner.behaviour.FetchBehaviour`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Generator
+
+import numpy as np
+
+from shared.grounding import Grounding
+from shared.schema import Pose
+from shared.world import Room
+
+Command = tuple[float, float]
+MAX_LOOKOUTS = 8
+MIN_GAIN = 0.5  # turn toward unseen places only when they promise this much
+PROMISE_MARGIN = 1.3  # an unseen place must promise this much more than the best seen
+MIN_PROMISING_CELLS = 3  # fewer unseen promising cells than this cannot hide a table
+
+
+class Search:
+    """Grounding and the search for the best candidate (needs the behaviour's state)."""
+
+    def _grounded(self, room: Room, target: str, entry: Pose, current: Pose | None) -> Grounding:
+        key = (self.map_version, current)
+        if self._grounding is None or self._grounding[0] != key:
+            g = self.ground_fn(
+                target,
+                self.chain.nodes,
+                list(self.memory.furniture.values()),
+                entry,
+                room.id,
+                current,
+                self.coverage.pts if self.coverage is not None else None,
+            )
+            self._grounding = (key, g)
+        return self._grounding[1]
+
+    def _promise(self, g: Grounding, tried: set[str], room: Room) -> tuple[bool, np.ndarray]:
+        """(sure, weight): sure when nothing still unseen could hold a better candidate than
+        the best one seen; weight = how promising each unseen cell still is (0 = not)."""
+        assert self.coverage is not None
+        unseen = ~self.coverage.seen
+        if self.mode == "verified" and self._holder_of_object(room) not in (None, *tried):
+            return True, np.zeros(len(unseen))
+        left = [c for c in g.ranked("intrinsic") if c.id not in tried]
+        if not g.references_seen:  # look for the reference itself, anywhere unseen
+            return False, unseen.astype(float)
+        bar = max((c.approx for c in left), default=0.0)
+        hope = np.asarray(g.probe_scores, float) if g.probe_scores else np.ones(len(unseen))
+        weight = np.where(unseen & (hope > PROMISE_MARGIN * bar + 1e-3), hope, 0.0)
+        if np.count_nonzero(weight) < MIN_PROMISING_CELLS:  # too small to hide a table
+            weight[:] = 0.0
+        sure = bool(left) and left[0].named and not weight.any()
+        return sure, weight
+
+    def _find(
+        self, room: Room, target: str, entry: Pose, current: Pose | None, tried: set[str]
+    ) -> Generator[Command, None, Grounding | None]:
+        """Active search: look where a better candidate could still be, until none could
+        (the best place is then known), turning toward or going to the most promising
+        unseen places."""
+
+        def sure() -> bool:
+            return self._promise(self._grounded(room, target, entry, current), tried, room)[0]
+
+        scans, failed = 0, []
+        for _ in range(3 * MAX_LOOKOUTS):
+            g = self._grounded(room, target, entry, current)
+            done, weight = self._promise(g, tried, room)
+            if done or not weight.any():
+                break
+            heading, gain = self.coverage.best_heading(*self.pose[:2], weight)
+            if gain >= MIN_GAIN and scans < 2:  # a look around, then move on
+                scans += 1
+                self._set(behaviour="scan", detail="turning toward what is not yet seen")
+                yield from self._sweep(heading, room, until=sure)
+                continue
+            scans = 0
+            spot = self.coverage.best_lookout(
+                *self.pose[:2],
+                lambda x, y: (
+                    self.grid.free(x, y)
+                    and not any(math.hypot(x - fx, y - fy) < 0.5 for fx, fy in failed)
+                ),
+                weight,
+            )
+            if spot is None:
+                break
+            self._set(behaviour="look_out", detail=f"to ({spot[0]:.1f}, {spot[1]:.1f})")
+            ok = yield from self._goto(spot, tolerance_m=0.3, until=sure)
+            if not ok:
+                failed.append(spot)
+        g = self._grounded(room, target, entry, current)
+        left = [c for c in g.ranked("intrinsic") if c.id not in tried]
+        return g if left else None
