@@ -1,0 +1,1 @@
+"""Procedural homes: a seeded generator of world files (see GENERATOR.md)."""

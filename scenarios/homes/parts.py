@@ -1,0 +1,153 @@
+"""The generator's data file (``home_parts.yaml``) read into typed records.
+
+A broken file raises :class:`shared.errors.WorldFileError` naming the entry and the field.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from shared.errors import WorldFileError
+
+PARTS_FILE = Path(__file__).resolve().parent / "home_parts.yaml"
+FORMAT = "fetch-home-parts/1"
+
+
+@dataclass(frozen=True, kw_only=True)
+class RoomType:
+    kind: str
+    name_sets: tuple[tuple[str, ...], ...]
+    side_m: tuple[float, float]
+
+
+@dataclass(frozen=True, kw_only=True)
+class FurnitureSpec:
+    kind: str
+    names: tuple[str, ...]
+    width_m: tuple[float, float]
+    depth_m: tuple[float, float]
+    height_m: float
+    has_top: bool
+    table_like: bool
+
+
+@dataclass(frozen=True, kw_only=True)
+class ObjectSpec:
+    name: str
+    names: tuple[str, ...]
+    height_m: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class Parts:
+    robot: dict[str, Any]
+    rooms: dict[str, RoomType]
+    furniture: dict[str, FurnitureSpec]
+    targets: tuple[ObjectSpec, ...]
+    distractors: tuple[ObjectSpec, ...]
+
+    def room(self, kind: str) -> RoomType:
+        return self.rooms[kind]
+
+    def item(self, kind: str) -> FurnitureSpec:
+        return self.furniture[kind]
+
+
+def _fail(entry: str, field: str, reason: str) -> None:
+    raise WorldFileError(PARTS_FILE, entry, field, reason)
+
+
+def _range(entry: str, field: str, v: Any) -> tuple[float, float]:
+    ok = isinstance(v, list) and len(v) == 2 and all(isinstance(x, int | float) for x in v)
+    if not ok or not 0 < v[0] <= v[1]:
+        _fail(entry, field, f"expected [min, max] with 0 < min <= max, got {v!r}")
+    return (float(v[0]), float(v[1]))
+
+
+def _names(entry: str, field: str, v: Any) -> tuple[str, ...]:
+    if not isinstance(v, list) or not v or not all(isinstance(s, str) and s for s in v):
+        _fail(entry, field, f"expected a non-empty list of strings, got {v!r}")
+    return tuple(v)
+
+
+def _mapping(entry: str, v: Any) -> dict:
+    if not isinstance(v, dict) or not v:
+        _fail(entry, "", f"expected a non-empty mapping, got {v!r}")
+    return v
+
+
+def _number(entry: str, field: str, v: Any) -> float:
+    if isinstance(v, bool) or not isinstance(v, int | float) or v <= 0:
+        _fail(entry, field, f"expected a positive number, got {v!r}")
+    return float(v)
+
+
+def _flag(entry: str, field: str, v: Any) -> bool:
+    if not isinstance(v, bool):
+        _fail(entry, field, f"expected true or false, got {v!r}")
+    return v
+
+
+def _objects(raw: dict, section: str, named: bool) -> tuple[ObjectSpec, ...]:
+    out = []
+    for name, spec in _mapping(section, raw.get(section)).items():
+        entry = f"{section}.{name}"
+        spec = _mapping(entry, spec)
+        names = _names(entry, "names", spec.get("names")) if named else (str(name),)
+        out.append(
+            ObjectSpec(
+                name=str(name),
+                names=names,
+                height_m=_number(entry, "height_m", spec.get("height_m")),
+            )
+        )
+    return tuple(out)
+
+
+@cache
+def load_parts(path: Path = PARTS_FILE) -> Parts:
+    """The parts file, checked field by field."""
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise WorldFileError(path, "(file)", "", f"cannot read: {exc}") from None
+    raw = _mapping("(top)", raw)
+    if raw.get("format") != FORMAT:
+        _fail("(top)", "format", f"expected {FORMAT!r}, got {raw.get('format')!r}")
+    rooms = {}
+    for kind, spec in _mapping("rooms", raw.get("rooms")).items():
+        entry = f"rooms.{kind}"
+        spec = _mapping(entry, spec)
+        sets = spec.get("names")
+        if not isinstance(sets, list) or not sets:
+            _fail(entry, "names", "expected a list of name lists")
+        rooms[kind] = RoomType(
+            kind=kind,
+            name_sets=tuple(_names(entry, "names", s) for s in sets),
+            side_m=_range(entry, "side_m", spec.get("side_m")),
+        )
+    furniture = {}
+    for kind, spec in _mapping("furniture", raw.get("furniture")).items():
+        entry = f"furniture.{kind}"
+        spec = _mapping(entry, spec)
+        furniture[kind] = FurnitureSpec(
+            kind=kind,
+            names=_names(entry, "names", spec.get("names")),
+            width_m=_range(entry, "width_m", spec.get("width_m")),
+            depth_m=_range(entry, "depth_m", spec.get("depth_m")),
+            height_m=_number(entry, "height_m", spec.get("height_m")),
+            has_top=_flag(entry, "has_top", spec.get("has_top")),
+            table_like=_flag(entry, "table_like", spec.get("table_like")),
+        )
+    return Parts(
+        robot=_mapping("robot", raw.get("robot")),
+        rooms=rooms,
+        furniture=furniture,
+        targets=_objects(raw, "targets", named=True),
+        distractors=_objects(raw, "distractors", named=False),
+    )
