@@ -100,11 +100,12 @@ class Furnisher:
             items.append(Local(kind="side table", u0=u, u1=u + sw, v0=G, v1=G + sd))
         return items
 
-    def kitchen_row(self, appliances: bool) -> list[Local]:
-        kinds = ["counter"] * self.rng.randint(1, 2)
+    def kitchen_row(self, appliances: bool, counters: int) -> list[Local]:
+        kinds = ["counter"] * counters
         if appliances:
             kinds.insert(self.rng.randint(0, len(kinds)), "stove")
-            kinds.insert(self.rng.randint(0, len(kinds)), "sink")
+            if self.chance(0.7):
+                kinds.insert(self.rng.randint(0, len(kinds)), "sink")
             kinds.insert(self.rng.choice((0, len(kinds))), "fridge")
         items, u = [], 0.0
         for kind in kinds:
@@ -131,11 +132,13 @@ class Furnisher:
         return items
 
     # --- free-standing groups (in the room's frame) --------------------------------------
-    def dining(self):
+    def dining(self, small: bool = False):
         tw, td = self.dims("dining table")
+        if small:  # a table for four: the shortest of its kind, no chairs at the ends
+            tw = self.parts.item("dining table").width_m[0]
         along_x = self.chance(0.5)
         per_side = 3 if tw >= 1.7 else 2
-        ends = self.chance(0.4)
+        ends = not small and self.chance(0.4)
         cw, cd = self.dims("chair")
 
         def build(cx: float, cy: float) -> list[Piece]:
@@ -203,10 +206,11 @@ class Furnisher:
             self._maybe(floor, 0.25, self.armchair)
             self._maybe(floor, 0.3, lambda: self.single("bookshelf"))
         elif kind == "kitchen":
-            if wall(self.kitchen_row(appliances=True), beside=KITCHEN_UNITS) is None:
+            # the longest row of units that fits: two counters, one, none besides the appliances
+            if not any(wall(self.kitchen_row(True, n), beside=KITCHEN_UNITS) for n in (2, 1, 0)):
                 return False
             if self.chance(0.5):
-                wall(self.kitchen_row(appliances=False), beside=KITCHEN_UNITS)
+                wall(self.kitchen_row(False, self.rng.randint(1, 2)), beside=KITCHEN_UNITS)
             b = floor.box
             big = min(b.xmax - b.xmin, b.ymax - b.ymin) >= BIG_KITCHEN_SIDE_M
             if big and self.chance(0.9):
@@ -214,7 +218,7 @@ class Furnisher:
             elif self.chance(0.6):
                 wall(self.table_at_wall())
         elif kind == "dining room":
-            if not floor.place_free(self.dining(), margin_m=PASS_M):
+            if not any(floor.place_free(self.dining(small), margin_m=PASS_M) for small in (0, 1)):
                 return False
             self._maybe(floor, 0.8, lambda: self.single("sideboard"))
             self._maybe(floor, 0.3, lambda: self.single("bookshelf"))

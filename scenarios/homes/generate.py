@@ -6,13 +6,14 @@ writes ``home_<seed>_<k>.yaml`` for k = 0 .. count-1. Home k of a seed is drawn 
 sub-seeds ``"<seed>:<k>:<attempt>"`` (attempt 0, 1, ...): each draw is written, loaded with
 ``shared.world.load_world`` and checked (:mod:`scenarios.homes.sanity`); a draw that fails
 to load or to pass is dropped and the next attempt drawn. The same seed gives byte-identical
-files. Walls are written explicitly (every room edge minus the door gaps, see
-:func:`scenarios.homes.plan.derive_walls`).
+files. The files leave ``walls`` out (the loader derives them from the rooms and doors) and
+give each piece of furniture its kind's height and top from the kinds file.
 """
 
 from __future__ import annotations
 
 import argparse
+import logging
 import random
 import sys
 import tempfile
@@ -25,12 +26,13 @@ import yaml
 from scenarios.homes.furnish import Furnisher
 from scenarios.homes.parts import Parts, load_parts
 from scenarios.homes.placing import RoomFloor
-from scenarios.homes.plan import FloorPlan, derive_walls, hallway_plan, open_plan
+from scenarios.homes.plan import FloorPlan, hallway_plan, open_plan
 from scenarios.homes.sanity import problems
 from scenarios.homes.scenes import Placed, objects, start_pose
 from shared.errors import FetchError, WorldFileError
 from shared.world import FORMAT, World, load_world
 
+log = logging.getLogger(__name__)
 MAX_ATTEMPTS = 200
 HALLWAY_P = 0.6
 """Share of homes laid out around a hallway (the rest open room into room)."""
@@ -48,9 +50,14 @@ class Home:
 def _furnish(rng: random.Random, parts: Parts, plan: FloorPlan) -> list[Placed] | None:
     furnisher = Furnisher(parts, rng)
     placed: list[Placed] = []
+    # every door's middle, not only the room's own: a door near a corner is near a third room
+    doors = [d.center for d in plan.doors]
     for room in plan.rooms:
-        floor = RoomFloor(room.box, [d.center for d in plan.doors_of(room.id)], rng)
+        floor = RoomFloor(room.box, doors, rng)
         if not furnisher.furnish(room.kind, floor):
+            b = room.box
+            log.debug("no place for the %s's furniture (%.2f x %.2f m)", room.kind,
+                      b.xmax - b.xmin, b.ymax - b.ymin)  # fmt: skip
             return None
         counts: dict[str, int] = {}
         for p in floor.pieces:
@@ -76,12 +83,19 @@ def _door_entry(d) -> dict:
             "x_from_m": d.lo_m, "x_to_m": d.hi_m}  # fmt: skip
 
 
-def draw_home(parts: Parts, name: str, sub_seed: str) -> tuple[dict, str] | None:
-    """One home drawn from ``sub_seed``: (world-file document, layout), or None when a room
-    could not be furnished or the home has no top for an object."""
+def home_shape(seed: int, index: int) -> tuple[int, bool]:
+    """(number of rooms, around a hallway?) of home ``index`` of ``seed``: drawn once per
+    home, so redrawing a failed home does not favour the shapes that fail less."""
+    rng = random.Random(f"{seed}:{index}")
+    return rng.randint(2, 6), rng.random() < HALLWAY_P
+
+
+def draw_home(
+    parts: Parts, name: str, sub_seed: str, n_rooms: int, hallway: bool
+) -> tuple[dict, str] | None:
+    """One home of ``n_rooms`` drawn from ``sub_seed``: (world-file document, layout), or
+    None when a room could not be furnished or the home has no top for an object."""
     rng = random.Random(sub_seed)
-    n_rooms = rng.randint(2, 6)
-    hallway = rng.random() < HALLWAY_P
     plan = hallway_plan(rng, parts, n_rooms) if hallway else open_plan(rng, parts, n_rooms)
     placed = _furnish(rng, parts, plan)
     if placed is None:
@@ -89,6 +103,7 @@ def draw_home(parts: Parts, name: str, sub_seed: str) -> tuple[dict, str] | None
     found = objects(rng, parts, placed, rng.randint(3, 6))
     start = start_pose(rng, plan, placed)
     if found is None or start is None:
+        log.debug("no top for an object" if found is None else "no free spot for the start")
         return None
     scenarios, distractors = found
     robot = {k: v for k, v in parts.robot.items() if k != "sensor"}
@@ -106,9 +121,6 @@ def draw_home(parts: Parts, name: str, sub_seed: str) -> tuple[dict, str] | None
                 "center_m": list(f.center),
                 "size_m": list(f.size),
                 "front_yaw_rad": f.front_yaw_rad,
-                "height_m": spec.height_m,
-                "table_like": spec.table_like,
-                "has_top": spec.has_top,
             }
         )
     doc = {
@@ -120,7 +132,6 @@ def draw_home(parts: Parts, name: str, sub_seed: str) -> tuple[dict, str] | None
             for r in plan.rooms
         ],
         "doors": [_door_entry(d) for d in plan.doors],
-        "walls": [[list(a), list(b)] for a, b in derive_walls(plan)],
         "furniture": furniture,
         "scenarios": scenarios,
         "distractors": distractors,
@@ -170,11 +181,12 @@ def generate_home(
     """Home ``index`` of ``seed``: the first sub-seed whose draw loads and passes the checks."""
     parts = parts or load_parts()
     name = f"home_{seed}_{index}"
+    n_rooms, hallway = home_shape(seed, index)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / f"{name}.yaml"
         for attempt in range(MAX_ATTEMPTS):
             sub_seed = f"{seed}:{index}:{attempt}"
-            drawn = draw_home(parts, name, sub_seed)
+            drawn = draw_home(parts, name, sub_seed, n_rooms, hallway)
             if drawn is None:
                 continue
             doc, layout = drawn
@@ -187,9 +199,12 @@ def generate_home(
             path.write_text(text, encoding="utf-8")
             try:
                 world = load_world(path)
-            except WorldFileError:
+            except WorldFileError as exc:
+                log.debug("%s: %s", sub_seed, exc)
                 continue
-            if problems(world, resolution_m):
+            found = problems(world, resolution_m)
+            if found:
+                log.debug("%s: %s", sub_seed, "; ".join(found))
                 continue
             return Home(name=name, text=text, world=world, layout=layout, attempts=attempt + 1)
     raise FetchError(f"no sane home for seed {seed}, home {index} in {MAX_ATTEMPTS} draws")

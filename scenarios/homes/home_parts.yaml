@@ -38,55 +38,46 @@ rooms:
   study: {names: [[study, office, den], [office, study, home office], [study, library, den]],
           side_m: [2.8, 3.8]}
 
-# Furniture the generator places, by kind (each a kind of shared/data/furniture_kinds.yaml).
-# names: what a person may call it (the first is the usual one). width_m: its extent along
-# the wall it stands against (or its long side), depth_m: the other extent, [min, max].
-# height_m: its top; has_top: its top can hold a small object; table_like: "a table".
+# Furniture the generator places, by kind: each must be a kind of
+# shared/data/furniture_kinds.yaml, which gives its height, whether its top holds objects
+# (has_top) and whether it counts as a table. names: what a person may call it (the first
+# is the usual one). width_m: its extent along the wall it stands against (or its long
+# side), depth_m: the other extent, each [min, max].
 furniture:
-  bed: {names: [bed], width_m: [1.4, 1.8], depth_m: [2.0, 2.1], height_m: 0.6,
-        has_top: true, table_like: false}
+  bed: {names: [bed], width_m: [1.4, 1.8], depth_m: [2.0, 2.1]}
   nightstand: {names: [nightstand, night stand, bedside table, night table, table],
-               width_m: [0.4, 0.5], depth_m: [0.4, 0.45], height_m: 0.6, has_top: true,
-               table_like: true}
+               width_m: [0.4, 0.5], depth_m: [0.4, 0.45]}
   dresser: {names: [dresser, chest of drawers, drawers], width_m: [1.0, 1.4],
-            depth_m: [0.45, 0.5], height_m: 0.9, has_top: true, table_like: false}
-  couch: {names: [couch, sofa, settee], width_m: [1.8, 2.2], depth_m: [0.85, 0.95],
-          height_m: 0.85, has_top: false, table_like: false}
+            depth_m: [0.45, 0.5]}
+  couch: {names: [couch, sofa, settee], width_m: [1.8, 2.2], depth_m: [0.85, 0.95]}
   coffee table: {names: [coffee table, low table, table], width_m: [0.9, 1.2],
-                 depth_m: [0.45, 0.6], height_m: 0.45, has_top: true, table_like: true}
+                 depth_m: [0.45, 0.6]}
   end table: {names: [end table, side table, little table, small table, table],
-              width_m: [0.45, 0.55], depth_m: [0.45, 0.55], height_m: 0.6, has_top: true,
-              table_like: true}
+              width_m: [0.45, 0.55], depth_m: [0.45, 0.55]}
   armchair: {names: [armchair, chair, easy chair, recliner], width_m: [0.75, 0.85],
-             depth_m: [0.75, 0.85], height_m: 0.9, has_top: false, table_like: false}
+             depth_m: [0.75, 0.85]}
   side table: {names: [side table, small table, little table, table], width_m: [0.45, 0.5],
-               depth_m: [0.45, 0.5], height_m: 0.6, has_top: true, table_like: true}
+               depth_m: [0.45, 0.5]}
   tv stand: {names: [tv stand, tv, television, entertainment center], width_m: [1.2, 1.6],
-             depth_m: [0.4, 0.45], height_m: 0.55, has_top: true, table_like: false}
+             depth_m: [0.4, 0.45]}
   bookshelf: {names: [bookshelf, bookcase, shelves, shelf], width_m: [0.8, 1.2],
-              depth_m: [0.3, 0.35], height_m: 1.8, has_top: true, table_like: false}
+              depth_m: [0.3, 0.35]}
   console table: {names: [console table, hall table, narrow table, table], width_m: [0.9, 1.2],
-                  depth_m: [0.3, 0.35], height_m: 0.8, has_top: true, table_like: true}
-  sideboard: {names: [sideboard, buffet, credenza], width_m: [1.2, 1.6], depth_m: [0.45, 0.5],
-              height_m: 0.85, has_top: true, table_like: false}
+                  depth_m: [0.3, 0.35]}
+  sideboard: {names: [sideboard, buffet, credenza], width_m: [1.2, 1.6], depth_m: [0.45, 0.5]}
   desk: {names: [desk, writing desk, computer desk, table], width_m: [1.1, 1.4],
-         depth_m: [0.55, 0.65], height_m: 0.75, has_top: true, table_like: true}
-  chair: {names: [chair], width_m: [0.45, 0.5], depth_m: [0.45, 0.5], height_m: 0.9,
-          has_top: false, table_like: false}
+         depth_m: [0.55, 0.65]}
+  chair: {names: [chair], width_m: [0.45, 0.5], depth_m: [0.45, 0.5]}
   dining table: {names: [dining table, table, kitchen table], width_m: [1.4, 1.8],
-                 depth_m: [0.8, 0.9], height_m: 0.75, has_top: true, table_like: true}
+                 depth_m: [0.8, 0.9]}
   table: {names: [table, kitchen table, small table], width_m: [0.8, 1.0],
-          depth_m: [0.7, 0.8], height_m: 0.75, has_top: true, table_like: true}
+          depth_m: [0.7, 0.8]}
   counter: {names: [counter, countertop, worktop, kitchen counter], width_m: [0.8, 1.6],
-            depth_m: [0.6, 0.6], height_m: 0.9, has_top: true, table_like: false}
-  stove: {names: [stove, cooker, range, oven], width_m: [0.6, 0.6], depth_m: [0.6, 0.6],
-          height_m: 0.9, has_top: false, table_like: false}
-  sink: {names: [sink, kitchen sink], width_m: [0.8, 1.0], depth_m: [0.6, 0.6], height_m: 0.9,
-         has_top: false, table_like: false}
-  fridge: {names: [fridge, refrigerator], width_m: [0.7, 0.8], depth_m: [0.65, 0.7],
-           height_m: 1.8, has_top: false, table_like: false}
-  island: {names: [island, kitchen island, counter], width_m: [1.2, 1.8], depth_m: [0.8, 0.9],
-           height_m: 0.9, has_top: true, table_like: false}
+            depth_m: [0.6, 0.6]}
+  stove: {names: [stove, cooker, range, oven], width_m: [0.6, 0.6], depth_m: [0.6, 0.6]}
+  sink: {names: [sink, kitchen sink], width_m: [0.8, 1.0], depth_m: [0.6, 0.6]}
+  fridge: {names: [fridge, refrigerator], width_m: [0.7, 0.8], depth_m: [0.65, 0.7]}
+  island: {names: [island, kitchen island, counter], width_m: [1.2, 1.8], depth_m: [0.8, 0.9]}
 
 # Small objects a scenario asks the robot to find: names (the first is the usual one) and
 # how tall the object stands on its top.

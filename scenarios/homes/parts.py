@@ -1,6 +1,9 @@
 """The generator's data file (``home_parts.yaml``) read into typed records.
 
-A broken file raises :class:`shared.errors.WorldFileError` naming the entry and the field.
+Each furniture entry's height, ``has_top`` and ``table_like`` come from its kind in the
+kinds file (``shared/data/furniture_kinds.yaml``). A broken file, or a furniture entry
+naming no kind of the kinds file, raises :class:`shared.errors.WorldFileError` naming the
+entry and the field.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from typing import Any
 import yaml
 
 from shared.errors import WorldFileError
+from shared.furniture_kinds import read_kinds
 
 PARTS_FILE = Path(__file__).resolve().parent / "home_parts.yaml"
 FORMAT = "fetch-home-parts/1"
@@ -87,12 +91,6 @@ def _number(entry: str, field: str, v: Any) -> float:
     return float(v)
 
 
-def _flag(entry: str, field: str, v: Any) -> bool:
-    if not isinstance(v, bool):
-        _fail(entry, field, f"expected true or false, got {v!r}")
-    return v
-
-
 def _objects(raw: dict, section: str, named: bool) -> tuple[ObjectSpec, ...]:
     out = []
     for name, spec in _mapping(section, raw.get(section)).items():
@@ -132,17 +130,21 @@ def load_parts(path: Path = PARTS_FILE) -> Parts:
             side_m=_range(entry, "side_m", spec.get("side_m")),
         )
     furniture = {}
+    kinds = read_kinds()
     for kind, spec in _mapping("furniture", raw.get("furniture")).items():
         entry = f"furniture.{kind}"
         spec = _mapping(entry, spec)
+        known = kinds.get(kind)
+        if known is None:
+            _fail(entry, "", f"not a kind of the kinds file (known: {', '.join(sorted(kinds))})")
         furniture[kind] = FurnitureSpec(
             kind=kind,
             names=_names(entry, "names", spec.get("names")),
             width_m=_range(entry, "width_m", spec.get("width_m")),
             depth_m=_range(entry, "depth_m", spec.get("depth_m")),
-            height_m=_number(entry, "height_m", spec.get("height_m")),
-            has_top=_flag(entry, "has_top", spec.get("has_top")),
-            table_like=_flag(entry, "table_like", spec.get("table_like")),
+            height_m=known.height_m,
+            has_top=known.has_top,
+            table_like=known.table_like,
         )
     return Parts(
         robot=_mapping("robot", raw.get("robot")),

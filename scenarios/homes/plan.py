@@ -10,8 +10,8 @@ Two layouts:
   walls, plus some extra doors (rooms with two or three doors).
 
 Doors are 0.8-1.0 m wide, in whichever wall two rooms share, at least
-:data:`DOOR_JAMB_M` from that wall's ends. Walls are derived: every room edge, an edge two
-rooms share drawn once, minus the door gaps.
+:data:`DOOR_JAMB_M` from that wall's ends. The plan has no walls: the loader derives them
+(every room edge minus the door gaps).
 """
 
 from __future__ import annotations
@@ -231,44 +231,3 @@ def open_plan(rng: random.Random, parts: Parts, n_rooms: int) -> FloorPlan:
                 doors.append(d)
                 group[root(i)] = root(j)
     return FloorPlan(layout="open", rooms=tuple(rooms), doors=tuple(doors))
-
-
-def derive_walls(plan: FloorPlan) -> list[tuple[Point, Point]]:
-    """Every room edge, an edge shared by two rooms once, minus the door gaps."""
-    lines: dict[tuple[str, float], list[tuple[float, float]]] = {}
-    for r in plan.rooms:
-        b = r.box
-        for axis, at, lo, hi in (
-            ("x", b.xmin, b.ymin, b.ymax),
-            ("x", b.xmax, b.ymin, b.ymax),
-            ("y", b.ymin, b.xmin, b.xmax),
-            ("y", b.ymax, b.xmin, b.xmax),
-        ):
-            lines.setdefault((axis, round(at, 6)), []).append((lo, hi))
-    walls = []
-    for (axis, at), spans in sorted(lines.items()):
-        merged: list[list[float]] = []
-        for lo, hi in sorted(spans):
-            if merged and lo <= merged[-1][1] + 1e-9:
-                merged[-1][1] = max(merged[-1][1], hi)
-            else:
-                merged.append([lo, hi])
-        gaps = sorted(
-            (d.lo_m, d.hi_m) for d in plan.doors if d.axis == axis and abs(d.wall_m - at) < 1e-6
-        )
-        for lo, hi in merged:
-            cur = lo
-            for g0, g1 in gaps:
-                if g1 <= cur or g0 >= hi:
-                    continue
-                if g0 > cur + 1e-9:
-                    walls.append((axis, at, cur, g0))
-                cur = max(cur, g1)
-            if hi > cur + 1e-9:
-                walls.append((axis, at, cur, hi))
-    return [
-        ((at, round(lo, 3)), (at, round(hi, 3)))
-        if axis == "x"
-        else ((round(lo, 3), at), (round(hi, 3), at))
-        for axis, at, lo, hi in walls
-    ]
