@@ -19,7 +19,9 @@
     │                               does not declare for it
     ├── DecodeError (ValueError)    a payload that is not a valid message for its key
     ├── QueryError (RuntimeError)   a bus query that got no valid reply in time
-    └── CorpusError (ValueError)    a broken line of a description (JSONL) file
+    ├── CorpusError (ValueError)    a broken line of a description (JSONL) file
+    └── HomeGenerationError         the home generator drew no sane home in its allowed
+        (RuntimeError)              number of draws
 
 Services catch these at their edges and turn them into error events or trial statuses;
 a user never sees a traceback for a mistake they can make.
@@ -114,3 +116,8 @@ class QueryError(FetchError, RuntimeError):
 
 class CorpusError(FetchError, ValueError):
     """A broken line of a JSONL description file; the message names the file and line."""
+
+
+class HomeGenerationError(FetchError, RuntimeError):
+    """The home generator drew no home that loads and passes the sanity checks within its
+    allowed number of draws; names the seed and the home."""

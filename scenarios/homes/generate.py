@@ -29,7 +29,7 @@ from scenarios.homes.placing import RoomFloor
 from scenarios.homes.plan import FloorPlan, hallway_plan, open_plan
 from scenarios.homes.sanity import problems
 from scenarios.homes.scenes import Placed, objects, start_pose
-from shared.errors import FetchError, WorldFileError
+from shared.errors import FetchError, HomeGenerationError, WorldFileError
 from shared.world import FORMAT, World, load_world
 
 log = logging.getLogger(__name__)
@@ -207,7 +207,7 @@ def generate_home(
                 log.debug("%s: %s", sub_seed, "; ".join(found))
                 continue
             return Home(name=name, text=text, world=world, layout=layout, attempts=attempt + 1)
-    raise FetchError(f"no sane home for seed {seed}, home {index} in {MAX_ATTEMPTS} draws")
+    raise HomeGenerationError(f"no sane home for seed {seed}, home {index} in {MAX_ATTEMPTS} draws")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -154,11 +154,14 @@ class RoomFloor:
         return None
 
     def place_free(self, build, tries: int = 60, margin_m: float = PASS_M) -> bool:
-        """Put a free-standing group ``build(cx, cy) -> pieces`` anywhere it fits."""
+        """Put a free-standing group ``build(cx, cy) -> pieces`` in the middle of the room,
+        or, when the middle is taken, as near it as it fits (the spread of the tries grows)."""
         b = self.box
-        for _ in range(tries):
-            cx = b.xmin + margin_m + (b.xmax - b.xmin - 2 * margin_m) * self.rng.random()
-            cy = b.ymin + margin_m + (b.ymax - b.ymin - 2 * margin_m) * self.rng.random()
+        mx, my = (b.xmin + b.xmax) / 2, (b.ymin + b.ymax) / 2
+        for i in range(tries):
+            spread = i / tries
+            cx = mx + spread * (b.xmax - b.xmin) * (self.rng.random() - 0.5)
+            cy = my + spread * (b.ymax - b.ymin) * (self.rng.random() - 0.5)
             pieces = build(round(cx, 2), round(cy, 2))
             if self.fits(pieces, free_standing=True, clear_m=margin_m):
                 self.groups.append(pieces)
