@@ -25,12 +25,12 @@ import yaml
 
 from scenarios.homes.furnish import Furnisher
 from scenarios.homes.parts import Parts, load_parts
-from scenarios.homes.placing import RoomFloor
-from scenarios.homes.plan import FloorPlan, hallway_plan, open_plan
-from scenarios.homes.sanity import problems
+from scenarios.homes.placing import RoomFloor, door_corridor
+from scenarios.homes.plan import LAYOUTS, FloorPlan, draw_plan
+from scenarios.homes.sanity import INFLATION_MARGIN_M, problems
 from scenarios.homes.scenes import Placed, objects, start_pose
 from shared.errors import FetchError, HomeGenerationError, WorldFileError
-from shared.world import FORMAT, World, load_world
+from shared.world import ENTRY_DEPTH_M, FORMAT, World, load_world
 
 log = logging.getLogger(__name__)
 MAX_ATTEMPTS = 200
@@ -47,13 +47,21 @@ class Home:
     attempts: int
 
 
+def corridor_depth_m(parts: Parts) -> float:
+    """How far into a room a door's corridor reaches: to where a robot stands after walking
+    through the door (``ENTRY_DEPTH_M``), plus its radius, the planner's margin and a cell."""
+    return ENTRY_DEPTH_M + float(parts.robot["radius_m"]) + INFLATION_MARGIN_M + 0.15
+
+
 def _furnish(rng: random.Random, parts: Parts, plan: FloorPlan) -> list[Placed] | None:
     furnisher = Furnisher(parts, rng)
     placed: list[Placed] = []
     # every door's middle, not only the room's own: a door near a corner is near a third room
     doors = [d.center for d in plan.doors]
+    depth = corridor_depth_m(parts)
+    corridors = [door_corridor(d.axis, d.wall_m, d.lo_m, d.hi_m, depth) for d in plan.doors]
     for room in plan.rooms:
-        floor = RoomFloor(room.box, doors, rng)
+        floor = RoomFloor(room.box, doors, corridors, rng)
         if not furnisher.furnish(room.kind, floor):
             b = room.box
             log.debug("no place for the %s's furniture (%.2f x %.2f m)", room.kind,
@@ -83,20 +91,21 @@ def _door_entry(d) -> dict:
             "x_from_m": d.lo_m, "x_to_m": d.hi_m}  # fmt: skip
 
 
-def home_shape(seed: int, index: int) -> tuple[int, bool]:
-    """(number of rooms, around a hallway?) of home ``index`` of ``seed``: drawn once per
-    home, so redrawing a failed home does not favour the shapes that fail less."""
+def home_shape(seed: int, index: int) -> tuple[int, str]:
+    """(number of rooms, layout) of home ``index`` of ``seed``: drawn once per home, so
+    redrawing a failed home does not favour the shapes that fail less."""
     rng = random.Random(f"{seed}:{index}")
-    return rng.randint(2, 6), rng.random() < HALLWAY_P
+    n_rooms = rng.randint(2, 6)
+    if rng.random() >= HALLWAY_P:
+        return n_rooms, "open"
+    return n_rooms, rng.choice(LAYOUTS[:2])
 
 
-def draw_home(
-    parts: Parts, name: str, sub_seed: str, n_rooms: int, hallway: bool
-) -> tuple[dict, str] | None:
-    """One home of ``n_rooms`` drawn from ``sub_seed``: (world-file document, layout), or
+def draw_home(parts: Parts, name: str, sub_seed: str, n_rooms: int, layout: str) -> dict | None:
+    """One home of ``n_rooms`` in ``layout`` drawn from ``sub_seed``: its world-file document, or
     None when a room could not be furnished or the home has no top for an object."""
     rng = random.Random(sub_seed)
-    plan = hallway_plan(rng, parts, n_rooms) if hallway else open_plan(rng, parts, n_rooms)
+    plan = draw_plan(rng, parts, n_rooms, layout)
     placed = _furnish(rng, parts, plan)
     if placed is None:
         return None
@@ -136,7 +145,7 @@ def draw_home(
         "scenarios": scenarios,
         "distractors": distractors,
     }
-    return doc, plan.layout
+    return doc
 
 
 def _flow(value) -> str:
@@ -181,15 +190,14 @@ def generate_home(
     """Home ``index`` of ``seed``: the first sub-seed whose draw loads and passes the checks."""
     parts = parts or load_parts()
     name = f"home_{seed}_{index}"
-    n_rooms, hallway = home_shape(seed, index)
+    n_rooms, layout = home_shape(seed, index)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / f"{name}.yaml"
         for attempt in range(MAX_ATTEMPTS):
             sub_seed = f"{seed}:{index}:{attempt}"
-            drawn = draw_home(parts, name, sub_seed, n_rooms, hallway)
-            if drawn is None:
+            doc = draw_home(parts, name, sub_seed, n_rooms, layout)
+            if doc is None:
                 continue
-            doc, layout = drawn
             header = (
                 f"# A generated home: python -m scenarios.homes.generate --seed {seed}\n"
                 f"# home {index}, sub-seed {sub_seed!r}; layout: {layout}.\n"

@@ -7,7 +7,9 @@ the distance from it into the room. Its intrinsic front is named in that frame t
 The rules every placed piece keeps (:meth:`RoomFloor.fits`):
 
 * inside the room, at least :data:`WALL_GAP_M` off every wall;
-* no closer than :data:`DOOR_CLEAR_M` to the middle of any door of the room;
+* no closer than :data:`DOOR_CLEAR_M` to the middle of any door, and clear of each door's
+  corridor (:func:`door_corridor`: the door's width plus 0.1 m each side, straight in as
+  far as where a robot stands after walking through it, with room around it);
 * at least :data:`PASS_M` from every piece of another group (where the robot passes),
   except pieces of kinds the group may stand next to (kitchen units in a row);
 * a free-standing group (dining table and chairs, an island) at least :data:`PASS_M` off
@@ -52,6 +54,14 @@ class Local:
     front: str = "in"
 
 
+def door_corridor(axis: str, wall_m: float, lo_m: float, hi_m: float, depth_m: float) -> Box:
+    """The box kept free around a door: its gap plus 0.1 m each side, ``depth_m`` into both
+    rooms."""
+    if axis == "x":
+        return Box(wall_m - depth_m, lo_m - 0.1, wall_m + depth_m, hi_m + 0.1)
+    return Box(lo_m - 0.1, wall_m - depth_m, hi_m + 0.1, wall_m + depth_m)
+
+
 def opposite(side: str) -> str:
     return _OPPOSITE[side]
 
@@ -77,8 +87,10 @@ def yaw_of(side: str, front: str) -> float:
 class RoomFloor:
     """The pieces placed so far in one room, and where a new group may go."""
 
-    def __init__(self, box: Box, door_centers: list[Point], rng: random.Random) -> None:
-        self.box, self.doors, self.rng = box, door_centers, rng
+    def __init__(
+        self, box: Box, door_centers: list[Point], corridors: list[Box], rng: random.Random
+    ) -> None:
+        self.box, self.doors, self.corridors, self.rng = box, door_centers, corridors, rng
         self.groups: list[list[Piece]] = []
 
     @property
@@ -123,6 +135,8 @@ class RoomFloor:
             ):
                 return False
             if any(q.distance(*c) < DOOR_CLEAR_M for c in self.doors):
+                return False
+            if any(gap(q, c) <= 0.0 for c in self.corridors):
                 return False
             for other in self.pieces:
                 need = WALL_GAP_M if other.kind in beside and p.kind in beside else clear_m

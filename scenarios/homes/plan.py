@@ -126,8 +126,19 @@ def _door(rng: random.Random, a: PlanRoom, b: PlanRoom, ident: str) -> PlanDoor 
     )
 
 
+LAYOUTS = ("hallway east-west", "hallway north-south", "open")
+
+
+def draw_plan(rng: random.Random, parts: Parts, n_rooms: int, layout: str) -> FloorPlan:
+    """A plan of ``n_rooms`` rooms in one of :data:`LAYOUTS`."""
+    if layout == "open":
+        return open_plan(rng, parts, n_rooms)
+    plan = hallway_plan(rng, parts, n_rooms)
+    return _transposed(plan) if layout == "hallway north-south" else plan
+
+
 def hallway_plan(rng: random.Random, parts: Parts, n_rooms: int) -> FloorPlan:
-    """A hallway plus ``n_rooms - 1`` rooms along its two long sides."""
+    """A hallway (east-west) plus ``n_rooms - 1`` rooms along its two long sides."""
     kinds = _room_kinds(rng, n_rooms - 1)
     width = step(rng, *parts.room("hallway").side_m)
     sides: dict[str, list[int]] = {"south": [], "north": []}
@@ -162,7 +173,7 @@ def hallway_plan(rng: random.Random, parts: Parts, n_rooms: int) -> FloorPlan:
                 if d is not None:
                     doors.append(d)
     plan = FloorPlan(layout="hallway east-west", rooms=(hall, *rooms), doors=tuple(doors))
-    return _transposed(plan) if rng.random() < 0.5 else plan
+    return plan
 
 
 def _transposed(plan: FloorPlan) -> FloorPlan:

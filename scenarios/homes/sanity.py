@@ -9,7 +9,8 @@
 * every target on a top (``has_top``) no higher than ``MAX_TOP_M``;
 * the start free, and every room reachable from it: a cell of the room connected to the
   start's cell on ``shared.occupancy.world_grid(world, inflation_m=radius + 0.1,
-  furniture=True)``;
+  furniture=True)``; so is every door's entry pose on both sides (``World.entry_pose``,
+  where a robot stands after walking through it);
 * every scenario's object perceivable from some reachable pose
   (``services.experiment.shortest.shortest_to_view_m`` is finite).
 """
@@ -85,6 +86,11 @@ def reach_problems(world: World, resolution_m: float = 0.1) -> list[str]:
     rows, cols = np.indices(reached.shape)
     xs = grid.x0 + (cols + 0.5) * grid.res
     ys = grid.y0 + (rows + 0.5) * grid.res
+    for d in world.doors:
+        for room_id in d.between:
+            e = world.entry_pose(room_id, d.id)
+            if not reached[grid.cell(e.x_m, e.y_m)]:
+                out.append(f"the entry pose of door {d.id} into {room_id} is blocked or cut off")
     for room in world.rooms:
         b = room.bounds
         inside = (xs > b.xmin) & (xs < b.xmax) & (ys > b.ymin) & (ys < b.ymax)

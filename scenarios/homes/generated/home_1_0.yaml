@@ -8,7 +8,7 @@ robot:
   radius_m: 0.25
   max_linear_speed_mps: 0.5
   max_angular_speed_radps: 1.0
-  start: {x_m: -1.9, y_m: 9.7, yaw_rad: -2.8011}
+  start: {x_m: 1.3, y_m: 4.7, yaw_rad: -0.1837}
   sensor:
     model: Kinect
     height_m: 1.0
@@ -137,91 +137,78 @@ furniture:
     room: guest_room
     category: bed
     names: [bed]
-    center_m: [4.005, 2.25]
-    size_m: [2.05, 0.9]
-    front_yaw_rad: 3.1416
+    center_m: [4.38, 1.045]
+    size_m: [0.9, 2.05]
+    front_yaw_rad: 1.5708
   - id: guest_room_nightstand
     room: guest_room
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [4.83, 1.55]
+    center_m: [3.68, 0.22]
     size_m: [0.4, 0.4]
-    front_yaw_rad: 3.1416
+    front_yaw_rad: 1.5708
   - id: kitchen_fridge
     room: kitchen
     category: fridge
     names: [fridge, refrigerator]
-    center_m: [-2.895, 11.13]
-    size_m: [0.75, 0.7]
+    center_m: [-2.71, 11.13]
+    size_m: [0.8, 0.7]
     front_yaw_rad: -1.5708
   - id: kitchen_stove
     room: kitchen
     category: stove
     names: [stove, cooker, range, oven]
-    center_m: [-2.2, 11.18]
+    center_m: [-1.99, 11.18]
     size_m: [0.6, 0.6]
     front_yaw_rad: -1.5708
-  - id: kitchen_sink
+  - id: kitchen_counter
     room: kitchen
-    category: sink
-    names: [sink, kitchen sink]
-    center_m: [-1.455, 11.18]
-    size_m: [0.85, 0.6]
+    category: counter
+    names: [counter, countertop, worktop, kitchen counter]
+    center_m: [-1.02, 11.18]
+    size_m: [1.3, 0.6]
     front_yaw_rad: -1.5708
-  - id: kitchen_table
-    room: kitchen
-    category: table
-    names: [table, kitchen table, small table]
-    center_m: [-2.18, 8.67]
-    size_m: [1.0, 0.7]
-    front_yaw_rad: 1.5708
-  - id: kitchen_chair_1
-    room: kitchen
-    category: chair
-    names: [chair]
-    center_m: [-1.405, 8.67]
-    size_m: [0.45, 0.45]
-    front_yaw_rad: 3.1416
-  - id: kitchen_chair_2
-    room: kitchen
-    category: chair
-    names: [chair]
-    center_m: [-2.98, 8.67]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 0.0
 scenarios:
-  - id: glasses_case
-    object: glasses case
-    names: [glasses case, glasses, eyeglasses case, case for my glasses]
-    'on': living_room_tv_stand
-    offset_m: [0.55, -0.1]
-    object_height_m: 0.05
+  - id: phone
+    object: phone
+    names: [phone, cell phone, mobile, mobile phone, cellphone]
+    'on': study_desk
+    offset_m: [-0.4, -0.2]
+    object_height_m: 0.02
+  - id: keys
+    object: keys
+    names: [keys, key, keyring, car keys, house keys]
+    'on': hallway_console_table
+    offset_m: [-0.35, -0.05]
+    object_height_m: 0.03
+  - id: remote
+    object: remote
+    names: [remote, remote control, tv remote, clicker]
+    'on': guest_room_nightstand
+    offset_m: [-0.1, -0.05]
+    object_height_m: 0.03
   - id: pill_box
     object: pill box
     names: [pill box, pillbox, pills, medicine box, pill case]
-    'on': guest_room_nightstand
-    offset_m: [0.1, 0.05]
+    'on': guest_room_bed
+    offset_m: [0.3, 0.75]
     object_height_m: 0.04
-  - id: wallet
-    object: wallet
-    names: [wallet, purse, billfold]
-    'on': kitchen_table
-    offset_m: [0.3, 0.15]
-    object_height_m: 0.03
+  - id: book
+    object: book
+    names: [book, novel, paperback]
+    'on': kitchen_counter
+    offset_m: [0.55, 0.0]
+    object_height_m: 0.04
 distractors:
-  - object: picture frame
-    'on': living_room_console_table
-    offset_m: [-0.1, -0.25]
-    object_height_m: 0.2
-  - object: candle
-    'on': hallway_console_table
-    offset_m: [0.4, 0.0]
+  - object: tissue box
+    'on': living_room_tv_stand
+    offset_m: [0.2, -0.1]
     object_height_m: 0.12
   - object: plant
-    'on': living_room_coffee_table
+    'on': living_room_console_table
     offset_m: [-0.05, -0.1]
     object_height_m: 0.35
-  - object: bowl
-    'on': study_desk
-    offset_m: [-0.2, -0.05]
-    object_height_m: 0.08
+  - object: lamp
+    'on': living_room_coffee_table
+    offset_m: [-0.35, 0.15]
+    object_height_m: 0.45

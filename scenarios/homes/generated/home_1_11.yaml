@@ -8,7 +8,7 @@ robot:
   radius_m: 0.25
   max_linear_speed_mps: 0.5
   max_angular_speed_radps: 1.0
-  start: {x_m: 2.7, y_m: 0.7, yaw_rad: -2.8507}
+  start: {x_m: 2.3, y_m: 1.2, yaw_rad: 0.399}
   sensor:
     model: Kinect
     height_m: 1.0
@@ -40,47 +40,33 @@ doors:
     x_from_m: 1.15
     x_to_m: 2.15
 furniture:
-  - id: hallway_console_table
-    room: hallway
-    category: console table
-    names: [console table, hall table, narrow table, table]
-    center_m: [0.17, 0.97]
-    size_m: [0.3, 1.0]
-    front_yaw_rad: 0.0
-  - id: hallway_bookshelf
-    room: hallway
-    category: bookshelf
-    names: [bookshelf, bookcase, shelves, shelf]
-    center_m: [4.105, 0.74]
-    size_m: [0.35, 0.9]
-    front_yaw_rad: 3.1416
   - id: bedroom_bed
     room: bedroom
     category: bed
     names: [bed]
-    center_m: [1.02, -2.49]
+    center_m: [1.02, -2.36]
     size_m: [2.0, 1.65]
     front_yaw_rad: 0.0
   - id: bedroom_nightstand_1
     room: bedroom
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [0.245, -1.365]
+    center_m: [0.245, -1.235]
     size_m: [0.45, 0.5]
     front_yaw_rad: 0.0
   - id: bedroom_nightstand_2
     room: bedroom
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [0.245, -3.615]
+    center_m: [0.245, -3.485]
     size_m: [0.45, 0.5]
     front_yaw_rad: 0.0
   - id: bedroom_dresser
     room: bedroom
     category: dresser
     names: [dresser, chest of drawers, drawers]
-    center_m: [4.055, -2.19]
-    size_m: [0.45, 1.2]
+    center_m: [4.03, -2.19]
+    size_m: [0.5, 1.2]
     front_yaw_rad: 3.1416
   - id: study_desk
     room: study
@@ -114,35 +100,31 @@ scenarios:
   - id: glasses_case
     object: glasses case
     names: [glasses case, glasses, eyeglasses case, case for my glasses]
-    'on': bedroom_nightstand_1
+    'on': bedroom_nightstand_2
     offset_m: [0.0, 0.15]
     object_height_m: 0.05
   - id: remote
     object: remote
     names: [remote, remote control, tv remote, clicker]
-    'on': bedroom_dresser
-    offset_m: [-0.1, -0.05]
+    'on': bedroom_nightstand_1
+    offset_m: [-0.1, 0.0]
     object_height_m: 0.03
   - id: keys
     object: keys
     names: [keys, key, keyring, car keys, house keys]
-    'on': bedroom_bed
-    offset_m: [-0.5, 0.15]
+    'on': bedroom_dresser
+    offset_m: [-0.1, 0.1]
     object_height_m: 0.03
   - id: pill_box
     object: pill box
     names: [pill box, pillbox, pills, medicine box, pill case]
-    'on': bedroom_nightstand_2
-    offset_m: [0.0, -0.05]
+    'on': study_desk
+    offset_m: [0.0, -0.15]
     object_height_m: 0.04
   - id: mug
     object: mug
     names: [mug, cup, coffee mug]
-    'on': study_desk
-    offset_m: [0.1, 0.5]
+    'on': bedroom_bed
+    offset_m: [0.5, 0.75]
     object_height_m: 0.1
-distractors:
-  - object: vase
-    'on': hallway_console_table
-    offset_m: [0.0, 0.0]
-    object_height_m: 0.3
+distractors: []

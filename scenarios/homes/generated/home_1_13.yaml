@@ -1,5 +1,5 @@
 # A generated home: python -m scenarios.homes.generate --seed 1
-# home 13, sub-seed '1:13:0'; layout: open.
+# home 13, sub-seed '1:13:4'; layout: open.
 # Frame: x east, y north, metres and radians; see scenarios/two_room_home.yaml.
 format: fetch-world/1
 name: home_1_13
@@ -8,7 +8,7 @@ robot:
   radius_m: 0.25
   max_linear_speed_mps: 0.5
   max_angular_speed_radps: 1.0
-  start: {x_m: 7.85, y_m: 6.56, yaw_rad: -1.3259}
+  start: {x_m: 4.55, y_m: 2.7, yaw_rad: -1.3219}
   sensor:
     model: Kinect
     height_m: 1.0
@@ -19,287 +19,256 @@ robot:
     furniture_recognition_range_m: 4.0
     small_object_recognition_range_m: 2.5
 rooms:
-  - id: bedroom
-    names: [bedroom, master bedroom]
-    polygon_m: [[0.0, 0.0], [4.75, 0.0], [4.75, 8.4], [0.0, 8.4]]
-  - id: dining_room
-    names: [dining room, dining area]
-    polygon_m: [[4.75, 0.0], [8.7, 0.0], [8.7, 4.16], [4.75, 4.16]]
   - id: living_room
-    names: [lounge, living room, sitting room]
-    polygon_m: [[4.75, 4.16], [8.7, 4.16], [8.7, 8.4], [4.75, 8.4]]
+    names: [sitting room, living room, lounge]
+    polygon_m: [[0.0, 0.0], [3.35, 0.0], [3.35, 7.0], [0.0, 7.0]]
+  - id: kitchen
+    names: [kitchen, cookhouse]
+    polygon_m: [[3.35, 0.0], [8.3, 0.0], [8.3, 3.35], [3.35, 3.35]]
   - id: guest_room
-    names: [spare bedroom, guest room]
-    polygon_m: [[8.7, 0.0], [13.7, 0.0], [13.7, 4.66], [8.7, 4.66]]
-  - id: study
-    names: [study, library, den]
-    polygon_m: [[8.7, 4.66], [13.7, 4.66], [13.7, 8.4], [8.7, 8.4]]
+    names: [guest room, spare bedroom, second bedroom]
+    polygon_m: [[3.35, 3.35], [8.3, 3.35], [8.3, 7.0], [3.35, 7.0]]
+  - id: bedroom
+    names: [bedroom, sleeping room]
+    polygon_m: [[8.3, 0.0], [12.850000000000001, 0.0], [12.850000000000001, 3.35], [8.3, 3.35]]
+  - id: dining_room
+    names: [dining room, diner, eating area]
+    polygon_m: [[8.3, 3.35], [12.850000000000001, 3.35], [12.850000000000001, 7.0], [8.3, 7.0]]
 doors:
-  - id: guest_room_study_door
-    between: [guest_room, study]
-    wall_y_m: 4.66
-    x_from_m: 11.1
-    x_to_m: 11.9
-  - id: dining_room_living_room_door
-    between: [dining_room, living_room]
-    wall_y_m: 4.16
-    x_from_m: 5.55
-    x_to_m: 6.35
-  - id: living_room_study_door
-    between: [living_room, study]
-    wall_x_m: 8.7
-    y_from_m: 5.71
-    y_to_m: 6.66
-  - id: dining_room_guest_room_door
-    between: [dining_room, guest_room]
-    wall_x_m: 8.7
-    y_from_m: 2.55
-    y_to_m: 3.4
-  - id: bedroom_dining_room_door
-    between: [bedroom, dining_room]
-    wall_x_m: 4.75
-    y_from_m: 0.35
-    y_to_m: 1.3
-  - id: bedroom_living_room_door
-    between: [bedroom, living_room]
-    wall_x_m: 4.75
-    y_from_m: 4.51
-    y_to_m: 5.51
+  - id: kitchen_guest_room_door
+    between: [kitchen, guest_room]
+    wall_y_m: 3.35
+    x_from_m: 6.05
+    x_to_m: 6.85
+  - id: kitchen_bedroom_door
+    between: [kitchen, bedroom]
+    wall_x_m: 8.3
+    y_from_m: 0.8
+    y_to_m: 1.75
+  - id: guest_room_dining_room_door
+    between: [guest_room, dining_room]
+    wall_x_m: 8.3
+    y_from_m: 4.5
+    y_to_m: 5.4
+  - id: living_room_kitchen_door
+    between: [living_room, kitchen]
+    wall_x_m: 3.35
+    y_from_m: 2.1
+    y_to_m: 3.1
 furniture:
-  - id: bedroom_bed
-    room: bedroom
-    category: bed
-    names: [bed]
-    center_m: [1.3, 7.33]
-    size_m: [1.55, 2.1]
-    front_yaw_rad: -1.5708
-  - id: bedroom_nightstand_1
-    room: bedroom
-    category: nightstand
-    names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [2.35, 8.18]
-    size_m: [0.45, 0.4]
-    front_yaw_rad: -1.5708
-  - id: bedroom_nightstand_2
-    room: bedroom
-    category: nightstand
-    names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [0.25, 8.18]
-    size_m: [0.45, 0.4]
-    front_yaw_rad: -1.5708
-  - id: bedroom_dresser
-    room: bedroom
-    category: dresser
-    names: [dresser, chest of drawers, drawers]
-    center_m: [1.91, 0.27]
-    size_m: [1.0, 0.5]
-    front_yaw_rad: 1.5708
-  - id: bedroom_desk
-    room: bedroom
-    category: desk
-    names: [desk, writing desk, computer desk, table]
-    center_m: [0.32, 3.57]
-    size_m: [0.6, 1.3]
-    front_yaw_rad: 0.0
-  - id: bedroom_chair
-    room: bedroom
-    category: chair
-    names: [chair]
-    center_m: [0.97, 3.57]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 3.1416
-  - id: dining_room_dining_table
-    room: dining_room
-    category: dining table
-    names: [dining table, table, kitchen table]
-    center_m: [6.67, 1.92]
-    size_m: [1.5, 0.9]
-    front_yaw_rad: 0.0
-  - id: dining_room_chair_1
-    room: dining_room
-    category: chair
-    names: [chair]
-    center_m: [6.295, 1.17]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: 1.5708
-  - id: dining_room_chair_2
-    room: dining_room
-    category: chair
-    names: [chair]
-    center_m: [6.295, 2.67]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: -1.5708
-  - id: dining_room_chair_3
-    room: dining_room
-    category: chair
-    names: [chair]
-    center_m: [7.045, 1.17]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: 1.5708
-  - id: dining_room_chair_4
-    room: dining_room
-    category: chair
-    names: [chair]
-    center_m: [7.045, 2.67]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: -1.5708
-  - id: dining_room_chair_5
-    room: dining_room
-    category: chair
-    names: [chair]
-    center_m: [5.62, 1.92]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 0.0
-  - id: dining_room_chair_6
-    room: dining_room
-    category: chair
-    names: [chair]
-    center_m: [7.72, 1.92]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 3.1416
-  - id: dining_room_bookshelf
-    room: dining_room
-    category: bookshelf
-    names: [bookshelf, bookcase, shelves, shelf]
-    center_m: [7.96, 0.195]
-    size_m: [0.85, 0.35]
-    front_yaw_rad: 1.5708
   - id: living_room_couch
     room: living_room
     category: couch
     names: [couch, sofa, settee]
-    center_m: [6.86, 7.905]
-    size_m: [2.15, 0.95]
-    front_yaw_rad: -1.5708
+    center_m: [1.59, 0.495]
+    size_m: [1.9, 0.95]
+    front_yaw_rad: 1.5708
   - id: living_room_coffee_table
     room: living_room
     category: coffee table
     names: [coffee table, low table, table]
-    center_m: [6.86, 6.805]
-    size_m: [1.0, 0.45]
-    front_yaw_rad: -1.5708
-  - id: living_room_end_table
+    center_m: [1.59, 1.595]
+    size_m: [0.95, 0.45]
+    front_yaw_rad: 1.5708
+  - id: living_room_end_table_1
     room: living_room
     category: end table
     names: [end table, side table, little table, small table, table]
-    center_m: [5.485, 8.155]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: -1.5708
+    center_m: [2.865, 0.295]
+    size_m: [0.55, 0.55]
+    front_yaw_rad: 1.5708
+  - id: living_room_end_table_2
+    room: living_room
+    category: end table
+    names: [end table, side table, little table, small table, table]
+    center_m: [0.315, 0.245]
+    size_m: [0.55, 0.45]
+    front_yaw_rad: 1.5708
   - id: living_room_tv_stand
     room: living_room
     category: tv stand
     names: [tv stand, tv, television, entertainment center]
-    center_m: [7.76, 4.405]
-    size_m: [1.3, 0.45]
+    center_m: [1.04, 6.755]
+    size_m: [1.6, 0.45]
+    front_yaw_rad: -1.5708
+  - id: living_room_armchair
+    room: living_room
+    category: armchair
+    names: [armchair, chair, easy chair, recliner]
+    center_m: [0.395, 4.61]
+    size_m: [0.75, 0.8]
+    front_yaw_rad: 0.0
+  - id: living_room_side_table
+    room: living_room
+    category: side table
+    names: [side table, small table, little table, table]
+    center_m: [0.245, 5.31]
+    size_m: [0.45, 0.5]
+    front_yaw_rad: 0.0
+  - id: living_room_bookshelf
+    room: living_room
+    category: bookshelf
+    names: [bookshelf, bookcase, shelves, shelf]
+    center_m: [0.195, 2.79]
+    size_m: [0.35, 0.8]
+    front_yaw_rad: 0.0
+  - id: kitchen_fridge
+    room: kitchen
+    category: fridge
+    names: [fridge, refrigerator]
+    center_m: [4.075, 0.37]
+    size_m: [0.7, 0.7]
+    front_yaw_rad: 1.5708
+  - id: kitchen_sink
+    room: kitchen
+    category: sink
+    names: [sink, kitchen sink]
+    center_m: [4.87, 0.32]
+    size_m: [0.85, 0.6]
+    front_yaw_rad: 1.5708
+  - id: kitchen_stove
+    room: kitchen
+    category: stove
+    names: [stove, cooker, range, oven]
+    center_m: [5.615, 0.32]
+    size_m: [0.6, 0.6]
+    front_yaw_rad: 1.5708
+  - id: kitchen_counter
+    room: kitchen
+    category: counter
+    names: [counter, countertop, worktop, kitchen counter]
+    center_m: [6.735, 0.32]
+    size_m: [1.6, 0.6]
     front_yaw_rad: 1.5708
   - id: guest_room_bed
     room: guest_room
     category: bed
     names: [bed]
-    center_m: [11.47, 1.045]
-    size_m: [1.7, 2.05]
-    front_yaw_rad: 1.5708
+    center_m: [4.46, 5.98]
+    size_m: [0.95, 2.0]
+    front_yaw_rad: -1.5708
   - id: guest_room_nightstand_1
     room: guest_room
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [12.62, 0.22]
-    size_m: [0.5, 0.4]
-    front_yaw_rad: 1.5708
+    center_m: [5.21, 6.755]
+    size_m: [0.45, 0.45]
+    front_yaw_rad: -1.5708
   - id: guest_room_nightstand_2
     room: guest_room
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [10.32, 0.22]
-    size_m: [0.5, 0.4]
-    front_yaw_rad: 1.5708
-  - id: guest_room_dresser
-    room: guest_room
+    center_m: [3.71, 6.755]
+    size_m: [0.45, 0.45]
+    front_yaw_rad: -1.5708
+  - id: bedroom_bed
+    room: bedroom
+    category: bed
+    names: [bed]
+    center_m: [11.78, 1.09]
+    size_m: [2.1, 1.75]
+    front_yaw_rad: 3.1416
+  - id: bedroom_nightstand
+    room: bedroom
+    category: nightstand
+    names: [nightstand, night stand, bedside table, night table, table]
+    center_m: [12.605, 2.24]
+    size_m: [0.45, 0.45]
+    front_yaw_rad: 3.1416
+  - id: bedroom_dresser
+    room: bedroom
     category: dresser
     names: [dresser, chest of drawers, drawers]
-    center_m: [13.43, 3.78]
-    size_m: [0.5, 1.25]
-    front_yaw_rad: 3.1416
-  - id: guest_room_desk
-    room: guest_room
-    category: desk
-    names: [desk, writing desk, computer desk, table]
-    center_m: [8.995, 1.38]
-    size_m: [0.55, 1.15]
-    front_yaw_rad: 0.0
-  - id: guest_room_chair
-    room: guest_room
-    category: chair
-    names: [chair]
-    center_m: [9.595, 1.38]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: 3.1416
-  - id: study_desk
-    room: study
-    category: desk
-    names: [desk, writing desk, computer desk, table]
-    center_m: [12.9, 8.105]
-    size_m: [1.2, 0.55]
+    center_m: [10.45, 3.105]
+    size_m: [1.3, 0.45]
     front_yaw_rad: -1.5708
-  - id: study_chair
-    room: study
+  - id: dining_room_dining_table
+    room: dining_room
+    category: dining table
+    names: [dining table, table, kitchen table]
+    center_m: [10.58, 5.17]
+    size_m: [1.4, 0.85]
+    front_yaw_rad: 0.0
+  - id: dining_room_chair_1
+    room: dining_room
     category: chair
     names: [chair]
-    center_m: [12.9, 7.505]
+    center_m: [10.23, 4.47]
     size_m: [0.45, 0.45]
     front_yaw_rad: 1.5708
-  - id: study_bookshelf
-    room: study
-    category: bookshelf
-    names: [bookshelf, bookcase, shelves, shelf]
-    center_m: [13.505, 5.41]
-    size_m: [0.35, 1.05]
+  - id: dining_room_chair_2
+    room: dining_room
+    category: chair
+    names: [chair]
+    center_m: [10.23, 5.87]
+    size_m: [0.45, 0.45]
+    front_yaw_rad: -1.5708
+  - id: dining_room_chair_3
+    room: dining_room
+    category: chair
+    names: [chair]
+    center_m: [10.93, 4.47]
+    size_m: [0.45, 0.45]
+    front_yaw_rad: 1.5708
+  - id: dining_room_chair_4
+    room: dining_room
+    category: chair
+    names: [chair]
+    center_m: [10.93, 5.87]
+    size_m: [0.45, 0.45]
+    front_yaw_rad: -1.5708
+  - id: dining_room_sideboard
+    room: dining_room
+    category: sideboard
+    names: [sideboard, buffet, credenza]
+    center_m: [12.58, 5.52]
+    size_m: [0.5, 1.55]
     front_yaw_rad: 3.1416
 scenarios:
-  - id: keys
-    object: keys
-    names: [keys, key, keyring, car keys, house keys]
-    'on': bedroom_desk
-    offset_m: [0.05, -0.3]
-    object_height_m: 0.03
-  - id: glasses_case
-    object: glasses case
-    names: [glasses case, glasses, eyeglasses case, case for my glasses]
-    'on': living_room_tv_stand
-    offset_m: [-0.25, -0.1]
-    object_height_m: 0.05
   - id: remote
     object: remote
     names: [remote, remote control, tv remote, clicker]
-    'on': bedroom_nightstand_1
-    offset_m: [-0.1, -0.05]
+    'on': guest_room_bed
+    offset_m: [0.3, -0.75]
     object_height_m: 0.03
-  - id: phone
-    object: phone
-    names: [phone, cell phone, mobile, mobile phone, cellphone]
-    'on': study_desk
-    offset_m: [0.0, 0.0]
-    object_height_m: 0.02
+  - id: pill_box
+    object: pill box
+    names: [pill box, pillbox, pills, medicine box, pill case]
+    'on': dining_room_dining_table
+    offset_m: [0.25, 0.3]
+    object_height_m: 0.04
   - id: mug
     object: mug
     names: [mug, cup, coffee mug]
-    'on': dining_room_dining_table
-    offset_m: [-0.6, -0.05]
-    object_height_m: 0.1
-distractors:
-  - object: vase
-    'on': guest_room_nightstand_1
-    offset_m: [0.15, 0.0]
-    object_height_m: 0.3
-  - object: bowl
     'on': guest_room_nightstand_2
-    offset_m: [-0.05, 0.0]
-    object_height_m: 0.08
+    offset_m: [0.05, 0.1]
+    object_height_m: 0.1
+  - id: wallet
+    object: wallet
+    names: [wallet, purse, billfold]
+    'on': living_room_coffee_table
+    offset_m: [0.1, 0.1]
+    object_height_m: 0.03
+  - id: keys
+    object: keys
+    names: [keys, key, keyring, car keys, house keys]
+    'on': guest_room_nightstand_1
+    offset_m: [0.0, 0.0]
+    object_height_m: 0.03
+distractors:
   - object: picture frame
-    'on': living_room_end_table
-    offset_m: [0.1, -0.15]
+    'on': living_room_end_table_2
+    offset_m: [-0.05, 0.1]
     object_height_m: 0.2
-  - object: plant
-    'on': guest_room_dresser
-    offset_m: [-0.1, -0.05]
-    object_height_m: 0.35
+  - object: candle
+    'on': living_room_side_table
+    offset_m: [0.05, 0.05]
+    object_height_m: 0.12
+  - object: bowl
+    'on': living_room_end_table_1
+    offset_m: [0.1, -0.1]
+    object_height_m: 0.08
+  - object: vase
+    'on': bedroom_dresser
+    offset_m: [-0.1, 0.1]
+    object_height_m: 0.3

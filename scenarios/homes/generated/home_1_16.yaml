@@ -8,7 +8,7 @@ robot:
   radius_m: 0.25
   max_linear_speed_mps: 0.5
   max_angular_speed_radps: 1.0
-  start: {x_m: 4.55, y_m: 1.3, yaw_rad: -2.315}
+  start: {x_m: 6.65, y_m: 4.24, yaw_rad: -2.3356}
   sensor:
     model: Kinect
     height_m: 1.0
@@ -78,168 +78,148 @@ furniture:
     room: kitchen
     category: fridge
     names: [fridge, refrigerator]
-    center_m: [4.96, 0.37]
+    center_m: [4.19, 0.37]
     size_m: [0.75, 0.7]
     front_yaw_rad: 1.5708
   - id: kitchen_counter
     room: kitchen
     category: counter
     names: [counter, countertop, worktop, kitchen counter]
-    center_m: [6.055, 0.32]
+    center_m: [5.285, 0.32]
     size_m: [1.4, 0.6]
     front_yaw_rad: 1.5708
   - id: kitchen_stove
     room: kitchen
     category: stove
     names: [stove, cooker, range, oven]
-    center_m: [7.075, 0.32]
+    center_m: [6.305, 0.32]
     size_m: [0.6, 0.6]
     front_yaw_rad: 1.5708
   - id: dining_room_dining_table
     room: dining_room
     category: dining table
     names: [dining table, table, kitchen table]
-    center_m: [6.2, 5.58]
-    size_m: [0.85, 1.8]
+    center_m: [6.25, 5.68]
+    size_m: [1.7, 0.8]
     front_yaw_rad: 0.0
   - id: dining_room_chair_1
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [5.475, 4.98]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 0.0
+    center_m: [5.683, 4.98]
+    size_m: [0.45, 0.5]
+    front_yaw_rad: 1.5708
   - id: dining_room_chair_2
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [6.925, 4.98]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 3.1416
+    center_m: [5.683, 6.38]
+    size_m: [0.45, 0.5]
+    front_yaw_rad: -1.5708
   - id: dining_room_chair_3
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [5.475, 5.58]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 0.0
+    center_m: [6.25, 4.98]
+    size_m: [0.45, 0.5]
+    front_yaw_rad: 1.5708
   - id: dining_room_chair_4
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [6.925, 5.58]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 3.1416
+    center_m: [6.25, 6.38]
+    size_m: [0.45, 0.5]
+    front_yaw_rad: -1.5708
   - id: dining_room_chair_5
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [5.475, 6.18]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 0.0
+    center_m: [6.817, 4.98]
+    size_m: [0.45, 0.5]
+    front_yaw_rad: 1.5708
   - id: dining_room_chair_6
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [6.925, 6.18]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: 3.1416
-  - id: dining_room_chair_7
-    room: dining_room
-    category: chair
-    names: [chair]
-    center_m: [6.2, 4.38]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: 1.5708
-  - id: dining_room_chair_8
-    room: dining_room
-    category: chair
-    names: [chair]
-    center_m: [6.2, 6.78]
+    center_m: [6.817, 6.38]
     size_m: [0.45, 0.5]
     front_yaw_rad: -1.5708
   - id: dining_room_sideboard
     room: dining_room
     category: sideboard
     names: [sideboard, buffet, credenza]
-    center_m: [7.82, 7.605]
-    size_m: [1.4, 0.45]
+    center_m: [7.69, 7.605]
+    size_m: [1.45, 0.45]
     front_yaw_rad: -1.5708
   - id: bedroom_bed
     room: bedroom
     category: bed
     names: [bed]
-    center_m: [11.08, 4.05]
-    size_m: [2.0, 1.55]
-    front_yaw_rad: 3.1416
+    center_m: [10.35, 6.83]
+    size_m: [1.7, 2.0]
+    front_yaw_rad: -1.5708
   - id: bedroom_nightstand_1
     room: bedroom
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [11.855, 5.1]
-    size_m: [0.45, 0.45]
-    front_yaw_rad: 3.1416
+    center_m: [11.5, 7.605]
+    size_m: [0.5, 0.45]
+    front_yaw_rad: -1.5708
   - id: bedroom_nightstand_2
     room: bedroom
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [11.855, 3.0]
-    size_m: [0.45, 0.45]
-    front_yaw_rad: 3.1416
+    center_m: [9.2, 7.605]
+    size_m: [0.5, 0.45]
+    front_yaw_rad: -1.5708
   - id: bedroom_dresser
     room: bedroom
     category: dresser
     names: [dresser, chest of drawers, drawers]
-    center_m: [10.36, 0.27]
-    size_m: [1.25, 0.5]
-    front_yaw_rad: 1.5708
+    center_m: [8.845, 3.23]
+    size_m: [0.45, 1.2]
+    front_yaw_rad: 0.0
 scenarios:
-  - id: pill_box
-    object: pill box
-    names: [pill box, pillbox, pills, medicine box, pill case]
-    'on': dining_room_dining_table
-    offset_m: [0.05, 0.75]
-    object_height_m: 0.04
-  - id: book
-    object: book
-    names: [book, novel, paperback]
-    'on': kitchen_counter
-    offset_m: [-0.6, 0.15]
-    object_height_m: 0.04
-  - id: remote
-    object: remote
-    names: [remote, remote control, tv remote, clicker]
-    'on': bedroom_nightstand_1
-    offset_m: [0.05, -0.1]
-    object_height_m: 0.03
   - id: glasses_case
     object: glasses case
     names: [glasses case, glasses, eyeglasses case, case for my glasses]
-    'on': living_room_coffee_table
-    offset_m: [0.0, 0.0]
+    'on': kitchen_counter
+    offset_m: [0.25, 0.0]
     object_height_m: 0.05
-  - id: phone
-    object: phone
-    names: [phone, cell phone, mobile, mobile phone, cellphone]
-    'on': dining_room_sideboard
-    offset_m: [-0.6, -0.1]
-    object_height_m: 0.02
+  - id: mug
+    object: mug
+    names: [mug, cup, coffee mug]
+    'on': bedroom_nightstand_1
+    offset_m: [0.05, -0.05]
+    object_height_m: 0.1
+  - id: wallet
+    object: wallet
+    names: [wallet, purse, billfold]
+    'on': bedroom_nightstand_2
+    offset_m: [0.0, 0.1]
+    object_height_m: 0.03
+  - id: book
+    object: book
+    names: [book, novel, paperback]
+    'on': dining_room_dining_table
+    offset_m: [0.65, 0.2]
+    object_height_m: 0.04
   - id: keys
     object: keys
     names: [keys, key, keyring, car keys, house keys]
-    'on': living_room_tv_stand
-    offset_m: [0.05, 0.15]
+    'on': bedroom_dresser
+    offset_m: [-0.05, 0.2]
     object_height_m: 0.03
 distractors:
-  - object: candle
-    'on': bedroom_dresser
-    offset_m: [0.25, 0.05]
-    object_height_m: 0.12
   - object: vase
-    'on': bedroom_nightstand_2
-    offset_m: [-0.05, -0.1]
-    object_height_m: 0.3
-  - object: picture frame
     'on': bedroom_bed
-    offset_m: [0.2, 0.5]
-    object_height_m: 0.2
+    offset_m: [0.05, -0.55]
+    object_height_m: 0.3
+  - object: tissue box
+    'on': living_room_tv_stand
+    offset_m: [-0.1, 0.4]
+    object_height_m: 0.12
+  - object: candle
+    'on': living_room_coffee_table
+    offset_m: [-0.1, -0.05]
+    object_height_m: 0.12

@@ -8,7 +8,7 @@ robot:
   radius_m: 0.25
   max_linear_speed_mps: 0.5
   max_angular_speed_radps: 1.0
-  start: {x_m: 1.2, y_m: 1.4, yaw_rad: -2.2773}
+  start: {x_m: 1.1, y_m: 3.6, yaw_rad: -2.2773}
   sensor:
     model: Kinect
     height_m: 1.0
@@ -44,8 +44,8 @@ furniture:
     room: hallway
     category: console table
     names: [console table, hall table, narrow table, table]
-    center_m: [1.01, 0.195]
-    size_m: [1.15, 0.35]
+    center_m: [1.04, 0.17]
+    size_m: [1.05, 0.3]
     front_yaw_rad: 1.5708
   - id: bedroom_bed
     room: bedroom
@@ -145,7 +145,7 @@ scenarios:
     object: phone
     names: [phone, cell phone, mobile, mobile phone, cellphone]
     'on': hallway_console_table
-    offset_m: [-0.35, 0.05]
+    offset_m: [-0.3, 0.05]
     object_height_m: 0.02
 distractors:
   - object: vase

@@ -8,7 +8,7 @@ robot:
   radius_m: 0.25
   max_linear_speed_mps: 0.5
   max_angular_speed_radps: 1.0
-  start: {x_m: 1.7, y_m: 1.4, yaw_rad: -0.2334}
+  start: {x_m: 1.2, y_m: 1.2, yaw_rad: 2.7501}
   sensor:
     model: Kinect
     height_m: 1.0
@@ -40,12 +40,12 @@ doors:
     x_from_m: 4.35
     x_to_m: 5.15
 furniture:
-  - id: hallway_console_table
+  - id: hallway_bookshelf
     room: hallway
-    category: console table
-    names: [console table, hall table, narrow table, table]
+    category: bookshelf
+    names: [bookshelf, bookcase, shelves, shelf]
     center_m: [7.355, 0.98]
-    size_m: [0.35, 1.05]
+    size_m: [0.35, 1.1]
     front_yaw_rad: 3.1416
   - id: living_room_couch
     room: living_room
@@ -121,35 +121,31 @@ scenarios:
   - id: remote
     object: remote
     names: [remote, remote control, tv remote, clicker]
-    'on': living_room_tv_stand
-    offset_m: [-0.15, 0.05]
+    'on': kitchen_counter
+    offset_m: [-0.35, -0.1]
     object_height_m: 0.03
   - id: mug
     object: mug
     names: [mug, cup, coffee mug]
-    'on': living_room_coffee_table
-    offset_m: [-0.15, -0.1]
+    'on': living_room_end_table
+    offset_m: [0.05, -0.1]
     object_height_m: 0.1
   - id: book
     object: book
     names: [book, novel, paperback]
-    'on': hallway_console_table
-    offset_m: [0.05, 0.05]
+    'on': living_room_coffee_table
+    offset_m: [0.05, -0.2]
     object_height_m: 0.04
   - id: keys
     object: keys
     names: [keys, key, keyring, car keys, house keys]
-    'on': kitchen_counter
-    offset_m: [-0.55, -0.15]
+    'on': kitchen_island
+    offset_m: [0.35, -0.55]
     object_height_m: 0.03
   - id: phone
     object: phone
     names: [phone, cell phone, mobile, mobile phone, cellphone]
-    'on': kitchen_island
-    offset_m: [-0.05, 0.45]
+    'on': living_room_tv_stand
+    offset_m: [-0.5, 0.1]
     object_height_m: 0.02
-distractors:
-  - object: picture frame
-    'on': living_room_end_table
-    offset_m: [-0.05, 0.1]
-    object_height_m: 0.2
+distractors: []

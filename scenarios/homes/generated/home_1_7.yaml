@@ -1,5 +1,5 @@
 # A generated home: python -m scenarios.homes.generate --seed 1
-# home 7, sub-seed '1:7:0'; layout: hallway east-west.
+# home 7, sub-seed '1:7:1'; layout: hallway east-west.
 # Frame: x east, y north, metres and radians; see scenarios/two_room_home.yaml.
 format: fetch-world/1
 name: home_1_7
@@ -8,7 +8,7 @@ robot:
   radius_m: 0.25
   max_linear_speed_mps: 0.5
   max_angular_speed_radps: 1.0
-  start: {x_m: 5.4, y_m: 1.2, yaw_rad: -0.4175}
+  start: {x_m: 7.3, y_m: 0.5, yaw_rad: 2.2235}
   sensor:
     model: Kinect
     height_m: 1.0
@@ -20,210 +20,228 @@ robot:
     small_object_recognition_range_m: 2.5
 rooms:
   - id: hallway
-    names: [corridor, hallway, hall]
-    polygon_m: [[0.0, 0.0], [11.2, 0.0], [11.2, 1.85], [0.0, 1.85]]
-  - id: living_room
-    names: [family room, living room, den]
-    polygon_m: [[0.0, -4.5], [4.65, -4.5], [4.65, 0.0], [0.0, 0.0]]
-  - id: study
-    names: [study, office, den]
-    polygon_m: [[4.65, -3.6], [7.8500000000000005, -3.6], [7.8500000000000005, 0.0], [4.65, 0.0]]
-  - id: guest_room
-    names: [second bedroom, spare room, guest room]
-    polygon_m: [[7.85, -3.05], [11.2, -3.05], [11.2, 0.0], [7.85, 0.0]]
+    names: [hallway, hall, corridor]
+    polygon_m: [[0.0, 0.0], [10.4, 0.0], [10.4, 1.65], [0.0, 1.65]]
+  - id: bedroom
+    names: [bedroom, bed room]
+    polygon_m: [[0.0, -4.45], [4.1, -4.45], [4.1, 0.0], [0.0, 0.0]]
   - id: dining_room
     names: [dining room, diner, eating area]
-    polygon_m: [[0.0, 1.85], [3.45, 1.85], [3.45, 5.4], [0.0, 5.4]]
+    polygon_m: [[0.0, 1.65], [4.45, 1.65], [4.45, 5.75], [0.0, 5.75]]
+  - id: study
+    names: [study, library, den]
+    polygon_m: [[4.1, -3.65], [7.199999999999999, -3.65], [7.199999999999999, 0.0], [4.1, 0.0]]
+  - id: kitchen
+    names: [kitchen, galley]
+    polygon_m: [[7.2, -4.35], [10.4, -4.35], [10.4, 0.0], [7.2, 0.0]]
 doors:
-  - id: living_room_door
-    between: [hallway, living_room]
+  - id: bedroom_door
+    between: [hallway, bedroom]
     wall_y_m: 0.0
-    x_from_m: 0.6
-    x_to_m: 1.55
+    x_from_m: 2.6
+    x_to_m: 3.6
+  - id: dining_room_door
+    between: [hallway, dining_room]
+    wall_y_m: 1.65
+    x_from_m: 0.5
+    x_to_m: 1.5
   - id: study_door
     between: [hallway, study]
     wall_y_m: 0.0
-    x_from_m: 5.1
-    x_to_m: 6.05
-  - id: guest_room_door
-    between: [hallway, guest_room]
+    x_from_m: 5.7
+    x_to_m: 6.6
+  - id: kitchen_door
+    between: [hallway, kitchen]
     wall_y_m: 0.0
-    x_from_m: 9.85
-    x_to_m: 10.85
-  - id: dining_room_door
-    between: [hallway, dining_room]
-    wall_y_m: 1.85
-    x_from_m: 1.0
-    x_to_m: 1.8
-  - id: living_room_study_door
-    between: [living_room, study]
-    wall_x_m: 4.65
-    y_from_m: -1.7
-    y_to_m: -0.7
-  - id: study_guest_room_door
-    between: [study, guest_room]
-    wall_x_m: 7.85
-    y_from_m: -2.25
-    y_to_m: -1.35
+    x_from_m: 8.7
+    x_to_m: 9.65
+  - id: bedroom_study_door
+    between: [bedroom, study]
+    wall_x_m: 4.1
+    y_from_m: -1.55
+    y_to_m: -0.55
 furniture:
   - id: hallway_console_table
     room: hallway
     category: console table
     names: [console table, hall table, narrow table, table]
-    center_m: [3.35, 1.68]
-    size_m: [1.1, 0.3]
-    front_yaw_rad: -1.5708
-  - id: living_room_couch
-    room: living_room
-    category: couch
-    names: [couch, sofa, settee]
-    center_m: [3.25, -4.03]
-    size_m: [2.0, 0.9]
-    front_yaw_rad: 1.5708
-  - id: living_room_coffee_table
-    room: living_room
-    category: coffee table
-    names: [coffee table, low table, table]
-    center_m: [3.25, -2.955]
-    size_m: [1.1, 0.45]
-    front_yaw_rad: 1.5708
-  - id: living_room_end_table
-    room: living_room
-    category: end table
-    names: [end table, side table, little table, small table, table]
-    center_m: [1.95, -4.205]
-    size_m: [0.5, 0.55]
-    front_yaw_rad: 1.5708
-  - id: living_room_tv_stand
-    room: living_room
-    category: tv stand
-    names: [tv stand, tv, television, entertainment center]
-    center_m: [2.88, -0.22]
-    size_m: [1.45, 0.4]
-    front_yaw_rad: -1.5708
-  - id: living_room_bookshelf
-    room: living_room
-    category: bookshelf
-    names: [bookshelf, bookcase, shelves, shelf]
-    center_m: [0.17, -1.48]
-    size_m: [0.3, 0.85]
-    front_yaw_rad: 0.0
-  - id: study_desk
-    room: study
-    category: desk
-    names: [desk, writing desk, computer desk, table]
-    center_m: [5.73, -3.28]
-    size_m: [1.15, 0.6]
-    front_yaw_rad: 1.5708
-  - id: study_chair
-    room: study
-    category: chair
-    names: [chair]
-    center_m: [5.73, -2.655]
-    size_m: [0.5, 0.45]
-    front_yaw_rad: -1.5708
-  - id: guest_room_bed
-    room: guest_room
+    center_m: [10.205, 1.01]
+    size_m: [0.35, 0.9]
+    front_yaw_rad: 3.1416
+  - id: bedroom_bed
+    room: bedroom
     category: bed
     names: [bed]
-    center_m: [9.93, -2.03]
-    size_m: [1.6, 2.0]
-    front_yaw_rad: 1.5708
-  - id: guest_room_nightstand_1
-    room: guest_room
+    center_m: [1.02, -1.85]
+    size_m: [2.0, 1.65]
+    front_yaw_rad: 0.0
+  - id: bedroom_nightstand_1
+    room: bedroom
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [10.98, -2.805]
-    size_m: [0.4, 0.45]
-    front_yaw_rad: 1.5708
-  - id: guest_room_nightstand_2
-    room: guest_room
+    center_m: [0.245, -0.775]
+    size_m: [0.45, 0.4]
+    front_yaw_rad: 0.0
+  - id: bedroom_nightstand_2
+    room: bedroom
     category: nightstand
     names: [nightstand, night stand, bedside table, night table, table]
-    center_m: [8.88, -2.805]
-    size_m: [0.4, 0.45]
-    front_yaw_rad: 1.5708
+    center_m: [0.245, -2.925]
+    size_m: [0.45, 0.4]
+    front_yaw_rad: 0.0
+  - id: bedroom_dresser
+    room: bedroom
+    category: dresser
+    names: [dresser, chest of drawers, drawers]
+    center_m: [3.855, -3.29]
+    size_m: [0.45, 1.05]
+    front_yaw_rad: 3.1416
   - id: dining_room_dining_table
     room: dining_room
     category: dining table
     names: [dining table, table, kitchen table]
-    center_m: [1.69, 3.84]
-    size_m: [1.4, 0.8]
+    center_m: [2.23, 3.7]
+    size_m: [0.8, 1.65]
     front_yaw_rad: 0.0
   - id: dining_room_chair_1
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [1.34, 3.14]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: 1.5708
+    center_m: [1.53, 3.287]
+    size_m: [0.5, 0.451]
+    front_yaw_rad: 0.0
   - id: dining_room_chair_2
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [1.34, 4.54]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: -1.5708
+    center_m: [2.93, 3.287]
+    size_m: [0.5, 0.451]
+    front_yaw_rad: 3.1416
   - id: dining_room_chair_3
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [2.04, 3.14]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: 1.5708
+    center_m: [1.53, 4.112]
+    size_m: [0.5, 0.45]
+    front_yaw_rad: 0.0
   - id: dining_room_chair_4
     room: dining_room
     category: chair
     names: [chair]
-    center_m: [2.04, 4.54]
-    size_m: [0.45, 0.5]
-    front_yaw_rad: -1.5708
+    center_m: [2.93, 4.112]
+    size_m: [0.5, 0.45]
+    front_yaw_rad: 3.1416
   - id: dining_room_sideboard
     room: dining_room
     category: sideboard
     names: [sideboard, buffet, credenza]
-    center_m: [3.18, 2.52]
-    size_m: [0.5, 1.2]
+    center_m: [3.09, 5.48]
+    size_m: [1.6, 0.5]
+    front_yaw_rad: -1.5708
+  - id: study_desk
+    room: study
+    category: desk
+    names: [desk, writing desk, computer desk, table]
+    center_m: [6.88, -2.32]
+    size_m: [0.6, 1.2]
     front_yaw_rad: 3.1416
+  - id: study_chair
+    room: study
+    category: chair
+    names: [chair]
+    center_m: [6.23, -2.32]
+    size_m: [0.5, 0.5]
+    front_yaw_rad: 0.0
+  - id: study_bookshelf
+    room: study
+    category: bookshelf
+    names: [bookshelf, bookcase, shelves, shelf]
+    center_m: [5.07, -3.48]
+    size_m: [1.15, 0.3]
+    front_yaw_rad: 1.5708
+  - id: kitchen_fridge
+    room: kitchen
+    category: fridge
+    names: [fridge, refrigerator]
+    center_m: [7.545, -3.37]
+    size_m: [0.65, 0.7]
+    front_yaw_rad: 0.0
+  - id: kitchen_sink
+    room: kitchen
+    category: sink
+    names: [sink, kitchen sink]
+    center_m: [7.52, -2.55]
+    size_m: [0.6, 0.9]
+    front_yaw_rad: 0.0
+  - id: kitchen_counter_1
+    room: kitchen
+    category: counter
+    names: [counter, countertop, worktop, kitchen counter]
+    center_m: [7.52, -1.48]
+    size_m: [0.6, 1.2]
+    front_yaw_rad: 0.0
+  - id: kitchen_stove
+    room: kitchen
+    category: stove
+    names: [stove, cooker, range, oven]
+    center_m: [7.52, -0.56]
+    size_m: [0.6, 0.6]
+    front_yaw_rad: 0.0
+  - id: kitchen_counter_2
+    room: kitchen
+    category: counter
+    names: [counter, countertop, worktop, kitchen counter]
+    center_m: [8.745, -4.03]
+    size_m: [1.5, 0.6]
+    front_yaw_rad: 1.5708
+  - id: kitchen_counter_3
+    room: kitchen
+    category: counter
+    names: [counter, countertop, worktop, kitchen counter]
+    center_m: [9.94, -4.03]
+    size_m: [0.85, 0.6]
+    front_yaw_rad: 1.5708
 scenarios:
-  - id: glasses_case
-    object: glasses case
-    names: [glasses case, glasses, eyeglasses case, case for my glasses]
-    'on': living_room_end_table
-    offset_m: [0.1, 0.05]
-    object_height_m: 0.05
-  - id: remote
-    object: remote
-    names: [remote, remote control, tv remote, clicker]
-    'on': dining_room_sideboard
-    offset_m: [0.1, -0.15]
+  - id: keys
+    object: keys
+    names: [keys, key, keyring, car keys, house keys]
+    'on': kitchen_counter_2
+    offset_m: [-0.15, -0.05]
     object_height_m: 0.03
-  - id: pill_box
-    object: pill box
-    names: [pill box, pillbox, pills, medicine box, pill case]
-    'on': living_room_tv_stand
-    offset_m: [-0.2, -0.1]
-    object_height_m: 0.04
   - id: phone
     object: phone
     names: [phone, cell phone, mobile, mobile phone, cellphone]
-    'on': guest_room_nightstand_1
-    offset_m: [0.1, 0.1]
+    'on': hallway_console_table
+    offset_m: [0.05, -0.05]
     object_height_m: 0.02
-distractors:
-  - object: bowl
-    'on': guest_room_bed
-    offset_m: [0.3, -0.9]
-    object_height_m: 0.08
-  - object: plant
-    'on': guest_room_nightstand_2
-    offset_m: [0.05, -0.1]
-    object_height_m: 0.35
-  - object: vase
-    'on': living_room_coffee_table
-    offset_m: [-0.05, -0.05]
-    object_height_m: 0.3
-  - object: picture frame
+  - id: glasses_case
+    object: glasses case
+    names: [glasses case, glasses, eyeglasses case, case for my glasses]
+    'on': bedroom_nightstand_2
+    offset_m: [0.05, -0.05]
+    object_height_m: 0.05
+  - id: mug
+    object: mug
+    names: [mug, cup, coffee mug]
+    'on': dining_room_sideboard
+    offset_m: [0.05, 0.15]
+    object_height_m: 0.1
+  - id: wallet
+    object: wallet
+    names: [wallet, purse, billfold]
     'on': dining_room_dining_table
-    offset_m: [-0.1, -0.3]
+    offset_m: [0.3, -0.7]
+    object_height_m: 0.03
+distractors:
+  - object: picture frame
+    'on': bedroom_bed
+    offset_m: [0.55, 0.4]
     object_height_m: 0.2
+  - object: candle
+    'on': bedroom_dresser
+    offset_m: [0.15, -0.15]
+    object_height_m: 0.12
+  - object: vase
+    'on': kitchen_counter_1
+    offset_m: [0.1, -0.1]
+    object_height_m: 0.3

@@ -129,6 +129,38 @@ def test_nightstands_by_beds_coffee_tables_in_front_of_couches(homes):
                 assert ahead, f"{world.name}: {f.id} is in front of no couch"
 
 
+# pieces that stand closer than the 0.6 m pass-through gap only as one group
+_GROUPED = {
+    frozenset(p)
+    for p in (
+        ("bed", "nightstand"),
+        ("couch", "coffee table"),
+        ("couch", "end table"),
+        ("coffee table", "end table"),
+        ("armchair", "side table"),
+        ("desk", "chair"),
+        ("dining table", "chair"),
+        ("table", "chair"),
+        ("chair",),
+        *(
+            (a, b)
+            for a in ("counter", "stove", "sink", "fridge")
+            for b in ("counter", "stove", "sink", "fridge")
+        ),
+    )
+}
+
+
+def test_furniture_leaves_room_to_pass_except_within_a_group(homes):
+    for world in homes:
+        items = list(world.furniture)
+        for i, f in enumerate(items):
+            for g in items[i + 1 :]:
+                if f.room == g.room and gap(f.box, g.box) < 0.6 - 1e-9:
+                    pair = frozenset((f.category, g.category))
+                    assert pair in _GROUPED, f"{world.name}: {f.id} and {g.id} leave no way through"
+
+
 def test_no_furniture_near_a_door_and_targets_on_low_tops(homes):
     for world in homes:
         for d in world.doors:
