@@ -1,1 +1,2 @@
-"""Procedural homes: a seeded generator of world files (see GENERATOR.md)."""
+"""Homes beyond the paper's: hand-written world files and a floor-plan picture command
+(README.md), and a seeded procedural generator of homes (GENERATOR.md)."""

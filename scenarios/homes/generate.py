@@ -191,6 +191,7 @@ def generate_home(
     parts = parts or load_parts()
     name = f"home_{seed}_{index}"
     n_rooms, layout = home_shape(seed, index)
+    last = "every draw left a room unfurnished"
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / f"{name}.yaml"
         for attempt in range(MAX_ATTEMPTS):
@@ -208,14 +209,18 @@ def generate_home(
             try:
                 world = load_world(path)
             except WorldFileError as exc:
-                log.debug("%s: %s", sub_seed, exc)
+                last = f"the loader refused it: {exc}"
+                log.debug("%s: %s", sub_seed, last)
                 continue
             found = problems(world, resolution_m)
             if found:
-                log.debug("%s: %s", sub_seed, "; ".join(found))
+                last = "; ".join(found)
+                log.debug("%s: %s", sub_seed, last)
                 continue
             return Home(name=name, text=text, world=world, layout=layout, attempts=attempt + 1)
-    raise HomeGenerationError(f"no sane home for seed {seed}, home {index} in {MAX_ATTEMPTS} draws")
+    raise HomeGenerationError(
+        f"no sane home for seed {seed}, home {index} in {MAX_ATTEMPTS} draws (the last: {last})"
+    )
 
 
 def main(argv: list[str] | None = None) -> int:

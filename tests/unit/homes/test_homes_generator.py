@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from scenarios.homes.generate import generate_home, main
-from scenarios.homes.parts import load_parts
+from scenarios.homes.parts import PARTS_FILE, load_parts
 from scenarios.homes.placing import DOOR_CLEAR_M, gap
 from scenarios.homes.sanity import problems
 from shared.errors import WorldFileError
@@ -184,10 +184,14 @@ def test_the_checks_catch_a_blocked_door_and_a_walled_in_start(homes):
 
 
 def test_a_parts_file_naming_an_unknown_kind_is_refused(tmp_path):
-    text = (ROOT / "scenarios" / "homes" / "home_parts.yaml").read_text(encoding="utf-8")
+    text = PARTS_FILE.read_text(encoding="utf-8")
     broken = tmp_path / "parts.yaml"
     broken.write_text(text.replace("  sideboard: {", "  credenza thing: {"), encoding="utf-8")
-    with pytest.raises(WorldFileError, match="credenza thing"):
+    with pytest.raises(WorldFileError, match="credenza thing") as exc:
+        load_parts(broken)
+    assert exc.value.file == str(broken) and exc.value.entry == "furniture.credenza thing"
+    broken.write_text(text.replace("  radius_m: 0.25", "  radius_m: -1"), encoding="utf-8")
+    with pytest.raises(WorldFileError, match="radius_m"):
         load_parts(broken)
 
 
