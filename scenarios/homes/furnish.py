@@ -144,7 +144,9 @@ class Furnisher:
         def build(cx: float, cy: float) -> list[Piece]:
             sx, sy = (tw, td) if along_x else (td, tw)
             table = Box.from_center(cx, cy, sx, sy)
-            out = [Piece(kind="dining table", box=table, front_yaw_rad=0.0)]
+            # its front is a long side
+            front = round(math.pi / 2, 4) if along_x else 0.0
+            out = [Piece(kind="dining table", box=_rounded(table), front_yaw_rad=front)]
             slots = [(i + 0.5) / per_side - 0.5 for i in range(per_side)]
             reach = BESIDE_M + cd / 2
             seats = []  # (x, y, yaw of the chair's front: toward the table)
@@ -177,7 +179,7 @@ class Furnisher:
 
         def build(cx: float, cy: float) -> list[Piece]:
             sx, sy = (w, d) if along_x else (d, w)
-            yaw = math.pi / 2 if along_x else 0.0
+            yaw = round(math.pi / 2, 4) if along_x else 0.0  # a long side
             box = _rounded(Box.from_center(cx, cy, sx, sy))
             return [Piece(kind="island", box=box, front_yaw_rad=yaw)]
 

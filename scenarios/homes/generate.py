@@ -35,7 +35,8 @@ from shared.world import ENTRY_DEPTH_M, FORMAT, World, load_world
 log = logging.getLogger(__name__)
 MAX_ATTEMPTS = 200
 HALLWAY_P = 0.6
-"""Share of homes laid out around a hallway (the rest open room into room)."""
+"""Share of homes laid out around a hallway, half east-west, half north-south (the rest
+open room into room)."""
 
 
 @dataclass(frozen=True, kw_only=True)

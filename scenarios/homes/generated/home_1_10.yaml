@@ -125,7 +125,7 @@ furniture:
     names: [dining table, table, kitchen table]
     center_m: [2.02, 4.47]
     size_m: [1.4, 0.9]
-    front_yaw_rad: 0.0
+    front_yaw_rad: 1.5708
   - id: dining_room_chair_1
     room: dining_room
     category: chair

@@ -145,7 +145,7 @@ furniture:
     names: [dining table, table, kitchen table]
     center_m: [9.9, 3.27]
     size_m: [1.6, 0.8]
-    front_yaw_rad: 0.0
+    front_yaw_rad: 1.5708
   - id: dining_room_chair_1
     room: dining_room
     category: chair

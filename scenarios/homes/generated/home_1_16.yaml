@@ -101,7 +101,7 @@ furniture:
     names: [dining table, table, kitchen table]
     center_m: [6.25, 5.68]
     size_m: [1.7, 0.8]
-    front_yaw_rad: 0.0
+    front_yaw_rad: 1.5708
   - id: dining_room_chair_1
     room: dining_room
     category: chair

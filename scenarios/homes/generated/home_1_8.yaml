@@ -91,7 +91,7 @@ furniture:
     names: [dining table, table, kitchen table]
     center_m: [4.11, 2.33]
     size_m: [1.75, 0.85]
-    front_yaw_rad: 0.0
+    front_yaw_rad: 1.5708
   - id: dining_room_chair_1
     room: dining_room
     category: chair
