@@ -21,7 +21,9 @@
     ├── QueryError (RuntimeError)   a bus query that got no valid reply in time
     ├── GroundingRefused            the reasoner answered a grounding query with a refusal
     │                               (a home or room it does not know)
-    └── CorpusError (ValueError)    a broken line of a description (JSONL) file
+    ├── CorpusError (ValueError)    a broken line of a description (JSONL) file
+    └── HomeGenerationError         the home generator drew no sane home in its allowed
+        (RuntimeError)              number of draws
 
 Services catch these at their edges and turn them into error events or trial statuses;
 a user never sees a traceback for a mistake they can make.
@@ -120,3 +122,8 @@ class GroundingRefused(FetchError):
 
 class CorpusError(FetchError, ValueError):
     """A broken line of a JSONL description file; the message names the file and line."""
+
+
+class HomeGenerationError(FetchError, RuntimeError):
+    """The home generator drew no home that loads and passes the sanity checks within its
+    allowed number of draws; names the seed and the home."""
