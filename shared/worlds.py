@@ -8,6 +8,7 @@ when a trial asks for it, and an id no file has raises :class:`~shared.errors.Un
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -20,11 +21,14 @@ def world_id(path: str | Path) -> str:
 
 
 class Worlds:
+    """``homes``: a folder of world files, or several joined with ``os.pathsep`` (``a:b``)."""
+
     def __init__(self, default: str | Path = DEFAULT_WORLD, homes: str | Path | None = None):
         self.paths: dict[str, Path] = {}
-        if homes:
-            for p in sorted(Path(homes).glob("*.yaml")):
-                self.paths[world_id(p)] = p
+        for folder in str(homes or "").split(os.pathsep):
+            if folder:
+                for p in sorted(Path(folder).glob("*.yaml")):
+                    self.paths.setdefault(world_id(p), p)
         self.default = world_id(default)
         self.paths[self.default] = Path(default)
         self._loaded: dict[str, World] = {}
@@ -65,7 +69,9 @@ def add_world_arguments(parser) -> None:
     """``--world FILE`` (the default home) and ``--homes DIR`` (more homes, by file stem)."""
     parser.add_argument("--world", default=str(DEFAULT_WORLD), help="the default home's world file")
     parser.add_argument(
-        "--homes", default="", help="a folder of more world files a trial may name (by stem)"
+        "--homes",
+        default="",
+        help="folders of more world files a trial may name by stem (joined with ':')",
     )
 
 

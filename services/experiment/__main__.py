@@ -197,7 +197,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=Path("results/experiment"))
     p.add_argument("--router", default=None, help="use a running mesh at this endpoint")
     p.add_argument("--world", type=Path, default=DEFAULT_WORLD, help="the default home")
-    p.add_argument("--homes", type=Path, default=None, help="a folder of more homes (by stem)")
+    p.add_argument(
+        "--homes", default="", help="folders of more homes a corpus may name (joined with ':')"
+    )
     p.add_argument("--trial-timeout-s", type=float, default=120.0, help="wall time per trial")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument(
@@ -208,7 +210,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.robots < 1:
         p.error("--robots must be at least 1")
-    worlds = Worlds(args.world, args.homes)
+    worlds = Worlds(args.world, args.homes or None)
     try:
         world = worlds.load_default()
     except WorldFileError as exc:
@@ -249,7 +251,7 @@ def main(argv: list[str] | None = None) -> int:
             run_dir=args.out / "mesh",
             recordings=(args.out / "recordings").resolve(),
             world=args.world,
-            homes=args.homes,
+            homes=args.homes or None,
         )
         launcher.start()
         expected = launcher.expected()

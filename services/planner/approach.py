@@ -19,6 +19,9 @@ Command = tuple[float, float]
 TURN_COST_M = 0.4  # choosing a viewpoint: a radian of turning costs as much as 0.4 m
 BACK_OFF_M, BACK_OFF_MPS = 0.8, 0.25  # the most the robot steps back to see a top, and how fast
 BACK_OFF_RAD = 0.6  # ... when the top is within this bearing of its heading
+LONG_TOP_M = 1.2  # a top at least this long is looked along, end to end, in verified mode
+END_SHARE = 0.8  # ... at points this share of its half-length from the middle
+ALONG_M = 1.0  # ... from this far in front of an end it cannot make out from where it is
 
 
 class Approach:
@@ -66,6 +69,33 @@ class Approach:
         self._set(behaviour="face", detail=f"turning the viewing cone on {f.id}")
         yield from self._face(math.atan2(cy - self.pose[1], cx - self.pose[0]))
         return True
+
+    def _look_along(self, f: FurniturePercept, seen) -> Generator[Command, None, None]:
+        """Turn the cone on each end of a long top in turn (nearer end first), stopping as
+        soon as ``seen()``: from one spot facing its middle, a long counter's ends can lie
+        outside the viewing cone, as a person looks along it."""
+        top = box_of(f)
+        hx, hy = (top.xmax - top.xmin) / 2, (top.ymax - top.ymin) / 2
+        if 2 * max(hx, hy) < LONG_TOP_M:
+            return
+        cx, cy = top.center
+        if hx >= hy:
+            ends = [(cx - END_SHARE * hx, cy), (cx + END_SHARE * hx, cy)]
+        else:
+            ends = [(cx, cy - END_SHARE * hy), (cx, cy + END_SHARE * hy)]
+        x, y, _ = self.pose
+        reach = self.r.sensor.small_object_recognition_range_m - 0.5
+        for ex, ey in sorted(ends, key=lambda e: math.hypot(e[0] - x, e[1] - y)):
+            self._set(behaviour="look_along", detail=f"looking along {f.id}")
+            if math.hypot(ex - self.pose[0], ey - self.pose[1]) > reach:
+                # too far to make out a small object: walk up to that end, in front of it
+                front = f.front_yaw_rad
+                spot = (ex + ALONG_M * math.cos(front), ey + ALONG_M * math.sin(front))
+                if self.grid.free(*spot):
+                    yield from self._goto(spot, tolerance_m=0.25, until=seen)
+            yield from self._face(math.atan2(ey - self.pose[1], ex - self.pose[0]), until=seen)
+            if seen():
+                return
 
     def _back_off(self, top: Box, height_m: float, boxes) -> Generator[Command, None, bool]:
         """Too close to a top the robot already faces: step straight back until it is in

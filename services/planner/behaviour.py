@@ -220,6 +220,9 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             why = f"facing {fid}: " + "; ".join(reasons) + note
             if self.mode != "verified":
                 return Outcome(Status.ARRIVED, why, room.id, fid)
+            if not self._object_on(fid):
+                item = self.memory.furniture[fid]
+                yield from self._look_along(item, lambda fid=fid: self._object_on(fid))
             if self._object_on(fid):
                 return Outcome(
                     Status.ARRIVED, f"{chain.object} confirmed on {fid}; {why}", room.id, fid
