@@ -8,13 +8,15 @@ PORT ?= 7447
 ROUTER ?= tcp/127.0.0.1:$(PORT)
 ROBOT ?= robot1
 SCENARIO ?= fork
+WORLD ?= scenarios/two_room_home.yaml
+HOMES ?= scenarios/homes:scenarios/homes/generated
 TEXT ?= the fork is in the living room on the right on the table to the right side behind the couch
 SPEED ?= 1.0
 export FETCH_ROUTER := $(ROUTER)
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client --cfg 'connect/endpoints:["$(ROUTER)"]' --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural
+.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
 
 setup: $(STAMP)
 
@@ -36,8 +38,10 @@ format: $(STAMP)
 	$(VENV)/bin/ruff check --fix .
 
 # --- the service mesh (router + six services), in the background ---------------------
+# The mesh runs trials in any home of WORLD and HOMES; a plain-text instruction (the zenoh CLI)
+# runs SCENARIO of WORLD.
 up: $(STAMP)
-	$(PY) -m services.mesh up --port $(PORT)
+	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO)
 
 down: $(STAMP)
 	$(PY) -m services.mesh down
@@ -64,7 +68,7 @@ experiment: $(STAMP)
 
 # One fetch trial through the mesh: outcome, recording, record appended to results/demo.
 demo: $(STAMP)
-	$(PY) -m services.experiment --text "$(TEXT)" --scenario $(SCENARIO) --out results/demo
+	$(PY) -m services.experiment --text "$(TEXT)" --scenario $(SCENARIO) --world $(WORLD) --out results/demo
 
 bench: $(STAMP)
 	$(PY) -m bench
@@ -86,3 +90,13 @@ eval-natural: $(STAMP)
 	  $(PY) -m services.experiment --corpus $$f --mode both --in-process --no-progress \
 	    --out results/natural/$$(basename $$f .jsonl) | grep succeeded || exit 1; \
 	done
+
+# Whole fetches in the hand-written and generated homes, on the in-memory bus and through the
+# mesh, both modes: results/homes/report.md and success_per_home.png.
+HOMES_CORPORA ?= scenarios/corpus/homes
+eval-homes: $(STAMP)
+	$(PY) -m services.experiment.homes_eval --homes $(HOMES) --corpus-dir $(HOMES_CORPORA) --out results/homes
+
+# The README's key table and docs/protocol.md, from deploy/graph.yaml.
+docs: $(STAMP)
+	$(PY) -m shared.graph_docs

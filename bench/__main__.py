@@ -5,7 +5,8 @@
 - parse latency per description (median, p99): in process, and through the parser
   service over Zenoh;
 - the whole template corpus in verified mode through the mesh (one robot): wall time,
-  speed-up over real time, and the ratio against the same trials in one process;
+  speed-up over real time, and the ratio against the same trials on the in-memory bus
+  (the same nodes in one process), with how many records the two buses agree on;
 - time per pair of the histogram of forces at 5 cm per pixel.
 Benchmarks print figures; they assert nothing. ``--quick`` skips the corpus run.
 """
@@ -24,8 +25,9 @@ from scenarios.corpus.records import read_jsonl
 from services import experiment as _experiment_pkg  # noqa: F401
 from services.experiment import __main__ as experiment
 from services.experiment.__main__ import DEFAULT_TEXT, free_endpoint
-from services.experiment.client import MeshClient, TrialRequest
+from services.experiment.client import MeshClient
 from services.experiment.inprocess import run_local
+from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import wait_alive
 from services.mesh.processes import Launcher
 from services.parser.chunker import chunk_text
@@ -52,7 +54,7 @@ def bench_fork_trial(repeat: int) -> None:
         try:
             wait_alive(router, launcher.expected())
             session = open_client(router=router)
-            client = MeshClient(session, "bench")
+            client = MeshClient(session, "bench", "two_room_home")
             mesh = []
             for i in range(repeat + 1):
                 rec = client.run(TrialRequest(id=f"bench-{i}", scenario="fork", text=DEFAULT_TEXT))
@@ -109,7 +111,9 @@ def bench_parse() -> None:
             for i, t in enumerate(texts):
                 got.clear()
                 t0 = time.perf_counter()
-                pub.put(encode(Instruction(robot="benchparse", trial=f"p{i}", text=t)))
+                pub.put(
+                    encode(Instruction(robot="benchparse", trial=f"p{i}", text=t, scenario="fork"))
+                )
                 got.wait(5.0)
                 bus.append(time.perf_counter() - t0)
             sub.undeclare()
@@ -154,10 +158,18 @@ def bench_corpus() -> None:
                 "--in-process",
                 "--out",
                 str(out / "local"),
+                "--no-progress",
             ]
         )
         local_wall = time.perf_counter() - t0
         recs = read_jsonl(out / "mesh" / "verified" / "trials.jsonl")
+        local = {r["id"]: r for r in read_jsonl(out / "local" / "verified" / "trials.jsonl")}
+    skip = ("wall_duration_s", "recording", "robot")
+    same = sum(
+        {k: v for k, v in r.items() if k not in skip}
+        == {k: v for k, v in local.get(r["id"], {}).items() if k not in skip}
+        for r in recs
+    )
     sim = sum(r["sim_duration_s"] for r in recs)
     print(f"corpus, verified mode, {len(recs)} trials, {sim:.0f} s simulated:")
     print(
@@ -165,9 +177,10 @@ def bench_corpus() -> None:
         f"{sim / mesh_wall:5.1f}x real time"
     )
     print(
-        f"  in one process without Zenoh                : {local_wall:6.1f} s wall -> "
+        f"  on the in-memory bus (same nodes, no Zenoh): {local_wall:6.1f} s wall -> "
         f"{sim / local_wall:5.1f}x real time; mesh / in-process {mesh_wall / local_wall:.1f}"
     )
+    print(f"  records identical on the two buses          : {same}/{len(recs)}")
 
 
 def main(argv: list[str] | None = None) -> int:
