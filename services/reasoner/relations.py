@@ -13,18 +13,25 @@
 - ROOM / WALL nodes: where the candidate lies in the room's extent, seen from the entry;
   walls in metres.
 
-``grounding.py`` combines these into rankings; ``potential.py`` rates places not yet seen.
+Every degree function takes a perceived item or :class:`Probes`, small square footprints
+imagined at many points (``potential.py`` rates places not yet seen with them): the same
+formulas, one value per probe. A real item's force histogram is the raster one of
+:mod:`force_histogram`; a probe's is the same F2 integral over the plane, evaluated on
+sampled lines for all probes at once (within 0.02 of the raster degree).
+``grounding.py`` combines the degrees into rankings.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 
 from services.reasoner.force_histogram import f2_histogram, footprint_raster
-from shared.geometry import Box, wrap_angle
+from shared.geometry import Box
 from shared.grounding import box_of, matches
 from shared.schema import FurniturePercept, Pose, RdtNode
 
@@ -32,13 +39,48 @@ DIRECTION_ANGLE = {"front": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "ba
 # "to your left" points into the visual field: ahead on the left more than square left
 ROBOT_ANGLE = {"front": 0.0, "left": math.radians(75), "right": -math.radians(75), "back": math.pi}
 FRAME_FREE = ("side", "between", "head", "foot", "far_end", "near_end")
+ENDS = ("head", "foot", "far_end", "near_end")
 UNSEEN_REFERENCE = 0.25  # degree of a relation whose reference has not been perceived
 ADJACENT_WEIGHT, ADJACENT_M = 0.75, 0.6  # "next to": any close side, below its ends
+NEAR_M = 1.2  # distance scale of the nearness factor of furniture relations
+BETWEEN_SPREAD = 0.35  # "between": off the line joining the two, as a share of its length
+END_SCALE_M, END_REACH_M, END_TOUCH = 0.5, 0.7, 0.8  # "at the head of": see end_degree
 ROBOT_NEAR_M = 8.0  # distance scale of the preference for near items in ROBOT relations
+ROBOT_SHARPNESS = 0.7  # exponent of the bearing's cosine in ROBOT relations
 FRAME_RATIO = 2.0  # the best item's scores in the two frames differ this much: ambiguous
 WALL_NEAR_M, WALL_FALLOFF_M = 0.6, 0.3  # "against the wall": within reach of it, then less
+SOFT_FLOOR = 0.05  # a node's factor in a score: SOFT_FLOOR + (1 - SOFT_FLOOR) * degree
+AHEAD_NEAR_M = 4.0  # after a dynamic description's moves: distance scale of "ahead"
 PIXEL_M = 0.05
 N_DIRECTIONS = 72
+PROBE_LINES = 12  # lines sampled across the overlap of two footprints, per direction
+
+
+@dataclass(frozen=True, eq=False)
+class Probes:
+    """Squares of side ``2 * half_m`` centred at ``x_m``, ``y_m`` (arrays): table-like items
+    imagined at points, scored by the degree functions below one value per probe."""
+
+    x_m: np.ndarray
+    y_m: np.ndarray
+    half_m: float
+
+    @property
+    def center(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.x_m, self.y_m
+
+    center_x_m = property(lambda self: self.x_m)
+    center_y_m = property(lambda self: self.y_m)
+    size_x_m = size_y_m = property(lambda self: 2 * self.half_m)
+    xmin = property(lambda self: self.x_m - self.half_m)
+    xmax = property(lambda self: self.x_m + self.half_m)
+    ymin = property(lambda self: self.y_m - self.half_m)
+    ymax = property(lambda self: self.y_m + self.half_m)
+
+
+def _value(c, v):
+    """A degree as the caller's kind: a float for an item, an array for probes."""
+    return np.broadcast_to(np.asarray(v, float), c.x_m.shape) if isinstance(c, Probes) else float(v)
 
 
 @lru_cache(maxsize=4096)
@@ -53,30 +95,77 @@ def _histogram(a: Box, b: Box) -> np.ndarray:
     return f2_histogram(ra, rb, N_DIRECTIONS)
 
 
-def hof_degree(argument: Box, referent: Box, direction_rad: float) -> float:
+def _chord(s, u, n, cx, cy, hx, hy):
+    """Where the line {s n + t u} crosses the box centred at (cx, cy): (t0, t1)."""
+    ux, uy = (np.where(np.abs(v) < 1e-9, 1e-9, v) for v in u)
+    tc, ds = cx * u[0] + cy * u[1], s - (cx * n[0] + cy * n[1])
+    mx, my = -ds * n[0] / ux, -ds * n[1] / uy
+    wx, wy = hx / np.abs(ux), hy / np.abs(uy)
+    return tc + np.maximum(mx - wx, my - wy), tc + np.minimum(mx + wx, my + wy)
+
+
+@lru_cache(maxsize=64)
+def _probe_histograms(xs: bytes, ys: bytes, half_m: float, b: Box) -> np.ndarray:
+    """F2 histograms (probes x N_DIRECTIONS) of probes relative to ``b``: for each direction,
+    the integral over lines of phi_2 = ln((x+y)(y+z) / (y(x+y+z))) of the two chords."""
+    px, py = (np.frombuffer(v)[:, None, None] for v in (xs, ys))
+    theta = math.pi * np.arange(N_DIRECTIONS // 2) / (N_DIRECTIONS // 2)
+    u = (np.cos(theta)[:, None], np.sin(theta)[:, None])
+    n = (-u[1], u[0])
+    (bx, by), hx, hy = b.center, (b.xmax - b.xmin) / 2, (b.ymax - b.ymin) / 2
+    pc, pr = px * n[0] + py * n[1], half_m * (np.abs(n[0]) + np.abs(n[1]))
+    bc, br = bx * n[0] + by * n[1], hx * np.abs(n[0]) + hy * np.abs(n[1])
+    lo, hi = np.maximum(pc - pr, bc - br), np.minimum(pc + pr, bc + br)
+    width = np.maximum(hi - lo, 0.0)
+    s = lo + width * (np.arange(PROBE_LINES) + 0.5) / PROBE_LINES
+    a0, a1 = _chord(s, u, n, px, py, half_m, half_m)
+    b0, b1 = _chord(s, u, n, bx, by, hx, hy)
+    x, z = np.maximum(a1 - a0, 0.0), np.maximum(b1 - b0, 0.0)
+    out = []
+    for y in (a0 - b1, b0 - a1):  # A ahead of B along theta, then along theta + pi
+        with np.errstate(divide="ignore", invalid="ignore"):
+            phi = np.log((x + y) * (y + z) / (y * (x + y + z)))
+        out.append(np.where(y > 0, np.nan_to_num(phi), 0.0).mean(-1) * width[..., 0])
+    hist = np.concatenate(out, axis=1)
+    apart = box_gap(Probes(x_m=px[:, 0, 0], y_m=py[:, 0, 0], half_m=half_m), b) >= PIXEL_M
+    return np.where(apart[:, None], hist, 0.0)
+
+
+def hof_degree(argument: Box | Probes, referent: Box, direction_rad: float):
     """Degree to which ``argument`` lies in world direction ``direction_rad`` of ``referent``:
-    mu = sum_{|t_k - d| < pi/2} F2(t_k) cos^2(t_k - d) / sum_k F2(t_k)."""
-    h = _histogram(argument, referent)[:-1]
-    total = float(h.sum())
-    if not math.isfinite(total) or total <= 0.0:
-        return 0.0
-    theta = 2.0 * math.pi * np.arange(len(h)) / len(h)
+    mu = sum_{|t_k - d| < pi/2} F2(t_k) cos^2(t_k - d) / sum_k F2(t_k); 0 for footprints
+    that touch or overlap."""
+    if isinstance(argument, Probes):
+        xs, ys = (np.ascontiguousarray(v, float).tobytes() for v in argument.center)
+        h = _probe_histograms(xs, ys, argument.half_m, referent)
+    else:
+        h = _histogram(argument, referent)[:-1]
+    total = h.sum(axis=-1)
+    theta = 2.0 * math.pi * np.arange(h.shape[-1]) / h.shape[-1]
     diff = np.abs((theta - direction_rad + math.pi) % (2 * math.pi) - math.pi)
     weight = np.where(diff < math.pi / 2, np.cos(diff) ** 2, 0.0)
+    if isinstance(argument, Probes):
+        ok = np.isfinite(total) & (total > 0.0)
+        return np.where(ok, (h * weight).sum(axis=-1) / np.where(ok, total, 1.0), 0.0)
+    if not math.isfinite(total) or total <= 0.0:
+        return 0.0
     return float((h * weight).sum() / total)
 
 
-def box_gap(a: Box, b: Box) -> float:
+def box_gap(a, b):
     """The smallest distance between two boxes (0 when they touch or overlap)."""
-    dx = max(b.xmin - a.xmax, 0.0, a.xmin - b.xmax)
-    dy = max(b.ymin - a.ymax, 0.0, a.ymin - b.ymax)
-    return math.hypot(dx, dy)
+    dx = np.maximum(np.maximum(b.xmin - a.xmax, 0.0), a.xmin - b.xmax)
+    dy = np.maximum(np.maximum(b.ymin - a.ymax, 0.0), a.ymin - b.ymax)
+    return np.hypot(dx, dy)
 
 
-def nearness(a: Box, b: Box, scale_m: float = 1.2) -> float:
+def nearness(a, b: Box, scale_m: float = NEAR_M):
+    """exp(-gap / scale): the gap from ``b`` to ``a``'s centre, less ``a``'s half-diagonal."""
     ax, ay = a.center
-    gap = max(b.distance(ax, ay) - math.hypot(a.xmax - a.xmin, a.ymax - a.ymin) / 2, 0.0)
-    return math.exp(-gap / scale_m)
+    dx = np.maximum(np.maximum(b.xmin - ax, 0.0), ax - b.xmax)
+    dy = np.maximum(np.maximum(b.ymin - ay, 0.0), ay - b.ymax)
+    reach = np.hypot(a.xmax - a.xmin, a.ymax - a.ymin) / 2
+    return np.exp(-np.maximum(np.hypot(dx, dy) - reach, 0.0) / scale_m)
 
 
 def frame_front(ref: FurniturePercept, frame: str, viewer: Pose) -> float:
@@ -96,76 +185,78 @@ def node_viewer(node: RdtNode, furniture, viewer: Pose) -> Pose:
     return viewer
 
 
-def frames_conflict(ref: FurniturePercept, viewer: Pose) -> bool:
-    """The reference's intrinsic front faces away from the viewer (frames disagree)."""
-    return (
-        abs(
-            wrap_angle(frame_front(ref, "intrinsic", viewer) - frame_front(ref, "relative", viewer))
-        )
-        > math.pi / 2
-    )
-
-
 def furniture_degree(
-    c: FurniturePercept,
+    c: FurniturePercept | Probes,
     node: RdtNode,
     memory: dict[str, FurniturePercept],
     frame: str,
     viewer: Pose,
-) -> tuple[float, str]:
-    refs = [f for f in memory.values() if matches(f, node.reference_object) and f.id != c.id]
+) -> tuple[float | np.ndarray, str]:
+    """The degree of a FURNITURE node for ``c`` (the best over the references it may mean)
+    and why; for :class:`Probes` one degree per probe (and no reason)."""
+    cid = getattr(c, "id", None)
+    refs = [f for f in memory.values() if matches(f, node.reference_object) and f.id != cid]
     if not refs:
-        return UNSEEN_REFERENCE, f"no {node.reference_object} seen yet"
+        return _value(c, UNSEEN_REFERENCE), f"no {node.reference_object} seen yet"
     if node.viewer_object and not any(matches(f, node.viewer_object) for f in memory.values()):
-        return UNSEEN_REFERENCE, f"no {node.viewer_object} seen yet (the viewpoint)"
-    cb = box_of(c)
-    best, why = 0.0, ""
+        return _value(c, UNSEEN_REFERENCE), f"no {node.viewer_object} seen yet (the viewpoint)"
+    cb = c if isinstance(c, Probes) else box_of(c)
+    best, why = _value(c, 0.0), ""
     if node.direction == "between":
         second = node.second_reference_object or node.reference_object
-        others = [f for f in memory.values() if matches(f, second) and f.id != c.id]
-        for r1 in refs:
-            for r2 in others:
-                if r1.id == r2.id:
-                    continue
-                b1, b2 = box_of(r1), box_of(r2)
-                (x1, y1), (x2, y2) = b1.center, b2.center
-                d12 = math.atan2(y2 - y1, x2 - x1)
-                deg = min(hof_degree(cb, b1, d12), hof_degree(cb, b2, d12 + math.pi))
-                length = max(math.hypot(x2 - x1, y2 - y1), 1e-6)
-                cx, cy = cb.center
-                off = abs((x2 - x1) * (cy - y1) - (y2 - y1) * (cx - x1)) / length
-                deg *= math.exp(-((off / (0.35 * length)) ** 2))
-                if deg > best:
-                    best, why = deg, f"between {r1.id} and {r2.id}"
-        return best, why or "no pair of references seen"
-    for r in refs:
-        rb = box_of(r)
-        if node.direction in ("head", "foot", "far_end", "near_end"):
-            if node.direction in ("far_end", "near_end"):
-                yaw = viewed_end_yaw(r, node.direction == "far_end", viewer)
-            else:
-                yaw = r.front_yaw_rad + (math.pi if node.direction == "head" else 0.0)
-            deg = end_degree(cb, rb, yaw)
-            if deg > best:
-                best, why = deg, f"by the {node.direction.replace('_', ' ')} of {r.id}"
-            continue
-        # "next to" / "beside" name the item's own ends whatever the viewpoint
-        front = r.front_yaw_rad if node.direction == "side" else frame_front(r, frame, viewer)
-        if node.direction == "side":  # at either end, or at least close by on any side
-            deg = max(
-                max(hof_degree(cb, rb, front + a) for a in (math.pi / 2, -math.pi / 2)),
-                ADJACENT_WEIGHT * math.exp(-box_gap(cb, rb) / ADJACENT_M),
-            )
+        others = [f for f in memory.values() if matches(f, second) and f.id != cid]
+        terms = _between_terms(cb, refs, others)
+        none = "no pair of references seen"
+    else:
+        terms = (_reference_term(cb, r, node.direction, frame, viewer) for r in refs)
+        none = ""
+    for deg, reason in terms:
+        if isinstance(c, Probes):
+            best = np.maximum(best, deg)
+        elif deg > best:
+            best, why = float(deg), reason
+    return best, why or none
+
+
+def _between_terms(cb, refs, others) -> Iterator[tuple]:
+    """'Between' two references: on each one's side facing the other, near the line joining
+    them (a Gaussian falloff over ``BETWEEN_SPREAD`` of its length)."""
+    for r1 in refs:
+        for r2 in others:
+            if r1.id == r2.id:
+                continue
+            b1, b2 = box_of(r1), box_of(r2)
+            (x1, y1), (x2, y2) = b1.center, b2.center
+            d12 = math.atan2(y2 - y1, x2 - x1)
+            deg = np.minimum(hof_degree(cb, b1, d12), hof_degree(cb, b2, d12 + math.pi))
+            length = max(math.hypot(x2 - x1, y2 - y1), 1e-6)
+            cx, cy = cb.center
+            off = np.abs((x2 - x1) * (cy - y1) - (y2 - y1) * (cx - x1)) / length
+            deg = deg * np.exp(-((off / (BETWEEN_SPREAD * length)) ** 2))
+            yield deg, f"between {r1.id} and {r2.id}"
+
+
+def _reference_term(cb, r: FurniturePercept, direction: str, frame: str, viewer: Pose):
+    """The degree of ``direction`` of one reference ``r`` in ``frame``, and why."""
+    rb = box_of(r)
+    if direction in ENDS:
+        if direction in ("far_end", "near_end"):
+            yaw = viewed_end_yaw(r, direction == "far_end", viewer)
         else:
-            angle = DIRECTION_ANGLE.get(node.direction, 0.0)
-            if frame == "relative" and node.direction in ("left", "right"):
-                angle = -angle  # facing the reference, the viewer's left is its right
-            deg = hof_degree(cb, rb, front + angle)
-        deg *= nearness(cb, rb)
-        if deg > best:
-            tag = "" if node.direction in FRAME_FREE else f", {frame} frame"
-            best, why = deg, f"{node.direction} of {r.id}{tag}"
-    return best, why
+            yaw = r.front_yaw_rad + (math.pi if direction == "head" else 0.0)
+        return end_degree(cb, rb, yaw), f"by the {direction.replace('_', ' ')} of {r.id}"
+    # "next to" / "beside" name the item's own ends whatever the viewpoint
+    front = r.front_yaw_rad if direction == "side" else frame_front(r, frame, viewer)
+    if direction == "side":  # at either end, or at least close by on any side
+        ends = np.maximum(*(hof_degree(cb, rb, front + a) for a in (math.pi / 2, -math.pi / 2)))
+        deg = np.maximum(ends, ADJACENT_WEIGHT * np.exp(-box_gap(cb, rb) / ADJACENT_M))
+    else:
+        angle = DIRECTION_ANGLE.get(direction, 0.0)
+        if frame == "relative" and direction in ("left", "right"):
+            angle = -angle  # facing the reference, the viewer's left is its right
+        deg = hof_degree(cb, rb, front + angle)
+    tag = "" if direction in FRAME_FREE else f", {frame} frame"
+    return deg * nearness(cb, rb), f"{direction} of {r.id}{tag}"
 
 
 def viewed_end_yaw(ref: FurniturePercept, far: bool, viewer: Pose) -> float:
@@ -181,59 +272,52 @@ def viewed_end_yaw(ref: FurniturePercept, far: bool, viewer: Pose) -> float:
     return (max if far else min)(ends)[1]
 
 
-def end_degree(c: Box, ref: Box, end_yaw: float, scale_m: float = 0.5) -> float:
+def end_degree(c, ref: Box, end_yaw: float, scale_m: float = END_SCALE_M):
     """How close ``c`` is to the end of ``ref`` facing ``end_yaw`` (a bed's head or foot):
-    exp(-d / scale) with d the gap between ``c`` and a strip along that end, as deep as a
-    third of the item and reaching 0.7 m beyond it on each side and outward."""
+    1 inside a strip along that end, as deep as a third of the item and reaching
+    ``END_REACH_M`` beyond it on each side and outward; else exp(-d / scale) with d the gap
+    to the strip (times ``END_TOUCH`` when touching it)."""
     ux, uy = math.cos(end_yaw), math.sin(end_yaw)
     cx, cy = ref.center
     hx, hy = (ref.xmax - ref.xmin) / 2, (ref.ymax - ref.ymin) / 2
+    reach = END_REACH_M
     if abs(ux) >= abs(uy):  # the end is an east or west face
         x_end = cx + math.copysign(hx, ux)
-        depth = 2 * hx / 3
-        strip = Box(
-            min(x_end, x_end - math.copysign(depth, ux)) - (0.7 if ux < 0 else 0.0),
-            ref.ymin - 0.7,
-            max(x_end, x_end - math.copysign(depth, ux)) + (0.7 if ux > 0 else 0.0),
-            ref.ymax + 0.7,
-        )
+        inner = x_end - math.copysign(2 * hx / 3, ux)
+        lo, hi = min(x_end, inner) - (reach if ux < 0 else 0.0), max(x_end, inner)
+        strip = Box(lo, ref.ymin - reach, hi + (reach if ux > 0 else 0.0), ref.ymax + reach)
     else:
         y_end = cy + math.copysign(hy, uy)
-        depth = 2 * hy / 3
-        strip = Box(
-            ref.xmin - 0.7,
-            min(y_end, y_end - math.copysign(depth, uy)) - (0.7 if uy < 0 else 0.0),
-            ref.xmax + 0.7,
-            max(y_end, y_end - math.copysign(depth, uy)) + (0.7 if uy > 0 else 0.0),
-        )
-    gx = max(strip.xmin - c.xmax, 0.0, c.xmin - strip.xmax)
-    gy = max(strip.ymin - c.ymax, 0.0, c.ymin - strip.ymax)
+        inner = y_end - math.copysign(2 * hy / 3, uy)
+        lo, hi = min(y_end, inner) - (reach if uy < 0 else 0.0), max(y_end, inner)
+        strip = Box(ref.xmin - reach, lo, ref.xmax + reach, hi + (reach if uy > 0 else 0.0))
     inside = (
-        c.xmin >= strip.xmin
-        and c.xmax <= strip.xmax
-        and c.ymin >= strip.ymin
-        and c.ymax <= strip.ymax
+        (c.xmin >= strip.xmin)
+        & (c.xmax <= strip.xmax)
+        & (c.ymin >= strip.ymin)
+        & (c.ymax <= strip.ymax)
     )
-    d = math.hypot(gx, gy)
-    return 1.0 if inside else math.exp(-d / scale_m) * (0.8 if d == 0.0 else 1.0)
+    d = box_gap(c, strip)
+    return np.where(inside, 1.0, np.exp(-d / scale_m) * np.where(d == 0.0, END_TOUCH, 1.0))
 
 
-def robot_degree(c: FurniturePercept, direction: str, pose: Pose) -> float:
+def robot_degree(c: FurniturePercept | Probes, direction: str, pose: Pose):
     """'To your left', 'in front of you': max(0, cos(bearing - direction))^0.7, times a
     mild preference for what is near (exp(-d / 8 m)): of two items ahead, the nearer one."""
     if direction == "middle":
-        return 1.0
+        return _value(c, 1.0)
     dx, dy = c.center_x_m - pose.x_m, c.center_y_m - pose.y_m
-    diff = wrap_angle(math.atan2(dy, dx) - pose.yaw_rad - ROBOT_ANGLE.get(direction, 0.0))
-    return max(0.0, math.cos(diff)) ** 0.7 * math.exp(-math.hypot(dx, dy) / ROBOT_NEAR_M)
+    diff = np.arctan2(dy, dx) - pose.yaw_rad - ROBOT_ANGLE.get(direction, 0.0)
+    ahead = np.maximum(0.0, np.cos(diff)) ** ROBOT_SHARPNESS
+    return _value(c, ahead * np.exp(-np.hypot(dx, dy) / ROBOT_NEAR_M))
 
 
-def room_degree(c: FurniturePercept, node: RdtNode, pose: Pose, room: Box, wall: bool) -> float:
+def room_degree(c: FurniturePercept | Probes, node: RdtNode, pose: Pose, room: Box, wall: bool):
     """Where the candidate lies in the room, in the frame of the entry pose."""
     fwd = (math.cos(pose.yaw_rad), math.sin(pose.yaw_rad))
     left = (-fwd[1], fwd[0])
 
-    def fraction(axis: tuple[float, float]) -> float:
+    def fraction(axis: tuple[float, float]):
         vals = [(x - pose.x_m) * axis[0] + (y - pose.y_m) * axis[1] for x, y in room.corners()]
         v = (c.center_x_m - pose.x_m) * axis[0] + (c.center_y_m - pose.y_m) * axis[1]
         return (v - min(vals)) / max(max(vals) - min(vals), 1e-6)
@@ -242,11 +326,22 @@ def room_degree(c: FurniturePercept, node: RdtNode, pose: Pose, room: Box, wall:
         return abs(axis[0]) * c.size_x_m / 2 + abs(axis[1]) * c.size_y_m / 2
 
     extent = (_extent(room, fwd), _extent(room, left))
-    return float(
-        region_degree(
-            node.direction, fraction(fwd), fraction(left), wall, extent, (half(fwd), half(left))
-        )
+    deg = region_degree(
+        node.direction, fraction(fwd), fraction(left), wall, extent, (half(fwd), half(left))
     )
+    return _value(c, deg)
+
+
+def ahead_factor(c: FurniturePercept | Probes, current: Pose):
+    """After a dynamic description's moves ("...and you'll find it"): ahead of the robot,
+    and near it."""
+    dist = np.hypot(c.center_x_m - current.x_m, c.center_y_m - current.y_m)
+    return _value(c, soft(robot_degree(c, "front", current)) * np.exp(-dist / AHEAD_NEAR_M))
+
+
+def soft(degree):
+    """A node's factor in a candidate's score: a soft AND that never zeroes a candidate."""
+    return SOFT_FLOOR + (1.0 - SOFT_FLOOR) * degree
 
 
 def _extent(room: Box, axis: tuple[float, float]) -> float:
