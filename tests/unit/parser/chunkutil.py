@@ -5,7 +5,8 @@ from __future__ import annotations
 
 from services.parser import vocabulary as V
 from services.parser.chunker import chunk_text
-from services.parser.tokens import clean, tokenize
+from services.parser.phrases import clauses, phrases
+from services.parser.tokens import clean, mark_mentions, tokenize
 from shared.world import load_world
 
 NAMES = V.Names.from_world(load_world())
@@ -44,3 +45,16 @@ def read(text):
 def cleaned(text):
     """The tokens the rules read."""
     return clean(tokenize(text), NAMES)
+
+
+def marked(text):
+    """The tokens the rules read, with the world's names marked."""
+    toks = clean(tokenize(text), NAMES)
+    mark_mentions(toks, NAMES)
+    return toks
+
+
+def phrases_of(text):
+    """The phrases of a one-clause text, before any join (fresh ones on every call)."""
+    (clause,) = clauses(marked(text))
+    return phrases(clause.toks)

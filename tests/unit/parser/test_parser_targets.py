@@ -8,8 +8,10 @@ not the target; a furniture name restated after a comma joins the phrase before 
 
 import pytest
 
+from services.parser import joins
+from services.parser import targets as T
 from services.parser import vocabulary as V
-from tests.unit.parser.chunkutil import chunks, tree
+from tests.unit.parser.chunkutil import chunks, marked, phrases_of, tree
 
 
 def targets(text):
@@ -210,3 +212,108 @@ def test_a_furniture_item_described_is_a_landmark_not_the_support():
     kinds = [(c.type, c.text) for c in r.chunks for c in [c, *c.children]]
     assert ("FURTP", "the table") in kinds
     assert not any(t == "IRMRP" and "left" in x for t, x in kinds)
+
+
+# the module's functions, directly -------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("words", "head"),
+    [
+        ("next to the bed", ["next", "to"]),
+        ("make your way over to the desk", ["make", "over", "to"]),
+        ("get yourself to the bed", ["get", "to"]),
+        ("the bed", []),
+    ],
+)
+def test_head_is_the_words_before_the_noun_phrase(words, head):
+    assert T.head(words.split()) == head
+
+
+@pytest.mark.parametrize(
+    ("words", "support"),
+    [
+        ("on the table", True),
+        ("on top of the desk", True),
+        ("look on the round table", True),
+        ("in the drawer", True),
+        ("the table", True),
+        ("next to the bed", False),
+        ("by the bed", False),
+        ("in front of the couch", False),
+    ],
+)
+def test_is_support(words, support):
+    assert T.is_support(words.split()) is support
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="is_support's docstring names 'at the foot of the bed' "
+    "a relation, but 'at' is a support preposition and the part is not read",
+)
+def test_at_the_foot_of_the_bed_is_a_relation_not_a_support():
+    assert not T.is_support(["at", "the", "foot", "of", "the", "bed"])
+
+
+def test_introduced_and_existential():
+    there, by = phrases_of("there's a small table by the bed")
+    assert T.existential(there) and T.introduced(there)
+    assert not T.existential(by) and not T.introduced(by)
+    (seen,) = phrases_of("you'll see a table")
+    assert T.introduced(seen) and not T.existential(seen)
+    (shelves,) = phrases_of("there are shelves")
+    assert T.existential(shelves)
+
+
+@pytest.mark.parametrize(
+    ("text", "back"),
+    [
+        ("the cup's on it", "it"),
+        ("the monitor's on that", "it"),
+        ("it's sitting on top", "it"),
+        ("grab the vase off it", "it"),
+        ("the case is there, on top of it", "it"),
+        ("the laptop's on the left side of it", "it"),
+        ("the vase is there", "there"),
+        ("the cup is on the table", ""),
+        ("the cup is next to it", ""),
+    ],
+)
+def test_refers_back(text, back):
+    assert T.refers_back(marked(text)) == back
+
+
+def test_landmark_and_antecedent():
+    (walk,) = joins.merge_motion(phrases_of("walk towards the dresser"))
+    assert T.landmark(walk) and T.antecedent(walk)
+    there, by = phrases_of("there's a small table by the bed")
+    assert T.antecedent(there) and not T.antecedent(by)  # "by the bed" qualifies the table
+    (negated,) = phrases_of("not the bed")
+    assert not T.antecedent(negated)
+
+
+def labelled(*spec):
+    """Phrases of one-phrase texts with the kinds given: (kind, text)."""
+    out = []
+    for kind, text in spec:
+        (p,) = phrases_of(text)
+        p.kind = kind
+        out.append(p)
+    return out
+
+
+def test_choose_prefers_a_pronouns_referent_then_the_objects_support_then_the_first():
+    ps = labelled(("FURRP", "by the window"), ("OBTP", "the statue"), ("FURTP", "on the desk"))
+    T.choose(ps, None)
+    assert [p.kind for p in ps] == ["FURRP", "OBTP", "FURTP"]  # the object's own support
+    ps = labelled(("FURTP", "on the desk"), ("FURRP", "by the window"))
+    T.choose(ps, ps[1])
+    assert [p.kind for p in ps] == ["FURRP", "FURTP"]  # the item "on it" refers back to
+    ps = labelled(("FURRP", "there's a table"), ("FURRP", "by the window"))
+    T.choose(ps, None)
+    assert [p.kind for p in ps] == ["FURTP", "FURRP"]  # an item introduced by "there is"
+    ps = labelled(("FURRP", "not the desk"), ("FURRP", "by the window"))
+    ps[0].negated = True
+    T.choose(ps, None)
+    assert [p.kind for p in ps] == ["FURRP", "FURTP"]  # never a negated one
