@@ -10,8 +10,9 @@ import pytest
 
 from services.perception.oracle import Oracle, UnknownScenario
 from services.perception.outcome import judge
-from shared.schema import Odometry, Status, TrialEnd, TrialStart
+from shared.schema import Status, TrialEnd
 from shared.world import World, load_world
+from tests.factories import odometry, trial_start
 
 FORK_POSE = (10.1, 4.95, -math.pi / 2)
 
@@ -19,24 +20,6 @@ FORK_POSE = (10.1, 4.95, -math.pi / 2)
 @pytest.fixture(scope="module")
 def world() -> World:
     return load_world()
-
-
-def start(trial: str = "t1", scenario: str = "") -> TrialStart:
-    return TrialStart(robot="r1", trial=trial, text="find it", scenario=scenario)
-
-
-def odom(tick: int, x: float, y: float, yaw: float, trial: str = "t1") -> Odometry:
-    return Odometry(
-        robot="r1",
-        trial=trial,
-        stamp_s=tick * 0.1,
-        tick=tick,
-        x_m=x,
-        y_m=y,
-        yaw_rad=yaw,
-        v_mps=0.0,
-        w_radps=0.0,
-    )
 
 
 def end(status: str = Status.ARRIVED, furniture: str = "sofa_table", trial: str = "t1") -> TrialEnd:
@@ -52,11 +35,11 @@ def end(status: str = Status.ARRIVED, furniture: str = "sofa_table", trial: str 
 
 def test_percepts_for_every_tick_even_when_nothing_is_in_view(world: World) -> None:
     o = Oracle(world, "fork")
-    o.start_trial("r1", start())
-    p = o.percepts("r1", odom(0, 6.0, 0.6, math.pi / 2))
+    o.start_trial("r1", trial_start())
+    p = o.percepts("r1", odometry(0, 6.0, 0.6, math.pi / 2))
     assert (p.tick, p.x_m, p.y_m, p.stamp_s, p.trial) == (0, 6.0, 0.6, 0.0, "t1")
     assert p.furniture == [] and p.objects == []
-    p = o.percepts("r1", odom(7, *FORK_POSE))
+    p = o.percepts("r1", odometry(7, *FORK_POSE))
     assert p.tick == 7 and p.yaw_rad == FORK_POSE[2]
     assert "sofa_table" in [f.id for f in p.furniture]
     assert [ob.name for ob in p.objects] == ["fork"]
@@ -64,9 +47,9 @@ def test_percepts_for_every_tick_even_when_nothing_is_in_view(world: World) -> N
 
 def test_snapshot_success_at_the_last_pose(world: World) -> None:
     o = Oracle(world, "fork")
-    o.start_trial("r1", start())
-    o.percepts("r1", odom(0, 6.0, 0.6, math.pi / 2))
-    o.percepts("r1", odom(1, *FORK_POSE))
+    o.start_trial("r1", trial_start())
+    o.percepts("r1", odometry(0, 6.0, 0.6, math.pi / 2))
+    o.percepts("r1", odometry(1, *FORK_POSE))
     s = o.snapshot("r1", end())
     assert s.success and s.status == Status.SUCCEEDED
     assert s.message == "fork in view on sofa_table"
@@ -78,7 +61,7 @@ def test_snapshot_success_at_the_last_pose(world: World) -> None:
 
 def test_arrived_without_the_target_in_view(world: World) -> None:
     o = Oracle(world, "fork")
-    o.percepts("r1", odom(3, 7.0, 4.5, 0.0))  # doorway: couch and sofa table, fork too far
+    o.percepts("r1", odometry(3, 7.0, 4.5, 0.0))  # doorway: couch and sofa table, fork too far
     s = o.snapshot("r1", end(furniture="coffee_table"))
     assert not s.success and s.status == Status.TARGET_NOT_IN_VIEW
     assert s.message == "arrived at coffee_table but the fork is not in view"
@@ -86,7 +69,7 @@ def test_arrived_without_the_target_in_view(world: World) -> None:
 
 def test_other_end_statuses_pass_through_unchanged(world: World) -> None:
     o = Oracle(world, "fork")
-    o.percepts("r1", odom(3, *FORK_POSE))
+    o.percepts("r1", odometry(3, *FORK_POSE))
     s = o.snapshot("r1", end(status=Status.TIMEOUT))
     assert not s.success and s.status == Status.TIMEOUT  # in view, but the robot never arrived
     assert "timeout" in s.message and "fork is in view" in s.message
@@ -94,29 +77,29 @@ def test_other_end_statuses_pass_through_unchanged(world: World) -> None:
 
 def test_scenario_switch_keep_and_unknown(world: World) -> None:
     o = Oracle(world, "fork")
-    o.start_trial("r1", start("t1", "mug"))
+    o.start_trial("r1", trial_start(trial="t1", scenario="mug"))
     assert o.state("r1").scenario == "mug"
-    o.start_trial("r1", start("t2", ""))
+    o.start_trial("r1", trial_start(trial="t2", scenario=""))
     assert o.state("r1").scenario == "mug"
     with pytest.raises(UnknownScenario):
-        o.start_trial("r1", start("t3", "unicorn"))
+        o.start_trial("r1", trial_start(trial="t3", scenario="unicorn"))
     assert o.state("r1").scenario == "mug"
     assert o.state("r2").scenario == "fork"  # per robot
-    o.percepts("r1", odom(1, *FORK_POSE, trial="t2"))
+    o.percepts("r1", odometry(1, *FORK_POSE, trial="t2"))
     s = o.snapshot("r1", end(trial="t2"))
     assert s.target_object == "mug" and not s.success and "fork" not in s.objects_in_view
 
 
 def test_new_trial_forgets_the_old_pose(world: World) -> None:
     o = Oracle(world, "fork")
-    o.percepts("r1", odom(5, *FORK_POSE, trial="t1"))
-    o.start_trial("r1", start("t2"))
+    o.percepts("r1", odometry(5, *FORK_POSE, trial="t1"))
+    o.start_trial("r1", trial_start(trial="t2"))
     s = o.snapshot("r1", end(trial="t2"))
     r = world.robot
     assert (s.x_m, s.y_m, s.yaw_rad) == (r.start_x_m, r.start_y_m, r.start_yaw_rad)
     # odometry of the new trial that overtook its TrialStart is kept
-    o.percepts("r1", odom(0, *FORK_POSE, trial="t3"))
-    o.start_trial("r1", start("t3"))
+    o.percepts("r1", odometry(0, *FORK_POSE, trial="t3"))
+    o.start_trial("r1", trial_start(trial="t3"))
     assert o.snapshot("r1", end(trial="t3")).success
 
 

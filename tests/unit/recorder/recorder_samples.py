@@ -13,19 +13,14 @@ from shared.schema import (
     BehaviourState,
     Chunk,
     ChunkTree,
-    FurniturePercept,
     ObjectPercept,
-    Odometry,
-    Percepts,
     Pose,
-    RdtChain,
-    RdtNode,
     SensorSnapshot,
     Subtask,
     TrialEnd,
     TrialRecord,
-    TrialStart,
 )
+from tests.factories import furniture, odometry, percepts, rdt_chain, rdt_node, trial_start
 
 ROBOT = "robot1"
 TEXT = "the fork is in the living room on the table behind the couch"
@@ -50,10 +45,7 @@ def trial_samples(
     """TrialStart, chunks, rdt, odometry/percepts/behaviour ticks, end, snapshot, record."""
     k = lambda stream: keys.key(robot, stream)  # noqa: E731
     out = [
-        (
-            k(keys.TRIAL_START),
-            encode(TrialStart(robot=robot, trial=trial, text=TEXT, scenario="fork")),
-        )
+        (k(keys.TRIAL_START), encode(trial_start(TEXT, scenario="fork", robot=robot, trial=trial)))
     ]
     chunk = Chunk(
         type="FURTP",
@@ -65,97 +57,40 @@ def trial_samples(
     out.append(
         (k(keys.CHUNKS), encode(ChunkTree(robot=robot, trial=trial, text=TEXT, chunks=[chunk])))
     )
-    out.append(
-        (
-            k(keys.RDT),
-            encode(
-                RdtChain(
-                    robot=robot,
-                    trial=trial,
-                    status="running",
-                    message="",
-                    instruction_kind="static",
-                    room="living_room",
-                    object="fork",
-                    nodes=[
-                        RdtNode(
-                            reference="FURNITURE",
-                            direction="behind",
-                            target="table",
-                            reference_object="couch",
-                            phrase="behind the couch",
-                        )
-                    ],
-                )
-            ),
-        )
-    )
+    behind = rdt_node("FURNITURE", "behind", reference_object="couch", phrase="behind the couch")
+    out.append((k(keys.RDT), encode(rdt_chain([behind], robot=robot, trial=trial))))
     if garbage:
         out.append((k(keys.ODOM), GARBAGE))
+    couch = furniture(
+        "couch",
+        x_m=9.8,
+        y_m=2.9,
+        size_x_m=2.1,
+        size_y_m=0.9,
+        height_m=0.85,
+        front_yaw_rad=-1.57,
+        bearing_rad=0.1,
+        range_m=3.9,
+    )
+    fork = ObjectPercept(name="fork", x_m=10.1, y_m=3.65, z_m=0.78, bearing_rad=0.2, range_m=3.5)
     for tick, (x, y, yaw) in enumerate(poses()):
         stamp = 0.1 * tick
-        out.append(
-            (
-                k(keys.ODOM),
-                encode(
-                    Odometry(
-                        robot=robot,
-                        trial=trial,
-                        stamp_s=stamp,
-                        tick=tick,
-                        x_m=x,
-                        y_m=y,
-                        yaw_rad=yaw,
-                        v_mps=0.3,
-                        w_radps=-0.1,
-                    )
-                ),
-            )
+        odom = odometry(
+            tick, x, y, yaw, v_mps=0.3, w_radps=-0.1, robot=robot, trial=trial, stamp_s=stamp
         )
-        out.append(
-            (
-                k(keys.PERCEPTS),
-                encode(
-                    Percepts(
-                        robot=robot,
-                        trial=trial,
-                        stamp_s=stamp,
-                        tick=tick,
-                        x_m=x,
-                        y_m=y,
-                        yaw_rad=yaw,
-                        furniture=[
-                            FurniturePercept(
-                                id="couch",
-                                category="couch",
-                                names=["couch"],
-                                table_like=False,
-                                center_x_m=9.8,
-                                center_y_m=2.9,
-                                size_x_m=2.1,
-                                size_y_m=0.9,
-                                height_m=0.85,
-                                front_yaw_rad=-1.57,
-                                bearing_rad=0.1,
-                                range_m=3.9,
-                            )
-                        ]
-                        if tick % 2
-                        else [],
-                        objects=[
-                            ObjectPercept(
-                                name="fork",
-                                x_m=10.1,
-                                y_m=3.65,
-                                z_m=0.78,
-                                bearing_rad=0.2,
-                                range_m=3.5,
-                            )
-                        ],
-                    )
-                ),
-            )
+        out.append((k(keys.ODOM), encode(odom)))
+        seen = percepts(
+            tick,
+            x,
+            y,
+            yaw,
+            furniture=[couch] if tick % 2 else [],
+            objects=[fork],
+            robot=robot,
+            trial=trial,
+            stamp_s=stamp,
         )
+        out.append((k(keys.PERCEPTS), encode(seen)))
         out.append(
             (
                 k(keys.BEHAVIOUR),

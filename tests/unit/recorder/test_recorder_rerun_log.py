@@ -16,8 +16,9 @@ from services.recorder.recording_file import recording_path
 from services.recorder.rerun_log import Recorder
 from shared import keys
 from shared.codec import decode, encode
-from shared.schema import ErrorEvent, Odometry, RecordingSaved, TrialStart
+from shared.schema import ErrorEvent, Odometry, RecordingSaved
 from shared.world import load_world
+from tests.factories import trial_start
 from tests.unit.recorder.recorder_samples import GARBAGE, ROBOT, png, poses, trial_samples
 
 WORLD = load_world()
@@ -249,7 +250,7 @@ def test_a_new_trial_closes_the_previous_one(tmp_path: Path):
     assert problems == [] and saved == []
     start2 = (
         keys.key(ROBOT, keys.TRIAL_START),
-        encode(TrialStart(robot=ROBOT, trial="t2", text="x")),
+        encode(trial_start("x", robot=ROBOT, trial="t2")),
     )
     out = recorder.handle(*start2)
     assert [(s.trial, s.samples) for s in out.saved] == [("t1", 5)]
@@ -283,7 +284,7 @@ def test_hostile_trial_ids_stay_in_the_out_dir(tmp_path: Path):
     path = recording_path(tmp_path, "robot1", "../../etc/passwd")
     assert path.parent == tmp_path and path.name == "robot1-_.._etc_passwd.rrd"
     recorder = Recorder(tmp_path / "out", WORLD)
-    start = encode(TrialStart(robot=ROBOT, trial="../x y", text="t"))
+    start = encode(trial_start("t", robot=ROBOT, trial="../x y"))
     recorder.handle(keys.key(ROBOT, keys.TRIAL_START), start)
     recorder.close_all()
     assert [p.name for p in (tmp_path / "out").iterdir()] == [f"{ROBOT}-_x_y.rrd"]

@@ -12,26 +12,15 @@ from shared.schema import (
     BY_SCHEMA,
     Chunk,
     ChunkTree,
-    FurniturePercept,
     Instruction,
     Odometry,
     Percepts,
     SensorSnapshot,
     VelocityCommand,
 )
+from tests.factories import furniture, odometry, percepts
 
-ODOM = Odometry(
-    robot="r1",
-    trial="t",
-    stamp_s=0.1,
-    tick=1,
-    x_m=1.0,
-    y_m=2.0,
-    yaw_rad=0.5,
-    v_mps=0.2,
-    w_radps=-0.1,
-    contacts=0,
-)
+ODOM = odometry(1, 1.0, 2.0, 0.5, v_mps=0.2, w_radps=-0.1, trial="t")
 
 
 def test_round_trip_nested():
@@ -50,31 +39,10 @@ def test_round_trip_nested():
         ],
     )
     assert decode(encode(tree), ChunkTree, "k") == tree
-    p = Percepts(
-        robot="r1",
-        trial="t",
-        tick=3,
-        x_m=1,
-        y_m=2,
-        yaw_rad=0,
-        objects=[],
-        furniture=[
-            FurniturePercept(
-                id="couch",
-                category="couch",
-                names=["sofa"],
-                table_like=False,
-                center_x_m=1,
-                center_y_m=2,
-                size_x_m=1,
-                size_y_m=1,
-                height_m=0.8,
-                front_yaw_rad=0,
-                bearing_rad=0,
-                range_m=2,
-            )
-        ],
+    couch = furniture(
+        "couch", names=["sofa"], x_m=1, y_m=2, size_x_m=1, size_y_m=1, height_m=0.8, range_m=2
     )
+    p = percepts(3, 1, 2, 0, trial="t", stamp_s=0.0, furniture=[couch])
     assert decode(encode(p), Percepts, "k") == p
     assert decode(encode(ODOM), Odometry) == ODOM
 

@@ -3,7 +3,7 @@ import math
 import pytest
 
 from shared import keys, metrics
-from shared.schema import Odometry
+from tests.factories import odometry
 
 
 def test_keys_are_built_and_parsed():
@@ -19,27 +19,13 @@ def test_keys_are_built_and_parsed():
         keys.parse("other/r1/odom")
 
 
-def _odom(tick, x, y, v, w):
-    return Odometry(
-        robot="r",
-        trial="t",
-        stamp_s=tick * 0.1,
-        tick=tick,
-        x_m=x,
-        y_m=y,
-        yaw_rad=0.0,
-        v_mps=v,
-        w_radps=w,
-    )
-
-
 def test_metrics_from_odometry():
     odom = [
-        _odom(0, 0, 0, 0, 0),
-        _odom(1, 0.05, 0, 0.5, 0),
-        _odom(2, 0.1, 0, 0.5, 0),
-        _odom(3, 0.1, 0, 0.0, 1.0),
-        _odom(4, 0.1, 0, 0.0, 0.0),
+        odometry(0, 0, 0, v_mps=0, w_radps=0, robot="r", trial="t"),
+        odometry(1, 0.05, 0, v_mps=0.5, w_radps=0, robot="r", trial="t"),
+        odometry(2, 0.1, 0, v_mps=0.5, w_radps=0, robot="r", trial="t"),
+        odometry(3, 0.1, 0, v_mps=0.0, w_radps=1.0, robot="r", trial="t"),
+        odometry(4, 0.1, 0, v_mps=0.0, w_radps=0.0, robot="r", trial="t"),
     ]
     assert math.isclose(metrics.path_length_m(odom), 0.1)
     assert metrics.spin_pct(odom) == 25.0

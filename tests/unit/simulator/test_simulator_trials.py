@@ -6,15 +6,12 @@ import pytest
 
 from services.simulator.trials import Simulator, UnknownScenario
 from shared import keys
-from shared.schema import Odometry, Status, TrialEnd, TrialStart, VelocityCommand
+from shared.schema import Odometry, Status, TrialEnd, VelocityCommand
 from shared.world import load_world
+from tests.factories import trial_start
 
 WORLD = load_world()
 SPEC = WORLD.robot
-
-
-def start(robot: str = "r1", trial: str = "t1", scenario: str = "") -> TrialStart:
-    return TrialStart(robot=robot, trial=trial, text="find the fork", scenario=scenario)
 
 
 def cmd(tick: int, v: float = 0.5, w: float = 0.0, trial: str = "t1") -> VelocityCommand:
@@ -36,14 +33,14 @@ def sim() -> Simulator:
 
 
 def test_start_publishes_tick_zero_at_start_pose(sim):
-    odom = only_odom(sim.start("r1", start()))
+    odom = only_odom(sim.start("r1", trial_start()))
     assert (odom.robot, odom.trial, odom.tick, odom.stamp_s) == ("r1", "t1", 0, 0.0)
     assert (odom.x_m, odom.y_m) == pytest.approx((SPEC.start_x_m, SPEC.start_y_m))
     assert odom.contacts == 0
 
 
 def test_lockstep_command_advances_one_tick(sim):
-    sim.start("r1", start())
+    sim.start("r1", trial_start())
     odom = only_odom(sim.command("r1", cmd(0)))
     assert (odom.tick, odom.stamp_s, odom.trial) == (1, 0.1, "t1")
     assert odom.y_m > SPEC.start_y_m
@@ -55,7 +52,7 @@ def test_lockstep_command_advances_one_tick(sim):
 
 
 def test_stale_future_and_foreign_commands_are_ignored(sim):
-    sim.start("r1", start())
+    sim.start("r1", trial_start())
     sim.command("r1", cmd(0))
     assert sim.command("r1", cmd(0)) == []  # stale tick (answered already)
     assert sim.command("r1", cmd(5)) == []  # future tick
@@ -66,11 +63,11 @@ def test_stale_future_and_foreign_commands_are_ignored(sim):
 
 
 def test_new_trial_resets_pose_tick_and_contacts(sim):
-    sim.start("r1", start())
+    sim.start("r1", trial_start())
     for k in range(200):  # into the north wall and pushing
         odom = only_odom(sim.command("r1", cmd(k)))
     assert odom.contacts == 1
-    odom = only_odom(sim.start("r1", start(trial="t2")))
+    odom = only_odom(sim.start("r1", trial_start(trial="t2")))
     assert (odom.trial, odom.tick, odom.contacts) == ("t2", 0, 0)
     assert (odom.x_m, odom.y_m) == pytest.approx((SPEC.start_x_m, SPEC.start_y_m))
     assert sim.command("r1", cmd(200)) == []  # the old trial's next command
@@ -78,22 +75,22 @@ def test_new_trial_resets_pose_tick_and_contacts(sim):
 
 
 def test_scenario_empty_keeps_current_unknown_raises(sim):
-    sim.start("r1", start(scenario="mug"))
+    sim.start("r1", trial_start(scenario="mug"))
     assert sim.robots["r1"].scenario == "mug"
-    sim.start("r1", start(trial="t2"))
+    sim.start("r1", trial_start(trial="t2"))
     assert sim.robots["r1"].scenario == "mug"
     with pytest.raises(UnknownScenario, match="no_such"):
-        sim.start("r1", start(trial="t3", scenario="no_such"))
+        sim.start("r1", trial_start(trial="t3", scenario="no_such"))
     assert not sim.robots["r1"].running  # no trial after a failed start
     assert sim.command("r1", cmd(0, trial="t3")) == []
     assert sim.command("r1", cmd(0, trial="t2")) == []
-    sim.start("r9", start(robot="r9"))
+    sim.start("r9", trial_start(robot="r9"))
     assert sim.robots["r9"].scenario == "fork"  # the default
 
 
 def test_unknown_scenario_for_new_robot_creates_no_trial(sim):
     with pytest.raises(UnknownScenario):
-        sim.start("r1", start(scenario="nope"))
+        sim.start("r1", trial_start(scenario="nope"))
     assert "r1" not in sim.robots
 
 
@@ -105,7 +102,7 @@ def test_unknown_default_scenario_rejected():
 
 
 def test_trial_end_stops_ticking(sim):
-    sim.start("r1", start())
+    sim.start("r1", trial_start())
     sim.command("r1", cmd(0))
     end = TrialEnd(robot="r1", trial="other", status=Status.ARRIVED, message="")
     assert not sim.end("r1", end)  # another trial's end changes nothing
@@ -116,7 +113,7 @@ def test_trial_end_stops_ticking(sim):
 
 def test_budget_exhausted_ends_with_timeout():
     sim = Simulator(WORLD, "fork", max_sim_s=1.0)
-    sim.start("r1", start())
+    sim.start("r1", trial_start())
     for k in range(9):
         only_odom(sim.command("r1", cmd(k, v=0.0)))
     pubs = sim.command("r1", cmd(9, v=0.0))
@@ -132,7 +129,7 @@ def test_budget_exhausted_ends_with_timeout():
 
 def test_realtime_ticks_with_latest_fresh_command():
     sim = Simulator(WORLD, "fork", max_sim_s=300.0, lockstep=False)
-    sim.start("r1", start())
+    sim.start("r1", trial_start())
     assert sim.command("r1", cmd(0, v=0.5), now_s=100.0) == []  # stored, not applied
     [(robot, (stream, odom))] = sim.tick_all(100.1)
     assert (robot, stream, odom.tick) == ("r1", keys.ODOM, 1)
@@ -153,7 +150,7 @@ def test_realtime_ticks_with_latest_fresh_command():
 
 def test_realtime_without_command_stands_still():
     sim = Simulator(WORLD, "fork", max_sim_s=300.0, lockstep=False)
-    sim.start("r1", start())
+    sim.start("r1", trial_start())
     for _ in range(5):
         [(_robot, (_stream, odom))] = sim.tick_all(0.0)
     assert odom.tick == 5
@@ -161,8 +158,8 @@ def test_realtime_without_command_stands_still():
 
 
 def test_robots_are_independent(sim):
-    sim.start("r1", start())
-    sim.start("r2", start(robot="r2", trial="u1"))
+    sim.start("r1", trial_start())
+    sim.start("r2", trial_start(robot="r2", trial="u1"))
     assert sim.robots["r1"].physics.space is not sim.robots["r2"].physics.space
     for k in range(10):
         sim.command("r1", cmd(k))
