@@ -53,7 +53,7 @@ SOFT_FLOOR = 0.05  # a node's factor in a score: SOFT_FLOOR + (1 - SOFT_FLOOR) *
 AHEAD_NEAR_M = 4.0  # after a dynamic description's moves: distance scale of "ahead"
 PIXEL_M = 0.05
 N_DIRECTIONS = 72
-PROBE_LINES = 12  # lines sampled across the overlap of two footprints, per direction
+PROBE_LINES = 8  # lines sampled across the overlap of two footprints, per direction
 
 
 @dataclass(frozen=True, eq=False)
@@ -96,15 +96,15 @@ def _histogram(a: Box, b: Box) -> np.ndarray:
 
 
 def _chord(s, u, n, cx, cy, hx, hy):
-    """Where the line {s n + t u} crosses the box centred at (cx, cy): (t0, t1)."""
+    """Where the lines {s n + t u} cross the box centred at (cx, cy): (t0, t1)."""
     ux, uy = (np.where(np.abs(v) < 1e-9, 1e-9, v) for v in u)
     tc, ds = cx * u[0] + cy * u[1], s - (cx * n[0] + cy * n[1])
-    mx, my = -ds * n[0] / ux, -ds * n[1] / uy
-    wx, wy = hx / np.abs(ux), hy / np.abs(uy)
+    kx, ky, wx, wy = -n[0] / ux, -n[1] / uy, hx / np.abs(ux), hy / np.abs(uy)
+    mx, my = ds * kx, ds * ky
     return tc + np.maximum(mx - wx, my - wy), tc + np.minimum(mx + wx, my + wy)
 
 
-@lru_cache(maxsize=64)
+@lru_cache(maxsize=256)
 def _probe_histograms(xs: bytes, ys: bytes, half_m: float, b: Box) -> np.ndarray:
     """F2 histograms (probes x N_DIRECTIONS) of probes relative to ``b``: for each direction,
     the integral over lines of phi_2 = ln((x+y)(y+z) / (y(x+y+z))) of the two chords."""
