@@ -13,11 +13,10 @@
 - ROOM / WALL nodes: where the candidate lies in the room's extent, seen from the entry;
   walls in metres.
 
-Every degree function takes a perceived item or :class:`Probes`, small square footprints
-imagined at many points (``potential.py`` rates places not yet seen with them): the same
-formulas, one value per probe. A real item's force histogram is the raster one of
-:mod:`force_histogram`; a probe's is the same F2 integral over the plane, evaluated on
-sampled lines for all probes at once (within 0.02 of the raster degree).
+Every degree takes a perceived item or :class:`Probes`, small squares imagined at many points
+(``potential.py`` rates unseen places with them), one value per probe. An item's force
+histogram is the raster one of :mod:`force_histogram`; a probe's the same F2 integral over
+the plane, on sampled lines for all probes at once (within 0.02 of the raster degree).
 ``grounding.py`` combines the degrees into rankings.
 """
 
@@ -54,21 +53,20 @@ AHEAD_NEAR_M = 4.0  # after a dynamic description's moves: distance scale of "ah
 PIXEL_M = 0.05
 N_DIRECTIONS = 72
 PROBE_LINES = 8  # lines sampled across the overlap of two footprints, per direction
+FIT_GAP_M, MIN_PROBE_HALF_M = 0.1, 0.05  # a probe beside a reference: see fitted()
 
 
 @dataclass(frozen=True, eq=False)
 class Probes:
     """Squares of side ``2 * half_m`` centred at ``x_m``, ``y_m`` (arrays): table-like items
-    imagined at points, scored by the degree functions below one value per probe."""
+    imagined at points, scored by the degree functions below one value per probe. Next to
+    a reference a probe is only as large as fits beside it (:func:`fitted`)."""
 
     x_m: np.ndarray
     y_m: np.ndarray
-    half_m: float
+    half_m: float | np.ndarray
 
-    @property
-    def center(self) -> tuple[np.ndarray, np.ndarray]:
-        return self.x_m, self.y_m
-
+    center = property(lambda self: (self.x_m, self.y_m))
     center_x_m = property(lambda self: self.x_m)
     center_y_m = property(lambda self: self.y_m)
     size_x_m = size_y_m = property(lambda self: 2 * self.half_m)
@@ -76,6 +74,16 @@ class Probes:
     xmax = property(lambda self: self.x_m + self.half_m)
     ymin = property(lambda self: self.y_m - self.half_m)
     ymax = property(lambda self: self.y_m + self.half_m)
+
+
+def fitted(c, ref: Box):
+    """A probe as large as it may be and stay ``FIT_GAP_M`` clear of ``ref`` (a table
+    whose centre is 30 cm behind a couch is a narrow one, not one under the couch), at
+    least ``MIN_PROBE_HALF_M``; a real item's footprint as it is."""
+    if not isinstance(c, Probes):
+        return c
+    half = np.clip(np.maximum(*_gaps(ref, *c.center)) - FIT_GAP_M, MIN_PROBE_HALF_M, c.half_m)
+    return Probes(x_m=c.x_m, y_m=c.y_m, half_m=half)
 
 
 def _value(c, v):
@@ -105,10 +113,10 @@ def _chord(s, u, n, cx, cy, hx, hy):
 
 
 @lru_cache(maxsize=256)
-def _probe_histograms(xs: bytes, ys: bytes, half_m: float, b: Box) -> np.ndarray:
+def _probe_histograms(xs: bytes, ys: bytes, hs: bytes, b: Box) -> np.ndarray:
     """F2 histograms (probes x N_DIRECTIONS) of probes relative to ``b``: for each direction,
     the integral over lines of phi_2 = ln((x+y)(y+z) / (y(x+y+z))) of the two chords."""
-    px, py = (np.frombuffer(v)[:, None, None] for v in (xs, ys))
+    px, py, half_m = (np.frombuffer(v)[:, None, None] for v in (xs, ys, hs))
     theta = math.pi * np.arange(N_DIRECTIONS // 2) / (N_DIRECTIONS // 2)
     u = (np.cos(theta)[:, None], np.sin(theta)[:, None])
     n = (-u[1], u[0])
@@ -127,7 +135,7 @@ def _probe_histograms(xs: bytes, ys: bytes, half_m: float, b: Box) -> np.ndarray
             phi = np.log((x + y) * (y + z) / (y * (x + y + z)))
         out.append(np.where(y > 0, np.nan_to_num(phi), 0.0).mean(-1) * width[..., 0])
     hist = np.concatenate(out, axis=1)
-    apart = box_gap(Probes(x_m=px[:, 0, 0], y_m=py[:, 0, 0], half_m=half_m), b) >= PIXEL_M
+    apart = box_gap(Probes(x_m=px[:, 0, 0], y_m=py[:, 0, 0], half_m=half_m[:, 0, 0]), b) >= PIXEL_M
     return np.where(apart[:, None], hist, 0.0)
 
 
@@ -136,20 +144,19 @@ def hof_degree(argument: Box | Probes, referent: Box, direction_rad: float):
     mu = sum_{|t_k - d| < pi/2} F2(t_k) cos^2(t_k - d) / sum_k F2(t_k); 0 for footprints
     that touch or overlap."""
     if isinstance(argument, Probes):
-        xs, ys = (np.ascontiguousarray(v, float).tobytes() for v in argument.center)
-        h = _probe_histograms(xs, ys, argument.half_m, referent)
+        half = np.broadcast_to(argument.half_m, argument.x_m.shape)
+        xs, ys, hs = (np.ascontiguousarray(v, float).tobytes() for v in (*argument.center, half))
+        h = _probe_histograms(xs, ys, hs, referent)
     else:
         h = _histogram(argument, referent)[:-1]
     total = h.sum(axis=-1)
     theta = 2.0 * math.pi * np.arange(h.shape[-1]) / h.shape[-1]
     diff = np.abs((theta - direction_rad + math.pi) % (2 * math.pi) - math.pi)
     weight = np.where(diff < math.pi / 2, np.cos(diff) ** 2, 0.0)
-    if isinstance(argument, Probes):
-        ok = np.isfinite(total) & (total > 0.0)
-        return np.where(ok, (h * weight).sum(axis=-1) / np.where(ok, total, 1.0), 0.0)
-    if not math.isfinite(total) or total <= 0.0:
-        return 0.0
-    return float((h * weight).sum() / total)
+    ok = np.isfinite(total) & (total > 0.0)
+    with np.errstate(invalid="ignore"):  # touching footprints: infinite bins, degree 0
+        mu = np.where(ok, (h * weight).sum(axis=-1) / np.where(ok, total, 1.0), 0.0)
+    return mu if isinstance(argument, Probes) else float(mu)
 
 
 def box_gap(a, b):
@@ -159,11 +166,15 @@ def box_gap(a, b):
     return np.hypot(dx, dy)
 
 
+def _gaps(b: Box, x, y):
+    """How far (x, y) lies outside ``b`` along x and along y (0 inside its span)."""
+    dx = np.maximum(np.maximum(b.xmin - x, 0.0), x - b.xmax)
+    return dx, np.maximum(np.maximum(b.ymin - y, 0.0), y - b.ymax)
+
+
 def nearness(a, b: Box, scale_m: float = NEAR_M):
     """exp(-gap / scale): the gap from ``b`` to ``a``'s centre, less ``a``'s half-diagonal."""
-    ax, ay = a.center
-    dx = np.maximum(np.maximum(b.xmin - ax, 0.0), ax - b.xmax)
-    dy = np.maximum(np.maximum(b.ymin - ay, 0.0), ay - b.ymax)
+    dx, dy = _gaps(b, *a.center)
     reach = np.hypot(a.xmax - a.xmin, a.ymax - a.ymin) / 2
     return np.exp(-np.maximum(np.hypot(dx, dy) - reach, 0.0) / scale_m)
 
@@ -178,11 +189,10 @@ def frame_front(ref: FurniturePercept, frame: str, viewer: Pose) -> float:
 def node_viewer(node: RdtNode, furniture, viewer: Pose) -> Pose:
     """Where a node's relative frame is seen from: the item it names as the viewpoint ("from
     the dresser") once perceived, else the robot's viewpoint."""
-    if node.viewer_object:
-        for f in furniture:
-            if matches(f, node.viewer_object):
-                return Pose(x_m=f.center_x_m, y_m=f.center_y_m, yaw_rad=0.0)
-    return viewer
+    seat = next((f for f in furniture if matches(f, node.viewer_object)), None)
+    if not node.viewer_object or seat is None:
+        return viewer
+    return Pose(x_m=seat.center_x_m, y_m=seat.center_y_m, yaw_rad=0.0)
 
 
 def furniture_degree(
@@ -228,7 +238,8 @@ def _between_terms(cb, refs, others) -> Iterator[tuple]:
             b1, b2 = box_of(r1), box_of(r2)
             (x1, y1), (x2, y2) = b1.center, b2.center
             d12 = math.atan2(y2 - y1, x2 - x1)
-            deg = np.minimum(hof_degree(cb, b1, d12), hof_degree(cb, b2, d12 + math.pi))
+            fit = fitted(fitted(cb, b1), b2)
+            deg = np.minimum(hof_degree(fit, b1, d12), hof_degree(fit, b2, d12 + math.pi))
             length = max(math.hypot(x2 - x1, y2 - y1), 1e-6)
             cx, cy = cb.center
             off = np.abs((x2 - x1) * (cy - y1) - (y2 - y1) * (cx - x1)) / length
@@ -239,6 +250,7 @@ def _between_terms(cb, refs, others) -> Iterator[tuple]:
 def _reference_term(cb, r: FurniturePercept, direction: str, frame: str, viewer: Pose):
     """The degree of ``direction`` of one reference ``r`` in ``frame``, and why."""
     rb = box_of(r)
+    cb = fitted(cb, rb)
     if direction in ENDS:
         if direction in ("far_end", "near_end"):
             yaw = viewed_end_yaw(r, direction == "far_end", viewer)
@@ -291,12 +303,8 @@ def end_degree(c, ref: Box, end_yaw: float, scale_m: float = END_SCALE_M):
         inner = y_end - math.copysign(2 * hy / 3, uy)
         lo, hi = min(y_end, inner) - (reach if uy < 0 else 0.0), max(y_end, inner)
         strip = Box(ref.xmin - reach, lo, ref.xmax + reach, hi + (reach if uy > 0 else 0.0))
-    inside = (
-        (c.xmin >= strip.xmin)
-        & (c.xmax <= strip.xmax)
-        & (c.ymin >= strip.ymin)
-        & (c.ymax <= strip.ymax)
-    )
+    inside = (c.xmin >= strip.xmin) & (c.xmax <= strip.xmax)
+    inside = inside & (c.ymin >= strip.ymin) & (c.ymax <= strip.ymax)
     d = box_gap(c, strip)
     return np.where(inside, 1.0, np.exp(-d / scale_m) * np.where(d == 0.0, END_TOUCH, 1.0))
 
@@ -322,19 +330,14 @@ def room_degree(c: FurniturePercept | Probes, node: RdtNode, pose: Pose, room: B
         v = (c.center_x_m - pose.x_m) * axis[0] + (c.center_y_m - pose.y_m) * axis[1]
         return (v - min(vals)) / max(max(vals) - min(vals), 1e-6)
 
-    def half(axis: tuple[float, float]) -> float:
-        return abs(axis[0]) * c.size_x_m / 2 + abs(axis[1]) * c.size_y_m / 2
-
+    halves = tuple(abs(a[0]) * c.size_x_m / 2 + abs(a[1]) * c.size_y_m / 2 for a in (fwd, left))
     extent = (_extent(room, fwd), _extent(room, left))
-    deg = region_degree(
-        node.direction, fraction(fwd), fraction(left), wall, extent, (half(fwd), half(left))
-    )
+    deg = region_degree(node.direction, fraction(fwd), fraction(left), wall, extent, halves)
     return _value(c, deg)
 
 
 def ahead_factor(c: FurniturePercept | Probes, current: Pose):
-    """After a dynamic description's moves ("...and you'll find it"): ahead of the robot,
-    and near it."""
+    """After a dynamic description's moves ("...and you'll find it"): ahead, and near."""
     dist = np.hypot(c.center_x_m - current.x_m, c.center_y_m - current.y_m)
     return _value(c, soft(robot_degree(c, "front", current)) * np.exp(-dist / AHEAD_NEAR_M))
 

@@ -145,3 +145,14 @@ def test_no_nodes_and_no_moves_leave_every_place_fully_promising():
         potential("table", [], FURNITURE, ENTRY, ROOM, NOW, here)[0]
         > 10 * potential("table", [], FURNITURE, ENTRY, ROOM, NOW, there)[0]
     )
+
+
+def test_a_probe_close_behind_an_item_is_a_table_as_narrow_as_fits_there():
+    # 0.3 m from the couch's back: a 0.5 m table cannot stand there, a 0.4 m one can
+    x, y = 3.0, FURNITURE[0].center_y_m - FURNITURE[0].size_y_m / 2 - 0.3
+    node = furniture_node("back", frame="intrinsic")
+    (probe,) = potential("table", [node], FURNITURE, ENTRY, ROOM, None, np.array([[x, y]]))
+    narrow = furniture("table", id="narrow", x_m=x, y_m=y, size_x_m=0.4, size_y_m=0.4)
+    g = ground("table", [node], [*FURNITURE, narrow], ENTRY, ROOM)
+    (cand,) = [c for c in g.ranked("intrinsic") if c.id == "narrow"]
+    assert probe > 0.6 and abs(probe - cand.score) < TOLERANCE
