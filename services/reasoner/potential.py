@@ -1,9 +1,10 @@
 """The promise of places not yet seen: how well an item imagined at a point would fit a
 description, so that the robot knows where a better candidate could still be.
 
-Each point holds a small table-like item (:class:`relations.Probes`, ``PROBE_HALF_M``) scored
-by the same degree functions of :mod:`relations` as a real candidate, all points at once;
-each node takes the better of the two frames (or the one the words state).
+Each point holds a small table-like item (:class:`relations.Probes`, ``PROBE_HALF_M``; close
+to a reference, as narrow as fits beside it) scored by the same degree functions of
+:mod:`relations` as a real candidate, all points at once; each node takes the better of the
+two frames (or the one the words state).
 """
 
 from __future__ import annotations
