@@ -39,7 +39,7 @@ def carrot(path: list[Point], seg: int, t: float, lookahead: float) -> Point:
     while i < len(path) - 1:
         qx, qy = path[i + 1]
         d = math.hypot(qx - px, qy - py)
-        if d >= remaining:
+        if d >= remaining and d > 0.0:
             return (px + (qx - px) * remaining / d, py + (qy - py) * remaining / d)
         remaining -= d
         px, py = qx, qy

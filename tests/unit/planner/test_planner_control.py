@@ -102,11 +102,5 @@ def test_track_slows_down_approaching_the_end_and_stops_there():
     assert far == pytest.approx(0.6) and near == pytest.approx(0.25 + 0.9 * 0.15)  # 0.15 m left
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=ZeroDivisionError,
-    reason="carrot() divides by a zero "
-    "distance when the robot stands exactly on the path's last point",
-)
 def test_track_exactly_at_the_end_of_the_path_stands_still():
     assert track([(0.0, 0.0), (2.0, 0.0)], 0, 2.0, 0.0, 0.0, 0.6, 1.0)[:2] == (0.0, 0.0)
