@@ -119,7 +119,7 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 p.kind = "FURTP" if support and not subject else "FURRP"
                 described = described or subject
             elif p.motion:  # a move, also one to a furniture item ("walk towards the dresser")
-                is_turn = any(w in ("left", "right") for w in words)
+                is_turn = any(w in V.SIDE_WORDS for w in words)
                 enters = any(w in V.ENTERING for w in words)
                 p.kind = "IRMRP" if entered else "ORMRP"
                 if enters or (is_turn and not turned):
@@ -160,28 +160,24 @@ def _relation_to_pronoun(words: list[str]) -> bool:
     "in front of that one", "at its foot" (not "on it": the object's support)."""
     if not words or words[0] in V.ON_WORDS:
         return False
-    pronoun = words[-1] in ("it", "that", "them") or "its" in words
+    pronoun = words[-1] in V.ITEM_PRONOUNS or "its" in words
     return pronoun and bool(set(words) & V.RELATION_WORDS)
 
 
 def _door_side(words: list[str]) -> bool:
     """A door and its side in one phrase: "first door right", "the left door" (terse)."""
-    return any(w in V.DOORS for w in words) and any(w in ("left", "right") for w in words)
+    return any(w in V.DOORS for w in words) and any(w in V.SIDE_WORDS for w in words)
 
 
 def _by_the_door(words: list[str]) -> bool:
     """A place in the room by its door: "by the door", "near the doorway", "close to the
     entrance" (not a way through it: "through the door")."""
-    return (
-        len(words) >= 2
-        and words[0] in ("by", "near", "beside", "next", "close", "at")
-        and words[-1] in V.DOORS
-    )
+    return len(words) >= 2 and words[0] in V.NEAR_DOOR and words[-1] in V.DOORS
 
 
 def _enters(clause: Clause) -> bool:
     """A perspective clause of entering: "as you come in", "when you walk through the door"."""
-    return any(t.norm in V.ENTERING | {"in"} for t in clause.toks)
+    return any(t.norm in V.ENTERING_PERSPECTIVE for t in clause.toks)
 
 
 def _arrival_follows(cls: list[Clause], ci: int) -> bool:
@@ -222,7 +218,7 @@ def _absorb_copula(p: Phrase, ps: list[Phrase], k: int) -> None:
     while (
         k + 1 < len(ps)
         and not ps[k + 1].mentions
-        and set(ps[k + 1].words()) <= V.COPULAS | {"it", "that", "they", "there"}
+        and set(ps[k + 1].words()) <= V.COPULAS | V.RESUMPTIVE
     ):
         p.toks.extend(ps.pop(k + 1).toks)
     if k + 1 >= len(ps) or p.toks[-1].norm not in V.COPULAS:

@@ -20,9 +20,9 @@ def is_side(p: Phrase) -> bool:
     return (
         not p.mentions
         and bool(words)
-        and words[0] in ("on", "to")
+        and words[0] in V.SIDE_PREPOSITIONS
         and len(words) <= 5
-        and any(w in ("left", "right") for w in words)
+        and any(w in V.SIDE_WORDS for w in words)
     )
 
 
@@ -93,7 +93,7 @@ def merge_motion(ps: list[Phrase]) -> list[Phrase]:
 
 def _opens_way(p: Phrase) -> bool:
     """A path phrase after "and" in a move: "and in the door", "and through the kitchen"."""
-    return p.words()[0] in V.PATH_PREPOSITIONS | {"in", "inside"}
+    return p.words()[0] in V.WAY_OPENERS
 
 
 def _landmark_of(p: Phrase) -> bool:
@@ -132,7 +132,7 @@ def _is_path(p: Phrase) -> bool:
     second door", "in the door", "in through the doorway" (no locative preposition: "by the
     door" is a place; the "in" of a door phrase is the way in, not a direction)."""
     words = p.words()
-    if words[0] in ("in", "inside") and words[-1] in V.DOORS:
+    if words[0] in V.WAYS_IN and words[-1] in V.DOORS:
         words = words[1:]
     elif p.has_direction():
         return False

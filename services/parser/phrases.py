@@ -81,7 +81,7 @@ def _subordinator(toks: list[Tok], i: int) -> int:
     if not n or toks[i].in_mention:
         return 0
     nxt = _word(toks, i + n)
-    if nxt in {"you", "we", "i"} or (words[0] == "once" and nxt in V.PERSPECTIVE_PARTICLES):
+    if nxt in V.ADDRESSEES or (words[0] == "once" and nxt in V.PERSPECTIVE_PARTICLES):
         return n
     return 0
 
@@ -92,7 +92,7 @@ def _is_noun(toks: list[Tok], i: int) -> bool:
     prev = _word(toks, i - 1)
     if prev in V.DETERMINERS or prev.isdigit():
         return True
-    if toks[i].norm not in ("turn", "look"):
+    if toks[i].norm not in V.NOUN_VERBS:
         return False
     j = i - 1
     while j >= 0 and _word(toks, j) in V.TURN_ADJECTIVES:
@@ -133,20 +133,20 @@ def _opens_subject(toks: list[Tok], i: int) -> bool:
     nxt = _word(toks, i + 1)
     if nxt not in V.AUXILIARIES | V.FIND_VERBS | V.MOTION_VERBS | V.COPULAS:
         return False
-    if t.norm in ("it", "they", "there") and nxt not in V.COPULAS | V.AUXILIARIES:
+    if t.norm in V.PRONOUN_SUBJECTS and nxt not in V.COPULAS | V.AUXILIARIES:
         return False
     if i == 0:
         return False
     if toks[i - 1].punct:  # after a comma: a new clause, unless a resumptive pronoun
         before = toks[i - 2] if i >= 2 else None
         return not (
-            t.norm in ("it", "they") and before is not None and before.in_mention == "object"
+            t.norm in V.THING_PRONOUNS and before is not None and before.in_mention == "object"
         )
-    if t.norm in ("it", "they") and toks[i - 1].in_mention == "object":
+    if t.norm in V.THING_PRONOUNS and toks[i - 1].in_mention == "object":
         return False  # "the mug it's on": resumptive, joins the object phrase
     prev = toks[i - 1].norm
     return prev not in (
-        V.PHRASE_STARTERS | V.CONTINUERS.keys() | V.FIND_VERBS | V.NO_MOVE_BEFORE | {"thank", "put"}
+        V.PHRASE_STARTERS | V.CONTINUERS.keys() | V.FIND_VERBS | V.NO_MOVE_BEFORE | V.THANKS
     )
 
 
@@ -246,7 +246,7 @@ def _perspective(c: Clause) -> list[Clause]:
         if (
             (nxt.mention and nxt.mention[0] in ("room", "furniture"))
             or last in V.DETERMINERS
-            or last in ("to", "into", "through")
+            or last in V.INTO_ROOM_WORDS
         ):
             return [Clause(body, subordinate=True, after=c.after)]  # "if you go into the den"
     rest = body[j:]
@@ -343,7 +343,7 @@ def phrases(clause: list[Tok]) -> list[Phrase]:
             continue
         has_mention = any(c.mention for c in cur)
         content = [c.norm for c in cur if c.norm not in V.DETERMINERS]
-        joined = bool(content) and content[-1] in ("and", "or")  # "between the bed and the"
+        joined = bool(content) and content[-1] in V.COORDINATORS  # "between the bed and the"
         if has_mention and not joined and (t.mention or t.norm in V.DETERMINERS):
             close()
         elif t.norm in V.DETERMINERS and _ends_noun_phrase(cur):
@@ -411,6 +411,6 @@ def _ends_noun_phrase(cur: list[Tok]) -> bool:
         return True
     if last in V.PHRASE_STARTERS or last in V.CONTINUERS:
         return False
-    return last in V.DIRECTION_WORDS | V.ROOM_REGION_WORDS | {"door", "hall", "hallway"} and any(
+    return last in V.DIRECTION_WORDS | V.ROOM_REGION_WORDS | V.WAY_NOUNS and any(
         c.norm in V.DETERMINERS for c in cur[:-1]
     )

@@ -25,7 +25,7 @@ from services.parser import targets
 from services.parser import vocabulary as V
 from services.parser.phrases import Phrase
 
-_SIDES = {"left", "right"}
+_SIDES = V.SIDE_WORDS
 
 
 def is_repair(p: Phrase) -> bool:
@@ -70,7 +70,7 @@ def resolve(prev: Phrase, p: Phrase) -> None:
     "go past the first door on the right" + "go through it": "go through the first door
     on the right"."""
     words = p.words()
-    if len(words) < 2 or words[-1] not in ("it", "that", "them"):
+    if len(words) < 2 or words[-1] not in V.ITEM_PRONOUNS:
         return
     old = prev.reading or prev.words()
     landmark = old[len(targets.head(old)) :]

@@ -33,10 +33,10 @@ def head(words: list[str]) -> list[str]:
     k = 0
     while k < len(words):
         w = words[k]
-        if w in ("your", "my", "our") and words[k + 1 : k + 2] == ["way"]:
+        if w in V.WAY_POSSESSIVES and words[k + 1 : k + 2] == ["way"]:
             k += 2
             continue
-        if w in ("yourself", "myself"):
+        if w in V.WAY_REFLEXIVES:
             k += 1
             continue
         if w in V.DETERMINERS:
@@ -120,7 +120,7 @@ def refers_back(toks: list[Tok]) -> str:
         if not after_object and (t.norm not in V.COPULAS or t.in_mention):
             continue
         j = c + 1
-        while j < n and toks[j].norm in V.COPULAS | {"just", "still", "over", "up"}:
+        while j < n and toks[j].norm in V.COPULAS | V.AFTER_COPULA:
             j += 1  # "it's sitting on top", "the mug is just there"
         w = toks[j].norm if j < n else ""
         if w in V.ANAPHORIC_PLACES and not after_object and ends(j + 1):

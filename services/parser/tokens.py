@@ -66,7 +66,7 @@ class Lexicon:
             | V.MOTION_VERBS
             | V.RELATION_WORDS
             | V.SUPPORT_PREPOSITIONS
-            | {"door", "doorway", "hallway", "steps", "couple", "through", "toward", "towards"}
+            | V.SPELLING_TARGETS
         )
         inflected = {v + end for v in V.MOTION_VERBS for end in ("s", "es", "d", "ed", "ing")}
         self.known = (
@@ -194,7 +194,7 @@ def _respell(toks: list[Tok], lex: Lexicon) -> list[Tok]:
             continue
         nxt = toks[k + 1].norm if k + 1 < len(toks) else ""
         parts = V.SPLIT_CONTRACTIONS.get(t.norm) or _compound(t.norm, lex)
-        if t.norm in V.SHORTHANDS and not (t.norm == "u" and nxt in ("turn", "-")):
+        if t.norm in V.SHORTHANDS and not (t.norm == "u" and (nxt == "-" or nxt in V.U_TURN_WORDS)):
             t.norm = V.SHORTHANDS[t.norm]  # "when u walk in", "go thru the door"
         elif nxt in V.PHRASE_STARTERS and t.norm[:-1] in lex.last_name_words:
             parts = (t.norm[:-1], "'s")  # "the mugs on the table": "the mug's on"
@@ -222,9 +222,13 @@ def _in_context(toks: list[Tok]) -> list[Tok]:
     for k, t in enumerate(toks):
         nxt = toks[k + 1].norm if k + 1 < len(toks) else ""
         prev = toks[k - 1].norm if k else ""
-        for word, fixed, before, after in V.CONFUSIONS:
-            if t.norm == word and (not before or prev in before) and (not after or nxt in after):
-                t.norm = fixed
+        for c in V.CONFUSIONS:
+            if (
+                t.norm == c.word
+                and (c.before is None or prev in c.before)
+                and (c.after is None or nxt in c.after)
+            ):
+                t.norm = c.meant
         split = V.SPLIT_BEFORE.get(t.norm)
         if split is not None and nxt in split[1]:
             (a, b), cut = split[0], t.start + len(split[0][0])
@@ -294,7 +298,7 @@ def _drop_fillers(toks: list[Tok]) -> list[Tok]:
         n = _match(words, i, V.FILLER_PHRASES)
         r = _repair_marker(words, i, repair)
         filler = t.norm in V.FILLERS and not (
-            t.norm == "like" and i + 1 < len(toks) and toks[i + 1].norm in ("a", "an")
+            t.norm == "like" and i + 1 < len(toks) and toks[i + 1].norm in V.ARTICLES
         )
         if n or r or filler:
             repair = repair or bool(r)
@@ -405,13 +409,14 @@ def _disambiguate(toks: list[Tok]) -> list[Tok]:
     for k, t in enumerate(toks):
         prev = toks[k - 1].norm if k else ""
         nxt = toks[k + 1].norm if k + 1 < len(toks) else ""
-        if t.norm == "left" and prev in {"i", "we", "he", "she", "they", "'ve", "have", "had"}:
+        if t.norm == "left" and prev in V.LEFT_VERB_SUBJECTS:
             t.norm = LEFT_VERB
         if (
             t.norm == "right"
             and nxt in V.INTENSIFIED
             and prev
-            and prev not in V.DETERMINERS | V.PHRASE_STARTERS | V.MOTION_VERBS | {"hand"}
+            and prev
+            not in V.DETERMINERS | V.PHRASE_STARTERS | V.MOTION_VERBS | V.INTENSIFIER_BLOCKERS
             and not toks[k - 1].punct
         ):
             continue
@@ -431,7 +436,11 @@ def _intensifies_up(toks: list[Tok], k: int) -> bool:
     if len(after) < 2 or after[0] not in V.UP_PARTICLES or after[1] not in V.INTENSIFIED_AFTER_UP:
         return False
     prev = toks[k - 1] if k else None
-    return prev is None or prev.punct or prev.norm not in V.DETERMINERS | V.TURNING | {"hand"}
+    return (
+        prev is None
+        or prev.punct
+        or prev.norm not in V.DETERMINERS | V.TURNING | V.INTENSIFIER_BLOCKERS
+    )
 
 
 # --- names -----------------------------------------------------------------------------------

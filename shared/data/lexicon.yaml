@@ -1,0 +1,360 @@
+# The one lexicon of the language services: every word family the parser (services/parser)
+# and the reasoner (services/reasoner) read, in one place, so that they cannot drift apart.
+# Loaded by shared/lexicon.py; tests/unit/shared/test_shared_lexicon.py checks that both
+# services read every word of the families below the same way.
+#
+# Words are lower case. A list may include another family by name: "@determiners" stands for
+# every word of the family `determiners` (families of `words:` only). Multi-word entries
+# ("chest of drawers", "you know") are split on spaces.
+#
+# A world file's own names extend this lexicon when it is loaded: a furniture item's names
+# become words of its kind (its `category`), a room's names words of that room; a synonym
+# below reaches the home through its kind ("the settee" is the home's couch even when the
+# world file lists only [couch, sofa]).
+format: fetch-lexicon/1
+
+# --- furniture kinds and the words people use for them ------------------------------------
+# kind -> names (the kind's own name first). A name here reaches an item of the home whose
+# category or names belong to the same kind.
+furniture:
+  couch: [couch, sofa, settee, divan, loveseat, love seat, chesterfield, futon]
+  armchair: [armchair, arm chair, recliner, easy chair, wing chair, wingback chair,
+             reclining chair, lazy boy]
+  chair: [chair]
+  desk chair: [desk chair, office chair, computer chair, swivel chair]
+  dining chair: [dining chair, kitchen chair]
+  table: [table]
+  coffee table: [coffee table, cocktail table, low table]
+  side table: [side table, end table, lamp table, occasional table]
+  console table: [console table, console, hall table, sofa table, sofa back table]
+  dining table: [dining table, kitchen table, dinner table, dinner-table]
+  desk: [desk, writing desk, computer desk, work desk]
+  nightstand: [nightstand, night stand, bedside table, night table, bedside cabinet,
+               nightstands, bedside tables]
+  dresser: [dresser, bureau, chest of drawers, tallboy, drawers, chest of drawer]
+  bed: [bed, double bed, single bed, twin bed, king bed, queen bed]
+  tv stand: [tv stand, telly stand, tv unit, telly unit, tv cabinet, tv table,
+             entertainment center, entertainment centre, entertainment unit, media unit]
+  television: [television, tv, telly, tv set, telly set]
+  bookshelf: [bookshelf, bookcase, shelves, book shelf, book case, bookshelves, shelving,
+              shelving unit]
+  ottoman: [ottoman, footstool, foot stool, pouf, pouffe, footrest]
+  counter: [counter, countertop, counter top, worktop, work top, work surface,
+            kitchen counter]
+  island: [island, kitchen island]
+  sideboard: [sideboard, buffet, credenza]
+  fridge: [fridge, refrigerator, fridge freezer]
+  stove: [stove, cooker, range, hob]
+  sink: [sink, basin]
+  cabinet: [cabinet, cupboard]
+  piano: [piano]
+
+# Furniture words for any item, which name no kind: "on the table by the bed", "the stand".
+generic_furniture: [table, furniture, surface, stand, shelf, cabinet, counter]
+# Words for the object itself ("you'll find the target"): never a name of a kind.
+generic_objects: [target, object, item]
+
+# --- rooms ----------------------------------------------------------------------------------
+# room kind -> names. A name reaches the home's room of that kind (the one room whose names
+# belong to the family; when several do, the one the family's first name names).
+rooms:
+  living room: [living room, lounge, sitting room, family room, den, front room, tv room,
+                living area]
+  study: [study, office, home office]
+  kitchen: [kitchen, kitchenette]
+  dining room: [dining room, dining area]
+  bedroom: [bedroom, master bedroom, main bedroom, bed room, guest bedroom]
+  hallway: [hallway, hall, corridor, landing, passage, entryway, entrance hall, foyer]
+  bathroom: [bathroom, toilet, loo, washroom, restroom, wc]
+  garage: [garage]
+  garden: [garden]
+  basement: [basement, cellar]
+  attic: [attic]
+  laundry room: [laundry room, utility room, laundry]
+  porch: [porch, veranda]
+  conservatory: [conservatory, sunroom]
+
+# --- closed-class word families ---------------------------------------------------------
+words:
+  determiners: [the, a, an, your, my, that, this, our, his, her, their]
+  # doors and openings between rooms (the way in; "by the door" is the room's near side)
+  doors: [door, doorway, entrance, opening, archway, doors]
+  # a room (or item) named after one of these is passed on the way, not the goal ("walk
+  # past the bedroom", "walk by the bedroom and into the den")
+  passing: [past, by, beyond, passing, pass]
+  # ... and these too when they come before a counted door ("after the first door")
+  passing_a_door: ["@passing", after]
+  # counted doors or items ("the second door", "the first one on the left"); their places
+  # are in `ordinal_places` below
+  ordinals: [first, second, third, fourth, fifth, last]
+  door_counts: ["@ordinals", one]  # "take the second one on your left"
+
+  # Words that open a new spatial phrase.
+  phrase_starters: [in, on, at, to, into, onto, inside, behind, beside, besides, next, near,
+                    by, between, across, against, under, underneath, beneath, past, through,
+                    toward, towards, around, along, beyond, opposite, facing, halfway, close,
+                    nearby, over, up, down, from, off, all, above, below, via, out,
+                    # viewer-relative adverbs open a phrase too: "you'll see it straight ahead"
+                    straight, ahead, directly]
+  # Starters that are adverbs, not prepositions: a copula before them keeps its phrase
+  # ("the mug is" + "straight ahead of you", not "the mug is straight").
+  adverb_starters: [straight, ahead, directly]
+  # Prepositions of a path: a path phrase without a direction word joins the direction
+  # phrase after it ("through the door" + "on the right" is one room reference).
+  path_prepositions: [through, past, via, down, up, along, out, across]
+  copulas: [is, are, was, were, "'s", be, sits, sitting, lies, lying, located, placed, kept,
+            stays, "'re", been, set]
+  # Words that make a furniture phrase a relation ("at the foot of"), not a support ("at").
+  relation_words: [front, behind, back, next, beside, near, left, right, side, foot, head,
+                   end, between, across, by, close, against, under, past, opposite, corner,
+                   far, edge, middle]
+  support_prepositions: [on, upon, onto, atop, at, top]
+  on_words: [on, upon, onto, atop]
+  taken_from: ["off", from]  # "grab the vase off it"
+
+  # --- moves ---
+  # A move naming left or right with one of these is a turn ("head right", "swing left").
+  turning_verbs: [turn, take, make, hang, veer, bear, swing, cut, hook]
+  turn_verbs: ["@turning_verbs", go, head, step, move, walk]
+  # Verbs of moving the body: a step of the route.
+  travel_verbs: [go, walk, move, head, continue, keep, proceed, drive, step, come, travel,
+                 pass, cross, enter, roll, follow]
+  # Verbs that start a move clause but take no step of their own (a view, a stop, leaving).
+  other_motion_verbs: [exit, leave, get, stop, face, look, spin, rotate]
+  motion_verbs: ["@turn_verbs", "@travel_verbs", "@other_motion_verbs"]
+  find_verbs: [find, see, spot, notice, get, grab, fetch, bring, pick, locate, look,
+               "there's", there]
+  # Imperatives that start a clause without a conjunction ("go down the hall go through ...").
+  imperative_openers: [find, grab, fetch, bring, pick, look, check, search]
+  # A move goes toward the furniture it names with one of these ("walk towards the dresser",
+  # "head over to the bed", "go round the couch").
+  toward_words: [towards, toward, to, round, around, up, over, across, for]
+  # Words of a move or clause that takes the addressee into a room.
+  entering: ["@doors", through, enter, into, inside, room]
+  # A move of only a verb and these words is the entering itself ("go in", "step inside",
+  # "go through that door"): the robot has just done it.
+  entering_only: [in, inside, just, then, and, now, on, right, through, into, that, it, the,
+                  "@doors", there, room]
+  into_words: [in, inside, through, into]
+
+  # --- directions ---
+  # Words giving a direction (in region phrases and moves); `directions` below maps them.
+  direction_words: [left, right, front, back, behind, ahead, forward, forwards, straight,
+                    middle, center, centre, corner, side, far, end, rear, halfway, around,
+                    north, south, east, west, near, inside, in, wall, across]
+  sides: [left, right]
+  # Words that end a direction phrase: "turn left" + "the mug is on ...".
+  side_enders: [left, right, forward, forwards, ahead, straight]
+  room_region_words: [room, wall, corner, side, middle, center, centre, end, back, halfway,
+                      far, window, entrance, doorway, opening, archway]
+  # Parts of an item the object may be on: "on the left side of it", "on the far end of that".
+  support_parts: [top, side, end, corner, edge, middle, left, right, far, near, back, front,
+                  hand]
+  # A side phrase of only these words: "on your left", "to the right-hand side of you".
+  bare_side_words: [on, to, your, the, left, right, hand, side, of, you]
+
+  # --- fillers, repairs and noise ---
+  fillers: [yeah, yep, yup, huh, um, umm, uh, uhh, er, erm, ah, hmm, mm, like, okay, ok, so,
+            well, oh, alright, just, basically, actually, please, now]
+  # Markers only in context: "no" before a pause, another marker, a determiner or a side.
+  repair_no_before: [the, a, an, your, my, left, right]
+  # ("until"/"till" are not among them: "go forward until you hit the wall" is one move)
+  clause_conjunctions: [and, then, but, after, once, when]
+  # Subordinators of a clause about the addressee ("when you walk in", "if you go into ...").
+  subordinators: [when, whenever, once, as, if, after, before, while]
+  subjects: [you, i, we, it, they, there]
+  addressee_subjects: [you, we, i]  # "when you", "if we"
+  object_pronouns: [you, it, them, me, us]
+  # What follows a subject that starts a clause ("you will", "you'll", "it's", "you see").
+  auxiliaries: [will, "'ll", should, shall, can, could, would, "'d", might, may, must, need,
+                needs, have, "'ve", want, are, "'re", is, "'s", was, do, does, gonna, wanna,
+                got]
+  # Words before the verb of a move: "then you'll go", "you want to walk".
+  before_verb_extra: [then, you, just, and, now, first, next, finally, to, please, going]
+  # Verbs of the addressee's arrival ("when you walk in", "once you get there") or viewpoint.
+  arrival_verbs: [walk, go, come, get, enter, step, arrive, head, move, are, "'re", be,
+                  walked, went, came, got, entered, stepped, arrived, face, facing, stand,
+                  standing]
+  # A viewpoint imagined in a seat or bed: "if you sat in the recliner".
+  posture_before: [were, was, had, been, to, just]
+  posture_verbs: [sat, sit, sitting, seated, lay, lie, lying, laid, lain]
+  posture_particles: [down, up, back, there]
+  # After "when you walk in" / "once you get there": the words of a perspective clause.
+  perspective_particles: [in, inside, there, here, into, through, to, the, this, that, room,
+                          "@doors", it, back, up, over]
+  # Before one of these a motion verb does not start a new move: "you go", "to walk".
+  no_move_before: [to, and, or, then, keep, continue, start, please, also, first, second,
+                   third, last, next, few, couple, let, "'s", not, "'t", don, of, which, that,
+                   who, where, what, how, when, if, once, as, until, till]
+  # Adjectives of a turn noun: "make a left turn", "take a sharp right turn".
+  turn_adjectives: [left, right, u, sharp, hard, slight, quick, full, quarter]
+  # Prepositions that "right" intensifies ("right behind the sofa").
+  intensified: [behind, in, next, beside, by, under, on, at, across, past, near, above,
+                below, against, between, there, here, inside, opposite]
+  intensified_after_up: ["@intensified", to, close]
+  up_particles: [up, over, down, across, back]
+  # A verb's own object in a motion idiom: "make your way over to", "get yourself to".
+  way_words: [your, my, our, way, yourself, myself]
+  way_possessives: [your, my, our]
+  way_reflexives: [yourself, myself]
+  # Words that negate the phrase after them ("not the big table", "isn't on the desk").
+  negations: [not, never, nowhere, "'t"]
+  # the same as the reasoner reads them: "isn't" is the words isn, t
+  negation_stems: [not, never, nowhere, isn, aren, wasn, don, doesn, didn]
+  negation_ends: [but, and, rather, instead]
+  # "there is" + a furniture item introduces it ("there's a small table by the bed").
+  existential_verbs: ["'s", is, are, was, were]
+  # A furniture phrase ending in one of these states where the item is ("the sofa's").
+  subject_verbs: [s, is, are, sits, stands]
+  introducing_verbs: [see, notice]
+  anaphors: [it, that, this, them, one]
+  pronouns_of_items: [it, that, them]
+  anaphoric_places: [there, here]
+  left_verb_subjects: [i, we, he, she, they, "'ve", have, had]  # "I left it": a verb
+  # Words before a move's end: "until you reach the wall".
+  until_words: [until, till, til]
+  keeping_words: [keeping]
+  # "the room with the tv": the furniture tells the room
+  room_holding: [with, has, having]
+  # Words that cannot stand between a determiner and a furniture name that restates it.
+  not_adjective_extra: [one, ones, closer, nearer, further, farther]
+  # A reference to an item by its sides: "at the back of the couch" is its own back.
+  named_sides: [back, front]
+  # after the object: "it's just there", "it's sitting over on top"
+  after_copula: [just, still, over, up]
+  resumptive: [it, that, they, there]
+  thanks: [thank, put]
+  intensifier_blockers: [hand]
+  entering_perspective: ["@entering", in]  # "as you come in", "when you walk through"
+  side_prepositions: ["on", to]  # "on your right", "to the left"
+  way_openers: ["@path_prepositions", in, inside]  # "and in the door", "and through it"
+  ways_in: [in, inside]  # "in the door", "inside the doorway": the way in
+  # a motion word that is a noun after an article and adjectives: "a sharp left turn"
+  noun_verbs: [turn, look]
+  pronoun_subjects: [it, they, there]  # "it's", "there's": a subject only before a verb
+  thing_pronouns: [it, they]  # "the mug, it's on ...": resumptive after an object
+  into_room_words: [to, into, through]  # "if you go into the den": a move naming a room
+  coordinators: [and, or]  # "between the bed and the dresser"
+  way_nouns: [door, hall, hallway]  # "down the hall" + "the mug is ...": a complete phrase
+  u_turn_words: [turn]  # "u turn": "u" is no shorthand of "you" here
+  # a place in the room by its door: "by the door", "near the doorway", "at the entrance"
+  near_door_words: [by, near, beside, next, close, at]
+  # "like a", "like an": "like" is no filler before an article
+  articles: [a, an]
+  # Real words one edit from a spatial word, which are not misspellings of it, and common
+  # words that are never corrected.
+  common_words: [black, alone, among, though, thorough, trough, tablet, tablets, remove,
+                 status, statute, stature, cough, chain, choir, dressed, dresses, shell, self,
+                 closet, closed, closes, closer, closest, movie, fellow, font, slide, widow,
+                 lease, stands, standing, form, loft, lift, lent, rights, outside, atop,
+                 today, tonight, together, another, anything, upstairs, downstairs, also,
+                 this, that, then, than, them, they, there, their, these, those, with, what,
+                 when, where, which, will, would, could, should, have, been, were, your,
+                 yours, here, just, some, very, much, more, most, only, about, again, want,
+                 need, sure, thanks, thank, please, think, know, mean, guess, believe, might,
+                 still, steps, sitting, going, walking, heading, turning, coming, everything,
+                 something, inches, feet, meters, metres, yards, little, bottom, upper,
+                 lower, shelf, onto, into, within, without, while, whenever, before, after,
+                 until, till, since, because, like, okay, from, near, next]
+  # Spatial words a misspelling may be corrected to, besides the families above.
+  spelling_targets: [hallway, steps, couple, through, toward, towards, "@doors"]
+  # Run-together spatial words: "infront", "ontop", "nextto", "inbetween".
+  compound_heads: [in, on, at, to, next, by, up]
+  compound_tails: [front, top, between, the, to, back, side, left, right]
+  your_sides: [left, right]
+  # Words a side's "the"/"your" may follow for a slip ("turn write", "on your write").
+  side_before: [turn, your, the, to, a, hang, bear, veer, "on"]
+  # "the top of", "the end of": parts before "of".
+  part_of: [top, front, side, end, middle, corner, edge, foot]
+  # what a possessive ("their") cannot stand before: no noun follows
+  not_a_noun_extra: ["", ",", ".", ";", "!", "?", just]
+
+# Multi-word families, matched word by word (first match wins, so longer first).
+phrases:
+  filler_phrases: [i think, you know, i guess, let me see, kind of, sort of, i believe]
+  # Self-repairs: the phrase after the marker replaces one before it ("I mean by the
+  # armchair"). Markers chain ("no, sorry, I mean").
+  repair_markers: [i mean, i meant, or rather, no wait, wait no, sorry, wrong way]
+  subordinator_phrases: [as soon as, the moment]
+  # the robot faces back the way it came: later sides swap
+  turn_around: [turn around, turn round, turn back, about turn, about face, u turn]
+
+# A starter that only continues the phrase before it when it follows one of these words
+# ("in front of", "next to", "to the right of", "across from"); [] = after any word.
+continuers:
+  of: []
+  to: [next, close, closest, nearest, up, down, way, back, over, across, beside, closer,
+       nearer, further, farther]
+  from: [across, opposite, away]
+  in: [halfway, all]
+  "on": [halfway]
+  front: []
+  top: []
+  down: [all, way, hall]
+  all: []
+  up: [way, all]
+  ahead: [straight, right, directly, just, up, dead]
+
+# Words typed or heard for others, as they are meant.
+shorthands: {u: you, ur: your, thru: through, nxt: next, abt: about}
+split_contractions:  # typed without the apostrophe
+  youll: [you, "'ll"]
+  youre: [you, "'re"]
+  theres: [there, "'s"]
+  itll: [it, "'ll"]
+  youve: [you, "'ve"]
+  youd: [you, "'d"]
+  thats: [that, "'s"]
+  heres: [here, "'s"]
+contraction_splits: {"'s": is, "'ll": will, "'re": are, "'d": would, "'ve": have}
+# Real words that are slips for a spatial word where they cannot stand (typed or heard):
+# the word, what is meant, the words it may follow and the words it may precede (absent: any).
+confusions:
+  - {word: though, meant: through, after: ["@determiners"]}  # "the living room though the door"
+  - {word: trough, meant: through, after: ["@determiners"]}
+  - {word: thorough, meant: through, after: ["@determiners"]}
+  - {word: threw, meant: through, after: ["@determiners"]}
+  - {word: form, meant: from, after: ["@determiners"]}  # "across form the couch"
+  - {word: font, meant: front, before: [in, the], after: [of]}  # "in font of the sofa"
+  - {word: write, meant: right, before: ["@side_before"]}  # "turn write", "on your write"
+  - {word: rite, meant: right, before: ["@side_before"]}
+  # "turn lift", not "take the lift"
+  - {word: lift, meant: left, before: [turn, your, to, hang, bear, veer, "on"]}
+  # "to" before a determiner (or a side), never "too"/"two": "go too the den" (not "two left
+  # turns")
+  - {word: too, meant: to, after: ["@determiners", left, right]}
+  - {word: two, meant: to, after: ["@determiners"]}
+  - {word: "off", meant: of, before: ["@part_of"]}  # "on top off it", "in front off the sofa"
+  # a possessive takes a noun: "the case is their, on top", "their's a table by the bed"
+  - {word: their, meant: there, after: ["@not_a_noun_extra", "@copulas", "@auxiliaries",
+                                          "@phrase_starters", "@clause_conjunctions"]}
+# Possessives heard for a contraction, split where no noun can follow them: "its on the
+# desk" (it's), "theirs a table" (there's), "your going to see it" (you're). `ing_of_motion`
+# adds the -ing forms of the motion verbs, `except` takes words out.
+split_before:
+  its: {parts: [it, "'s"], after: ["@phrase_starters", "@determiners", right, there]}
+  theirs: {parts: [there, "'s"], after: ["@determiners", right]}
+  your: {parts: [you, "'re"], ing_of_motion: true, except: [heading],
+         after: [gonna, standing, sitting, lying, in, at, there]}
+
+# --- the reasoner's readings of these words -------------------------------------------------
+# Direction of each direction word of a region phrase or a move.
+directions:
+  left: [left, lefthand, left-hand]
+  right: [right, righthand, right-hand]
+  front: [front, forward, forwards, ahead, straight, near]
+  back: [back, far, rear, end, farthest, furthest, behind]
+  middle: [middle, center, centre, halfway]
+# The place of each ordinal among the doors counted from the nearest (1 = the first; 0 =
+# counted otherwise: "the last door").
+ordinal_places: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, last: 0}
+# Counted distances ("about three meters", "2 m", "five steps"): metres per unit.
+distance_units: {meter: 1.0, meters: 1.0, metre: 1.0, metres: 1.0, m: 1.0, foot: 0.3,
+                 feet: 0.3, ft: 0.3, yard: 0.9, yards: 0.9, step: 0.6, steps: 0.6,
+                 pace: 0.6, paces: 0.6}
+# Counts of a counted distance.
+numbers: {a: 1.0, an: 1.0, one: 1.0, two: 2.0, three: 3.0, four: 4.0, five: 5.0, six: 6.0,
+          seven: 7.0, eight: 8.0, nine: 9.0, ten: 10.0, half: 0.5}
+# Vague counts of metres or yards only ("a few meters"; "a few steps" is a phrase of the
+# reasoner's dictionary).
+vague_counts: {few: 2.5, couple: 2.0, several: 3.0}
