@@ -298,7 +298,7 @@ def _furniture(world: World, lex: Lexicon) -> dict[Name, str]:
     out: dict[Name, str] = {}
     items: dict[str, list[tuple[str, ...]]] = {}  # kind -> the names of each item of it
     for f in world.furniture:
-        names = tuple(n.lower() for n in (f.category, *f.names))
+        names = tuple(n.lower() for n in (*f.names, f.category))
         for n in names:
             out.setdefault(_key(n), n)
         kinds = {lex.furniture_kind(n) or (n if n == f.category.lower() else "") for n in names}

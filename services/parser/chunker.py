@@ -33,7 +33,8 @@ from dataclasses import dataclass
 
 from services.parser import joins, repairs, targets
 from services.parser import vocabulary as V
-from services.parser.phrases import Clause, Phrase, clauses, phrases
+from services.parser.clauses import Clause, clauses
+from services.parser.phrases import Phrase, phrases
 from services.parser.tokens import Tok, clean, mark_mentions, tokenize
 from shared.schema import Chunk, Instruction
 

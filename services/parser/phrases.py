@@ -1,16 +1,11 @@
-"""Clauses and phrases: where a description's moves and spatial phrases begin and end.
+"""Phrases: where a clause's spatial phrases begin and end.
 
-A clause ends at a sentence mark, at a conjunction that starts a new move ("and turn",
-"then you'll"), and where a new clause starts without one: an imperative motion verb
-("go down the hall go through the door"), or a subject with its verb ("to the right you'll
-find ..."). A clause about the addressee's own arrival ("when you walk in", "once you get
-there") is a perspective clause: no chunk, no move; one of a posture ("if you sat in the
-recliner", "if you were lying in bed") is an imagined viewpoint, kept apart. Phrases are
-opened by prepositions and relation words, by a new noun phrase after a complete one ("to
-the right" + "the fork") and by a self-repair ("no, sorry, the armchair"), and closed by
-commas. A negation ("not the big table", "isn't on the desk") makes one
-phrase of its scope, up to a comma, "but", "and" or the clause's end: nothing joins across
-it, and it is only ever a reference (``chunker._negated_kind``).
+Phrases are opened by prepositions and relation words, by a new noun phrase after a
+complete one ("to the right" + "the fork") and by a self-repair ("no, sorry, the
+armchair"), and closed by commas. A negation ("not the big table", "isn't on the desk")
+makes one phrase of its scope, up to a comma, "but", "and" or the clause's end: nothing
+joins across it, and it is only ever a reference (``chunker._negated_kind``). Clauses are
+found in ``clauses``.
 """
 
 from __future__ import annotations
@@ -18,16 +13,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from services.parser import vocabulary as V
-from services.parser.tokens import CLOSE_PUNCT, Tok
+from services.parser.clauses import Clause, clauses
+from services.parser.tokens import Tok, word_at
 
-
-@dataclass
-class Clause:
-    toks: list[Tok]
-    subordinate: bool = False  # opened by "when/if/once ... you"
-    perspective: bool = False  # "when you walk in": not a chunk
-    imagined: bool = False  # "if you sat in the recliner": a viewpoint imagined in an item
-    after: str = ""  # the mark before it: "." (or the text's start), "," or "" (none)
+__all__ = ["Clause", "Phrase", "clauses", "phrases"]
 
 
 @dataclass
@@ -62,255 +51,6 @@ class Phrase:
 
     def has_direction(self) -> bool:
         return any(w in V.DIRECTION_WORDS for w in self.words())
-
-
-def _word(toks: list[Tok], i: int) -> str:
-    return toks[i].norm if 0 <= i < len(toks) and not toks[i].punct else ""
-
-
-def _subordinator(toks: list[Tok], i: int) -> int:
-    """Length of a subordinator of an addressee clause at ``i`` ("when you", "as soon as
-    you", "once inside"), 0 if none."""
-    words = [t.norm for t in toks[i : i + 4]]
-    n = 0
-    for phrase in V.SUBORDINATOR_PHRASES:
-        if tuple(words[: len(phrase)]) == phrase:
-            n = len(phrase)
-    if not n and words and words[0] in V.SUBORDINATORS:
-        n = 1
-    if not n or toks[i].in_mention:
-        return 0
-    nxt = _word(toks, i + n)
-    if nxt in V.ADDRESSEES or (words[0] == "once" and nxt in V.PERSPECTIVE_PARTICLES):
-        return n
-    return 0
-
-
-def _is_noun(toks: list[Tok], i: int) -> bool:
-    """A motion word used as a noun: "a step", "the head of", "a sharp left turn", "a quick
-    look" (but "on the left turn right": after a preposition's noun phrase, a verb)."""
-    prev = _word(toks, i - 1)
-    if prev in V.DETERMINERS or prev.isdigit():
-        return True
-    if toks[i].norm not in V.NOUN_VERBS:
-        return False
-    j = i - 1
-    while j >= 0 and _word(toks, j) in V.TURN_ADJECTIVES:
-        j -= 1
-    return (
-        j < i - 1
-        and _word(toks, j) in V.DETERMINERS
-        and _word(toks, j - 1) not in V.PHRASE_STARTERS
-    )
-
-
-def _opens_move(toks: list[Tok], i: int) -> bool:
-    """An imperative verb starting a move without "and" or a comma: "... the hall go ..."."""
-    t = toks[i]
-    if t.in_mention or t.norm not in V.MOTION_VERBS | V.IMPERATIVE_OPENERS:
-        return False
-    prev = _word(toks, i - 1)
-    if not prev or _is_noun(toks, i):
-        return False
-    return prev not in (
-        V.NO_MOVE_BEFORE
-        | V.SUBJECTS
-        | V.AUXILIARIES
-        | V.DETERMINERS
-        | V.MOTION_VERBS
-        | V.IMPERATIVE_OPENERS
-        | V.FIND_VERBS
-        | V.CLAUSE_CONJUNCTIONS
-    )
-
-
-def _opens_subject(toks: list[Tok], i: int) -> bool:
-    """A subject and its verb start a clause: "to your right you will find ...",
-    "turn right it's on the table" (but not "the mug it's on", a resumptive pronoun)."""
-    t = toks[i]
-    if t.norm not in V.SUBJECTS or t.in_mention:
-        return False
-    nxt = _word(toks, i + 1)
-    if nxt not in V.AUXILIARIES | V.FIND_VERBS | V.MOTION_VERBS | V.COPULAS:
-        return False
-    if t.norm in V.PRONOUN_SUBJECTS and nxt not in V.COPULAS | V.AUXILIARIES:
-        return False
-    if i == 0:
-        return False
-    if toks[i - 1].punct:  # after a comma: a new clause, unless a resumptive pronoun
-        before = toks[i - 2] if i >= 2 else None
-        return not (
-            t.norm in V.THING_PRONOUNS and before is not None and before.in_mention == "object"
-        )
-    if t.norm in V.THING_PRONOUNS and toks[i - 1].in_mention == "object":
-        return False  # "the mug it's on": resumptive, joins the object phrase
-    prev = toks[i - 1].norm
-    return prev not in (
-        V.PHRASE_STARTERS | V.CONTINUERS.keys() | V.FIND_VERBS | V.NO_MOVE_BEFORE | V.THANKS
-    )
-
-
-def _opens_statement(toks: list[Tok], i: int) -> bool:
-    """After a conjunction, a noun phrase and its copula: "face the window and the statue
-    is on the table" (not "between the bed and the dresser")."""
-    if _word(toks, i + 1) not in V.DETERMINERS:
-        return False
-    for j in range(i + 2, min(i + 8, len(toks))):
-        w = toks[j]
-        if w.norm in V.COPULAS and not w.in_mention:
-            return True
-        if w.punct or w.norm in V.PHRASE_STARTERS or w.norm in V.CLAUSE_CONJUNCTIONS:
-            return False
-    return False
-
-
-def _mark_before(toks: list[Tok], i: int) -> str:
-    """The mark before ``toks[i]``: "." at a sentence mark or the start, "," or ""."""
-    if i == 0 or (toks[i - 1].punct and toks[i - 1].norm in CLOSE_PUNCT):
-        return "."
-    return "," if toks[i - 1].punct else ""
-
-
-def clauses(toks: list[Tok]) -> list[Clause]:
-    out: list[Clause] = [Clause([], after=".")]
-    between = False
-    i = 0
-    while i < len(toks):
-        t = toks[i]
-        if t.punct and t.norm in CLOSE_PUNCT:
-            out.append(Clause([], after="."))
-            between = False
-            i += 1
-            continue
-        if t.norm == "between":
-            between = True
-        n = _subordinator(toks, i)
-        if n:
-            out.append(Clause([], subordinate=True, after=_mark_before(toks, i)))
-            i += n
-            continue
-        nxt = _word(toks, i + 1)
-        starts_move = nxt in V.MOTION_VERBS | V.SUBJECTS | {"then"}
-        if (
-            t.norm in V.CLAUSE_CONJUNCTIONS
-            and not t.in_mention
-            and (starts_move or t.norm == "then" or _opens_statement(toks, i))
-            and not (between and t.norm == "and")
-        ):
-            out.append(Clause([]))
-            i += 1
-            continue
-        if t.punct and t.norm == "," and nxt in V.MOTION_VERBS:
-            out.append(Clause([], after=","))
-            i += 1
-            continue
-        if out[-1].toks and (_opens_move(toks, i) or _opens_subject(toks, i)):
-            out.append(Clause([]))
-        out[-1].toks.append(t)
-        i += 1
-    result: list[Clause] = []
-    for c in out:
-        if c.subordinate:
-            result.extend(_perspective(c))
-        else:
-            result.append(c)
-    return [c for c in result if any(not t.punct for t in c.toks)]
-
-
-def _perspective(c: Clause) -> list[Clause]:
-    """'when you walk in, look ...': the addressee's arrival is a perspective clause (no
-    chunk); 'if you go into the living room ...' names a room, so its move is kept (without
-    "if you"). What follows the arrival's particles starts a clause of its own."""
-    toks = c.toks
-    i = 0
-    while i < len(toks) and toks[i].norm in V.SUBJECTS | V.AUXILIARIES:
-        i += 1  # "you", "you'll", "you're"
-    imagined = _imagined(c, i)
-    if imagined:
-        return imagined
-    body = toks[i:]
-    head = body[0].norm if body else ""
-    if head not in V.ARRIVAL_VERBS | V.PERSPECTIVE_PARTICLES:
-        return [Clause(body, subordinate=True, after=c.after)]  # "if you look right": a move
-    j = 0 if head in V.PERSPECTIVE_PARTICLES else 1
-    while j < len(body) and body[j].norm in V.PERSPECTIVE_PARTICLES and not body[j].mention:
-        if _existential(body, j):
-            break  # "before you get there" + "there's a small table"
-        j += 1
-    nxt = body[j] if j < len(body) else None
-    if nxt is not None and _subject_of_next(body, j):
-        while j > 1 and body[j - 1].norm in V.DETERMINERS:
-            j -= 1  # "when you walk in" + "the glasses case is on ..."
-    elif nxt is not None and not nxt.punct:
-        last = body[j - 1].norm if j else ""
-        if (
-            (nxt.mention and nxt.mention[0] in ("room", "furniture"))
-            or last in V.DETERMINERS
-            or last in V.INTO_ROOM_WORDS
-        ):
-            return [Clause(body, subordinate=True, after=c.after)]  # "if you go into the den"
-    rest = body[j:]
-    mark = ""
-    while rest and rest[0].punct:
-        mark, rest = ",", rest[1:]
-    return [
-        Clause(body[:j], subordinate=True, perspective=True, after=c.after),
-        Clause(rest, after=mark),
-    ]
-
-
-def _imagined(c: Clause, i: int) -> list[Clause]:
-    """ "if you sat in the recliner, the statue would be on ...", "if you were lying in bed":
-    a viewpoint imagined in an item. Its clause (after the posture verb and its particles,
-    up to a mark or the subject of what follows) is kept apart as ``imagined``: its item is
-    a reference, never the target. [] if the clause is no such thing."""
-    toks = c.toks
-    while i < len(toks) and toks[i].norm in V.POSTURE_BEFORE:
-        i += 1
-    if i >= len(toks) or toks[i].norm not in V.POSTURE_VERBS or toks[i].in_mention:
-        return []
-    i += 1
-    while i < len(toks) and toks[i].norm in V.POSTURE_PARTICLES:
-        i += 1
-    j = i
-    while j < len(toks) and not toks[j].punct and not _subject_at(toks, j):
-        j += toks[j].mention_len or 1
-    rest = toks[j:]
-    mark = ""
-    while rest and rest[0].punct:
-        mark, rest = ",", rest[1:]
-    return [
-        Clause(toks[i:j], subordinate=True, imagined=True, after=c.after),
-        Clause(rest, after=mark),
-    ]
-
-
-def _subject_at(toks: list[Tok], j: int) -> bool:
-    """A noun phrase at ``j`` that is the subject of what follows: "the statue would be",
-    "the mug's" (an object, or a name followed by a copula or an auxiliary)."""
-    k = j
-    while k < len(toks) and toks[k].norm in V.DETERMINERS and not toks[k].mention:
-        k += 1
-    if k == j and not toks[j].mention:
-        return False
-    return k < len(toks) and _subject_of_next(toks, k)
-
-
-def _existential(toks: list[Tok], i: int) -> bool:
-    """ "there" + a copula at ``i``: "there's a table", "there are shelves"."""
-    return _word(toks, i) == "there" and _word(toks, i + 1) in V.EXISTENTIAL_VERBS
-
-
-def _subject_of_next(body: list[Tok], j: int) -> bool:
-    """Whether the mention at ``j`` is the subject of what follows ("... the mug is on"):
-    an object always is, a room or furniture item when a verb follows it."""
-    t = body[j]
-    if t.mention is None:
-        return False
-    if t.mention[0] == "object":
-        return True
-    after = body[j + t.mention_len].norm if j + t.mention_len < len(body) else ""
-    return after in V.COPULAS | V.AUXILIARIES
 
 
 def phrases(clause: list[Tok]) -> list[Phrase]:
@@ -383,11 +123,11 @@ def _negation(clause: list[Tok], i: int) -> int:
     t = clause[i]
     if t.punct or t.in_mention:
         return 0
-    head = 2 if _word(clause, i + 1) == "'t" and t.norm not in V.NEGATIONS else 1
+    head = 2 if word_at(clause, i + 1) == "'t" and t.norm not in V.NEGATIONS else 1
     if head == 1 and t.norm not in V.NEGATIONS - {"'t"}:
         return 0
     j = i + head
-    if not _word(clause, j):
+    if not word_at(clause, j):
         return 0
     between = False
     while j < len(clause):

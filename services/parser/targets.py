@@ -10,7 +10,8 @@ In order of preference:
 2. the object's own support, the support phrase right after the object phrase ("the statue's
    on the little table", "you'll find the mug on the desk"), over an item named before it
    ("over to the armchair, and the statue's on the little table next to it");
-3. the first support phrase ("on the little table", "look on the round table");
+3. the first support phrase ("on the little table", "look on the round table"), one with
+   its preposition or verb before a bare noun phrase;
 4. an item introduced by "there is" ("there's a table by the window": no other support);
 5. the first furniture named that is not the landmark of a move ("walk towards the dresser"
    is a move, never the target unless a pronoun of support refers back to it).
@@ -140,6 +141,7 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
     if target is None:
         target = _object_support(labelled)
     for rule in (
+        lambda p: p.kind == "FURTP" and not p.reference_only and _stated(p),
         lambda p: p.kind == "FURTP" and not p.reference_only,
         lambda p: existential(p) and not p.reference_only,
         lambda p: not p.reference_only,
@@ -150,6 +152,12 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
         p.kind = "FURRP"
     if target is not None:
         target.kind, target.motion = "FURTP", False
+
+
+def _stated(p: Phrase) -> bool:
+    """A support phrase with its preposition or verb ("on that long table", "the table"
+    after "the fork is on"), not a bare noun phrase ("the settee's ...")."""
+    return bool(p.lost or p.reading or head(p.words()))
 
 
 def _object_support(labelled: list[Phrase]) -> Phrase | None:

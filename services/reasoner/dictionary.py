@@ -1,33 +1,22 @@
-"""Loads the phrase dictionary (``phrases.yaml``) and matches phrases in chunk text."""
+"""Loads the phrase dictionary (``phrases.yaml``) and matches phrases in chunk text.
+
+The dictionary maps phrases to RDT parts; the words it reads (directions, verbs, distance
+units, counts, ordinals, negations) are the shared lexicon's (``shared/data/lexicon.yaml``),
+so the parser and the reasoner read them alike."""
 
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
 
+from shared.lexicon import Lexicon, load_lexicon
+
 DEFAULT_PHRASES = Path(__file__).with_name("phrases.yaml")
-ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "next": 0}
-# counted distances; vague counts ("a couple of steps", "a few feet") are in the phrase table
-NUMBERS = {
-    "a": 1.0,
-    "an": 1.0,
-    "one": 1.0,
-    "two": 2.0,
-    "three": 3.0,
-    "four": 4.0,
-    "five": 5.0,
-    "six": 6.0,
-    "seven": 7.0,
-    "eight": 8.0,
-    "nine": 9.0,
-    "ten": 10.0,
-    "half": 0.5,
-}
 PARTS = ("head", "foot", "far_end", "near_end")  # relations naming a part of the item
-VAGUE_COUNTS = {"few": 2.5, "couple": 2.0, "several": 3.0}  # of metres or yards only
 _COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
 _WORD = re.compile(r"[a-z]+(?:-[a-z]+)?")
 
@@ -45,66 +34,75 @@ def contains(ws: list[str], phrase: tuple[str, ...] | list[str]) -> int:
     return -1
 
 
-@dataclass(frozen=True)
+def _expand(lex: Lexicon, ws: list[str]) -> list[str]:
+    """Words of a phrase-file list, an "@family" standing for the lexicon's family."""
+    out: list[str] = []
+    for w in ws:
+        out += sorted(lex.family(w[1:])) if w.startswith("@") else [w]
+    return out
+
+
+def _by_length(pairs: Iterable[tuple[tuple[str, ...], str]]) -> list[tuple[tuple[str, ...], str]]:
+    return sorted(pairs, key=lambda x: -len(x[0]))
+
+
+@dataclass(frozen=True, kw_only=True)
 class Dictionary:
+    """The phrase dictionary (``phrases.yaml``: phrases -> RDT parts) and the word families
+    of the shared lexicon it reads (directions, verbs of moving and turning, distances)."""
+
+    lexicon: Lexicon
     furniture_relations: list[tuple[tuple[str, ...], str]]  # longest first
-    directions: dict[str, str]  # word -> direction
+    directions: Mapping[str, str]  # word -> direction
     region_references: list[tuple[str, frozenset[str]]]
     turn_verbs: frozenset[str]
     move_verbs: frozenset[str]
     distances: list[tuple[tuple[str, ...], float, str]]  # (words, metres, until)
     # a region phrase that names no direction: word -> the direction it stands for
-    undirected_regions: dict[str, str] = field(default_factory=dict)
-    distance_units: dict[str, float] = field(default_factory=dict)  # unit -> metres
+    undirected_regions: Mapping[str, str] = field(default_factory=dict)
+    distance_units: Mapping[str, float] = field(default_factory=dict)  # unit -> metres
     negations: frozenset[str] = frozenset()
     toward_words: frozenset[str] = frozenset()
     frame_cues: list[tuple[tuple[str, ...], str]] = field(default_factory=list)  # longest first
     region_phrases: list[tuple[tuple[str, ...], str]] = field(default_factory=list)
-    other_rooms: tuple[str, ...] = ()  # kinds of room a home may lack ("kitchen"), longest first
 
     @classmethod
-    def load(cls, path: Path = DEFAULT_PHRASES) -> Dictionary:
+    def load(cls, path: Path = DEFAULT_PHRASES, lexicon: Lexicon | None = None) -> Dictionary:
+        lex = lexicon or load_lexicon()
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
         if not isinstance(data, dict) or data.get("format") != "fetch-phrases/1":
             raise ValueError(f"{path}: not a fetch-phrases/1 file")
         rel = [(tuple(words(p)), d) for d, ps in data["furniture_relations"].items() for p in ps]
-        rel.sort(key=lambda x: -len(x[0]))
-        dirs = {w: d for d, ws in data["directions"].items() for w in ws}
-        regions = [(r["reference"], frozenset(r["words"])) for r in data["region_references"]]
+        regions = [
+            (r["reference"], frozenset(_expand(lex, r["words"]))) for r in data["region_references"]
+        ]
         dist = [
             (tuple(words(w)), float(e["metres"]), str(e.get("until", "")))
             for e in data["distances"]
             for w in e["words"]
         ]
         dist.sort(key=lambda x: -len(x[0]))
+        undirected = {
+            w: str(d)
+            for k, d in (data.get("undirected_regions") or {}).items()
+            for w in _expand(lex, [str(k)])
+        }
+        cues = (data.get("frame_cues") or {}).items()
+        region_phrases = (data.get("region_phrases") or {}).items()
         return cls(
-            rel,
-            dirs,
-            regions,
-            frozenset(data["turn_verbs"]),
-            frozenset(data["move_verbs"]),
-            dist,
-            dict(data.get("undirected_regions") or {}),
-            {str(k): float(v) for k, v in (data.get("distance_units") or {}).items()},
-            frozenset(data.get("negations") or ()),
-            frozenset(w for p in data.get("toward_words") or () for w in words(p)),
-            sorted(
-                (
-                    (tuple(words(p)), frame)
-                    for frame, ps in (data.get("frame_cues") or {}).items()
-                    for p in ps
-                ),
-                key=lambda x: -len(x[0]),
-            ),
-            sorted(
-                (
-                    (tuple(words(p)), d)
-                    for d, ps in (data.get("region_phrases") or {}).items()
-                    for p in ps
-                ),
-                key=lambda x: -len(x[0]),
-            ),
-            tuple(sorted(data.get("other_rooms") or (), key=lambda r: -len(r))),
+            lexicon=lex,
+            furniture_relations=_by_length(rel),
+            directions=lex.directions,
+            region_references=regions,
+            turn_verbs=lex.family("turn_verbs"),
+            move_verbs=lex.family("travel_verbs"),
+            distances=dist,
+            undirected_regions=undirected,
+            distance_units=lex.distance_units,
+            negations=lex.family("negation_stems"),
+            toward_words=lex.family("toward_words"),
+            frame_cues=_by_length((tuple(words(p)), f) for f, ps in cues for p in ps),
+            region_phrases=_by_length((tuple(words(p)), d) for d, ps in region_phrases for p in ps),
         )
 
     def furniture_relation(self, text: str) -> tuple[str, str] | None:
@@ -154,13 +152,12 @@ class Dictionary:
         """Which door a route means, counted from the nearest: 0 for "the first door" or
         none said; "the second door" 1; "past the first door" 1 (the one after it)."""
         ws = words(text)
+        doors = self.lexicon.family("doors")
+        passing = self.lexicon.family("passing_a_door")
         for i, w in enumerate(ws):
-            n = ORDINALS.get(w)
-            if n is not None and "door" in ws[i + 1 : i + 3]:
-                passed = any(
-                    p in ws[max(0, i - 3) : i]
-                    for p in ("past", "pass", "passing", "after", "beyond")
-                )
+            n = self.lexicon.ordinal_places.get(w, 0) - 1
+            if n >= 0 and set(ws[i + 1 : i + 3]) & doors:
+                passed = any(p in passing for p in ws[max(0, i - 3) : i])
                 return n + (1 if passed else 0)
         return 0
 
@@ -205,11 +202,12 @@ class Dictionary:
             if unit not in self.distance_units or i == 0:
                 continue
             count = toks[i - 2] if toks[i - 1] == "of" and i >= 2 else toks[i - 1]
-            n = NUMBERS.get(count)
-            if count in ("a", "an") and self.distance_units[unit] < 1.0:
+            n = self.lexicon.numbers.get(count)
+            if count in self.lexicon.family("articles") and self.distance_units[unit] < 1.0:
                 continue  # "a step", "a foot": a short move of the phrase table, not counted
-            if n is None and count in VAGUE_COUNTS and self.distance_units[unit] >= 0.9:
-                n = VAGUE_COUNTS[count]  # "a few meters"; "a few steps" is in the table
+            vague = self.lexicon.vague_counts
+            if n is None and count in vague and self.distance_units[unit] >= 0.9:
+                n = vague[count]  # "a few meters"; "a few steps" is in the table
             if n is None:
                 try:
                     n = float(count)

@@ -13,15 +13,20 @@ from collections.abc import Callable
 from dataclasses import replace
 
 from services.reasoner.dictionary import Dictionary, words
+from shared.lexicon import Lexicon, load_lexicon
 from shared.schema import Chunk, RdtNode
 
 PROJECTIVE = ("front", "back", "left", "right")  # directions whose frame matters
 # "of it", "behind it", "next to it": "it" as the ground of a relation; "its left side"
 PRONOUN = re.compile(r"\b(?<!')it\b(?!')(?!\s*'s)")
 ITS = re.compile(r"\bits\s+((?:[a-z]+-)?[a-z]+(?:\s+side|\s+end)?)")
-# a viewer imagined in a piece of furniture: "if you sat in the recliner", "if you were lying
-# in bed"
-IMAGINED = re.compile(r"\bif you(?: were| was)? (?:sat|sit|sitting|lay|lie|lying|laid)\b[^,.;]*")
+
+
+def _imagined(lex: Lexicon) -> re.Pattern[str]:
+    """A viewer imagined in a piece of furniture: "if you sat in the recliner", "if you were
+    lying in bed" (the lexicon's verbs of posture)."""
+    verbs = "|".join(sorted(lex.family("posture_verbs"), key=lambda v: (-len(v), v)))
+    return re.compile(rf"\bif you(?: were| was)? (?:{verbs})\b[^,.;]*")
 
 
 def reading(c: Chunk) -> str:
@@ -30,19 +35,21 @@ def reading(c: Chunk) -> str:
     return c.norm or c.text
 
 
-def names_room(c: Chunk) -> bool:
+def names_room(c: Chunk, lex: Lexicon | None = None) -> bool:
     """ "go in the room with the tv", "the room that has the bed": furniture that tells the
     room, not a relation of the target."""
     ws = words(reading(c))
-    return "room" in ws and bool({"with", "has", "having"} & set(ws[ws.index("room") :]))
+    holding = (lex or load_lexicon()).family("room_holding")
+    return "room" in ws and bool(holding & set(ws[ws.index("room") :]))
 
 
-def names_part(c: Chunk) -> bool:
+def names_part(c: Chunk, lex: Lexicon | None = None) -> bool:
     """ "at the back of the couch", "along the front of the dresser": a named side of the
     item, its own whatever the viewpoint (not "in back of", "in front of": projective)."""
     ws = words(reading(c))
+    named = (lex or load_lexicon()).family("named_sides")
     for i in range(len(ws) - 2):
-        if ws[i] == "the" and ws[i + 1] in ("back", "front") and ws[i + 2] == "of":
+        if ws[i] == "the" and ws[i + 1] in named and ws[i + 2] == "of":
             return i == 0 or ws[i - 1] != "in"
     return False
 
@@ -76,12 +83,16 @@ def resolve_pronouns(
 
 
 def imagined_viewer(
-    nodes: list[RdtNode], text: str, furniture_in: Callable[[str], list[str]]
+    nodes: list[RdtNode],
+    text: str,
+    furniture_in: Callable[[str], list[str]],
+    lex: Lexicon | None = None,
 ) -> tuple[list[RdtNode], str]:
     """ "If you sat in the recliner, the statue would be on the table at your right hand":
     the viewer is imagined in that item, so "your right" is the item's own right (a
     furniture relation in its intrinsic frame), and "in the recliner" is no relation."""
-    m = IMAGINED.search(text.lower()) if text else None
+    lex = lex or load_lexicon()
+    m = _imagined(lex).search(text.lower()) if text else None
     names = furniture_in(m.group(0)) if m else []
     if not names:
         return nodes, ""
@@ -93,7 +104,8 @@ def imagined_viewer(
         elif (
             n.reference == "FURNITURE"
             and n.reference_object == seat
-            and words(n.phrase)[:1] in (["in"], ["on"])
+            and words(n.phrase)[:1]
+            and words(n.phrase)[0] in lex.family("seat_prepositions")
         ):
             continue  # "in the recliner": where the viewer sits
         out.append(n)

@@ -1,5 +1,9 @@
 # The dictionary of spatial phrases (paper section III.D, Table II): phrases and their
 # variants mapped to RDT parts. Matching is on lower-case words, longest phrase first.
+# The word families it reads (directions, verbs of moving and turning, distance units and
+# counts, ordinals, negations, the words of a move toward an item, the kinds of room) are
+# the shared lexicon's, shared/data/lexicon.yaml; "@doors" in a list stands for the
+# lexicon's family `doors`.
 format: fetch-phrases/1
 
 # FURRP: relation to a reference furniture item -> direction in its intrinsic frame
@@ -34,20 +38,12 @@ furniture_relations:
   near_end: ["at the near end of", "the near end of", "near end of", "this end of",
              "the closest end of", "the nearest end of"]
 
-# Words giving a direction in IRMRP / ORMRP / motion chunks.
-directions:
-  left: ["left", "lefthand", "left-hand"]
-  right: ["right", "righthand", "right-hand"]
-  front: ["front", "forward", "forwards", "ahead", "straight", "near"]
-  back: ["back", "far", "rear", "end", "farthest", "furthest", "behind"]
-  middle: ["middle", "center", "centre", "halfway"]
-
 # IRMRP: which reference a region phrase uses (first rule whose words appear wins).
 region_references:
   - {reference: WALL, words: ["wall"]}
   - {reference: ROBOT, words: ["you", "your", "yourself"]}
   - {reference: ROOM, words: ["room", "corner", "halfway", "middle", "center", "centre",
-                              "back", "far", "end", "door", "doorway", "entrance"]}
+                              "back", "far", "end", "@doors"]}
   - {reference: ROBOT, words: []}   # "to the right side", "on the left": the speaker's view
 
 # Region phrases read as a whole before their words (the door is the room's near side, so
@@ -60,12 +56,7 @@ region_phrases:
 # wall": either side wall; "in the corner": any of the room's corners; "against the wall":
 # any wall; "by the door": the room's near side, where one comes in).
 undirected_regions: {side: side, corner: corner, corners: corner, wall: any, walls: any,
-                     door: front, doorway: front, entrance: front}
-
-# A move whose words name a furniture item and one of these goes toward it ("walk towards
-# the dresser", "head over to the bed", "go round the couch"): direction ``toward``.
-toward_words: ["towards", "toward", "to", "round", "around", "up to", "over to", "across to",
-               "for"]
+                     "@doors": front}
 
 # Words anywhere in a description that state the frame of its furniture relations: the
 # viewer's ("the right-hand side of it as you're facing it") or the item's own ("on its left
@@ -81,28 +72,6 @@ frame_cues:
               "if you were in it", "if you were in bed", "lying in bed", "sitting on the couch",
               "sitting on the sofa", "its own left", "its own right", "from its point of view",
               "its left", "its right"]
-
-# Kinds of room people name that a home may not have: a description naming one that this
-# home lacks ends with that said, not only "no room could be derived".
-# (Not names another home might give a room this one has: "lounge", "spare room".)
-other_rooms: [kitchen, bathroom, "dining room", garage, garden, basement, cellar, attic,
-              "laundry room", "utility room", porch, conservatory, toilet, loo]
-
-# Motion chunks (dynamic descriptions): verbs of turning vs moving.
-# (a move naming left or right with one of these is a turn: "head right", "swing left")
-turn_verbs: ["turn", "take", "make", "hang", "veer", "bear", "go", "head", "swing", "cut",
-             "hook", "step", "move", "walk"]
-move_verbs: ["go", "walk", "move", "head", "continue", "keep", "proceed", "drive", "step",
-             "come", "travel", "pass", "cross", "enter", "roll", "follow"]
-
-# Counted distances ("about three meters", "2 m", "five steps"): metres per unit.
-distance_units: {meter: 1.0, meters: 1.0, metre: 1.0, metres: 1.0, m: 1.0, foot: 0.3,
-                 feet: 0.3, ft: 0.3, yard: 0.9, yards: 0.9, step: 0.6, steps: 0.6,
-                 pace: 0.6, paces: 0.6}
-
-# Words that negate the phrase after them ("not against the wall"): such a phrase states no
-# constraint and is ignored, unless a relation phrase itself holds the word ("not far from").
-negations: ["not", "never", "nowhere", "isn", "aren", "wasn", "don", "doesn", "didn"]  # words split "isn't" to isn, t
 
 # Distance cues for a dynamic step: metres (negative = until the next cue or an obstacle),
 # or `until`: middle (of the room), wall (the structure, not furniture, stops you).

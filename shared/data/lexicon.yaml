@@ -81,13 +81,16 @@ words:
   doors: [door, doorway, entrance, opening, archway, doors]
   # a room (or item) named after one of these is passed on the way, not the goal ("walk
   # past the bedroom", "walk by the bedroom and into the den")
-  passing: [past, by, beyond, passing, pass]
+  passing: [past, by, beyond]
+  # verbs of passing: "after you pass the living room" passes it too
+  passing_verbs: [pass, passing]
   # ... and these too when they come before a counted door ("after the first door")
-  passing_a_door: ["@passing", after]
+  passing_a_door: ["@passing", "@passing_verbs", after]
   # counted doors or items ("the second door", "the first one on the left"); their places
   # are in `ordinal_places` below
-  ordinals: [first, second, third, fourth, fifth, last]
-  door_counts: ["@ordinals", one]  # "take the second one on your left"
+  ordinals: [first, second, third, fourth, fifth, next, last]
+  door_counts: [first, second, third, fourth, fifth, one]  # "take the second one on your left"
+  door_picks: ["@ordinals", only]  # "the only door on the left": a way in
 
   # Words that open a new spatial phrase.
   phrase_starters: [in, on, at, to, into, onto, inside, behind, beside, besides, next, near,
@@ -139,9 +142,11 @@ words:
 
   # --- directions ---
   # Words giving a direction (in region phrases and moves); `directions` below maps them.
+  # (every word of `directions` below is one too)
   direction_words: [left, right, front, back, behind, ahead, forward, forwards, straight,
                     middle, center, centre, corner, side, far, end, rear, halfway, around,
-                    north, south, east, west, near, inside, in, wall, across]
+                    north, south, east, west, near, inside, in, wall, across, lefthand,
+                    righthand, farthest, furthest]
   sides: [left, right]
   # Words that end a direction phrase: "turn left" + "the mug is on ...".
   side_enders: [left, right, forward, forwards, ahead, straight]
@@ -179,6 +184,7 @@ words:
   posture_before: [were, was, had, been, to, just]
   posture_verbs: [sat, sit, sitting, seated, lay, lie, lying, laid, lain]
   posture_particles: [down, up, back, there]
+  seat_prepositions: [in, "on"]  # "in the recliner": where the imagined viewer sits
   # After "when you walk in" / "once you get there": the words of a perspective clause.
   perspective_particles: [in, inside, there, here, into, through, to, the, this, that, room,
                           "@doors", it, back, up, over]
@@ -347,7 +353,7 @@ directions:
   middle: [middle, center, centre, halfway]
 # The place of each ordinal among the doors counted from the nearest (1 = the first; 0 =
 # counted otherwise: "the last door").
-ordinal_places: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, last: 0}
+ordinal_places: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, next: 1, last: 0}
 # Counted distances ("about three meters", "2 m", "five steps"): metres per unit.
 distance_units: {meter: 1.0, meters: 1.0, metre: 1.0, metres: 1.0, m: 1.0, foot: 0.3,
                  feet: 0.3, ft: 0.3, yard: 0.9, yards: 0.9, step: 0.6, steps: 0.6,

@@ -1,0 +1,120 @@
+"""Which room a description means (paper section III.D, step 2): the room it names (not
+one passed on the way, nor the start room), else the room whose door the route takes (the
+side, and count, of its door seen from the start pose), else the one room holding every
+furniture item it names."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+from services.reasoner.dictionary import contains, words
+from services.reasoner.discourse import reading
+from services.reasoner.home import Home
+from services.reasoner.routes import MOTION_CHUNKS, door_side, entering, is_motion
+from shared.geometry import wrap_angle
+from shared.schema import Chunk
+
+
+def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = False) -> str:
+    """The room whose door is on ``side`` ('left'/'right', or '' for either) of the
+    robot's start pose; ``ordinal`` counts those doors from the nearest (0 = first), or
+    from the farthest when the robot has turned around at the far end."""
+    r = home.world.robot
+    doors = []
+    for door in home.world.doors:
+        dx, dy = door.center[0] - r.start_x_m, door.center[1] - r.start_y_m
+        rel = wrap_angle(math.atan2(dy, dx) - r.start_yaw_rad)
+        if not side or (rel < 0) == (side == "right"):
+            doors.append((math.hypot(dx, dy), door))
+    doors.sort(key=lambda d: -d[0] if from_far_end else d[0])
+    if ordinal >= len(doors):
+        return ""
+    start = home.start
+    return next(rm for rm in doors[ordinal][1].between if start is None or rm != start.id)
+
+
+def choose_room(home: Home, seq: list[Chunk]) -> tuple[str, str]:
+    """(room id, why) of the description's chunks, or ("", "") when none can be derived."""
+    named_rooms = [
+        (room, c) for c in seq if c.type == "ORMTP" for room in home.rooms_in(reading(c))
+    ]
+    # the room the robot starts in is the way ("down the hall"), not the goal; nor is a
+    # room passed on the way ("go past the family room door", "walk by the bedroom")
+    passing = home.family("passing") | home.family("passing_verbs")
+    goals = [
+        (room, c)
+        for room, c in named_rooms
+        if (home.start is None or room != home.start.id) and not set(words(reading(c))) & passing
+    ]
+    for room, c in goals or named_rooms:
+        return room, f"named in '{c.text}'"
+    door = room_by_door(home, seq)
+    if door[0]:
+        return door
+    named = [n for c in seq if c.type in ("FURTP", "FURRP") for n in home.furniture_in(reading(c))]
+    candidates = None
+    for n in named:
+        rooms = home.rooms_holding(n)
+        candidates = rooms if candidates is None else candidates & rooms
+    if candidates and len(candidates) == 1:
+        return next(iter(candidates)), f"the only room with {', '.join(named)}"
+    return "", ""
+
+
+def room_by_door(home: Home, seq: list[Chunk]) -> tuple[str, str]:
+    """The room whose door the route takes, read in the order said: the side (and count)
+    of a door phrase or of the route's ORMRP ("through the door on the right", "Hall,
+    first door right", "until there's a door on your right"); failing that, the first
+    side said before going in ("straight up the hall, on your left, go in"). After
+    "turn around" left and right swap and doors count from the far end."""
+    flipped, first_side = False, ""
+    doors = home.family("doors")
+    for c in sorted(seq, key=lambda c: c.start):
+        text, ws = reading(c), words(reading(c))
+        if any(contains(ws, t) >= 0 for t in home.lex.phrase_family("turn_around")):
+            flipped = not flipped
+        side = door_side(home, ws)
+        ordinal = home.d.door_ordinal(text)  # "the second door", "past the first"
+        if (c.type == "ORMRP" or set(ws) & doors) and (side or ordinal > 0):
+            return _door_room(home, side, ordinal, flipped, c)
+        if not first_side and side and c.type in (*MOTION_CHUNKS, "IRMRP"):
+            first_side = side
+        if first_side and entering(home, ws):
+            return _door_room(home, first_side, 0, flipped, c)
+    return "", ""
+
+
+def _door_room(home: Home, side: str, ordinal: int, flipped: bool, c: Chunk) -> tuple[str, str]:
+    if flipped and side:
+        side = "left" if side == "right" else "right"
+    room = room_on_side(home, side, ordinal, from_far_end=flipped)
+    where = f"door {ordinal + 1} on the {side or 'way'}"
+    if not room and ordinal > 0:  # no such door: the nearest one that side
+        room = room_on_side(home, side, 0, from_far_end=flipped)
+        where = f"no door {ordinal + 1} on the {side or 'way'}, so the first"
+    if flipped:
+        where += " (turned around)"
+    return room, f"{where}: '{c.text}'"
+
+
+def inside(home: Home, c: Chunk, room: str) -> Chunk:
+    """A side phrase taken for the room's side that cannot be ("the bedroom, then it's
+    over to your right" when the bedroom's door is on the left) says where inside."""
+    if c.type != "ORMRP" or not room or is_motion(home, reading(c)):
+        return c
+    ws = words(reading(c))
+    side = door_side(home, ws)
+    if not side or set(ws) & home.family("doors"):
+        return c
+    on_side = room_on_side(home, side)
+    if not on_side or on_side == room:
+        return c
+    return replace(c, type="IRMRP")
+
+
+def missing_room(home: Home, text: str) -> str:
+    """A kind of room the description names that this home does not have ("the fork is
+    in the kitchen"), or ""."""
+    ws = words(text)
+    return next((n for n in home.missing_rooms if contains(ws, n.split()) >= 0), "")
