@@ -41,7 +41,7 @@ from shared.schema import Chunk, Instruction
 __all__ = ["ChunkResult", "chunk_text", "tokenize"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ChunkResult:
     chunks: list[Chunk]
     ok: bool
@@ -275,23 +275,25 @@ def chunk_text(text: str, names: V.Names) -> ChunkResult:
     """Chunk ``text``; never raises. ``ok`` is False (with a reason) when nothing is found."""
     try:
         if not isinstance(text, str):
-            return ChunkResult([], False, "the description is not text")
+            return ChunkResult(chunks=[], ok=False, message="the description is not text")
         if len(text) > Instruction.MAX_TEXT_CHARS:
-            return ChunkResult(
-                [],
-                False,
-                f"description of {len(text)} characters exceeds {Instruction.MAX_TEXT_CHARS}",
-            )
+            limit = Instruction.MAX_TEXT_CHARS
+            message = f"description of {len(text)} characters exceeds {limit}"
+            return ChunkResult(chunks=[], ok=False, message=message)
         toks = clean(tokenize(text), names)
         mark_mentions(toks, names)
         labelled = _label(clauses(toks))
         _mark_object_references(labelled)
         chunks = _nest(labelled, text)
         if not chunks:
-            return ChunkResult([], False, "no spatial chunk found in the description")
-        return ChunkResult(chunks, True, f"{len(labelled)} chunks")
+            return ChunkResult(
+                chunks=[], ok=False, message="no spatial chunk found in the description"
+            )
+        return ChunkResult(chunks=chunks, ok=True, message=f"{len(labelled)} chunks")
     except Exception as exc:  # the contract is: never raise on any input
-        return ChunkResult([], False, f"chunker fault: {type(exc).__name__}: {exc}")
+        return ChunkResult(
+            chunks=[], ok=False, message=f"chunker fault: {type(exc).__name__}: {exc}"
+        )
 
 
 def _mark_object_references(phrases: list[Phrase]) -> None:
