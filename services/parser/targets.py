@@ -161,9 +161,10 @@ def _stated(p: Phrase) -> bool:
 
 
 def _object_support(labelled: list[Phrase]) -> Phrase | None:
-    """The support phrase right after the (first) object phrase, if there is one."""
+    """The support phrase right after the (first) object phrase, if there is one, stated
+    with its preposition or verb (not a bare noun phrase: "the mug, the bed's unmade")."""
     k = next((k for k, p in enumerate(labelled) if p.kind == "OBTP"), -1)
     nxt = labelled[k + 1] if 0 <= k < len(labelled) - 1 else None
-    if nxt is None or nxt.kind != "FURTP" or nxt.reference_only:
+    if nxt is None or nxt.kind != "FURTP" or nxt.reference_only or not _stated(nxt):
         return None
     return nxt if is_support([nxt.lost, *nxt.words()] if nxt.lost else nxt.words()) else None

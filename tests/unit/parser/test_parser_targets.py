@@ -210,3 +210,22 @@ def test_a_furniture_item_described_is_a_landmark_not_the_support():
     kinds = [(c.type, c.text) for c in r.chunks for c in [c, *c.children]]
     assert ("FURTP", "the table") in kinds
     assert not any(t == "IRMRP" and "left" in x for t, x in kinds)
+
+
+# A support stated with its preposition or verb is the target before a bare noun phrase ------
+
+
+@pytest.mark.parametrize(
+    ("text", "target"),
+    [
+        ("oh the mug, the bed's unmade, sorry, it's on the nightstand", "on the nightstand"),
+        ("the fork, the settee's a mess, anyway it's on the long table", "on the long table"),
+        (
+            "the glasses case, the armchair's new by the way, it is on the little table",
+            "on the little table",
+        ),
+        ("the laptop, the desk", "the desk"),  # a bare noun phrase alone is still the target
+    ],
+)
+def test_a_stated_support_wins_over_a_bare_noun_phrase(text, target):
+    assert targets(text) == [target]
