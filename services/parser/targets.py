@@ -10,7 +10,8 @@ In order of preference:
 2. the object's own support, the support phrase right after the object phrase ("the statue's
    on the little table", "you'll find the mug on the desk"), over an item named before it
    ("over to the armchair, and the statue's on the little table next to it");
-3. the first support phrase ("on the little table", "look on the round table");
+3. the first support phrase ("on the little table", "look on the round table"), one with
+   its preposition or verb before a bare noun phrase;
 4. an item introduced by "there is" ("there's a table by the window": no other support);
 5. the first furniture named that is not the landmark of a move ("walk towards the dresser"
    is a move, never the target unless a pronoun of support refers back to it).
@@ -33,10 +34,10 @@ def head(words: list[str]) -> list[str]:
     k = 0
     while k < len(words):
         w = words[k]
-        if w in ("your", "my", "our") and words[k + 1 : k + 2] == ["way"]:
+        if w in V.WAY_POSSESSIVES and words[k + 1 : k + 2] == ["way"]:
             k += 2
             continue
-        if w in ("yourself", "myself"):
+        if w in V.WAY_REFLEXIVES:
             k += 1
             continue
         if w in V.DETERMINERS:
@@ -120,7 +121,7 @@ def refers_back(toks: list[Tok]) -> str:
         if not after_object and (t.norm not in V.COPULAS or t.in_mention):
             continue
         j = c + 1
-        while j < n and toks[j].norm in V.COPULAS | {"just", "still", "over", "up"}:
+        while j < n and toks[j].norm in V.COPULAS | V.AFTER_COPULA:
             j += 1  # "it's sitting on top", "the mug is just there"
         w = toks[j].norm if j < n else ""
         if w in V.ANAPHORIC_PLACES and not after_object and ends(j + 1):
@@ -140,6 +141,7 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
     if target is None:
         target = _object_support(labelled)
     for rule in (
+        lambda p: p.kind == "FURTP" and not p.reference_only and _stated(p),
         lambda p: p.kind == "FURTP" and not p.reference_only,
         lambda p: existential(p) and not p.reference_only,
         lambda p: not p.reference_only,
@@ -152,10 +154,17 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
         target.kind, target.motion = "FURTP", False
 
 
+def _stated(p: Phrase) -> bool:
+    """A support phrase with its preposition or verb ("on that long table", "the table"
+    after "the fork is on"), not a bare noun phrase ("the settee's ...")."""
+    return bool(p.lost or p.reading or head(p.words()))
+
+
 def _object_support(labelled: list[Phrase]) -> Phrase | None:
-    """The support phrase right after the (first) object phrase, if there is one."""
+    """The support phrase right after the (first) object phrase, if there is one, stated
+    with its preposition or verb (not a bare noun phrase: "the mug, the bed's unmade")."""
     k = next((k for k, p in enumerate(labelled) if p.kind == "OBTP"), -1)
     nxt = labelled[k + 1] if 0 <= k < len(labelled) - 1 else None
-    if nxt is None or nxt.kind != "FURTP" or nxt.reference_only:
+    if nxt is None or nxt.kind != "FURTP" or nxt.reference_only or not _stated(nxt):
         return None
     return nxt if is_support([nxt.lost, *nxt.words()] if nxt.lost else nxt.words()) else None

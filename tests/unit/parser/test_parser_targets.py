@@ -317,3 +317,21 @@ def test_choose_prefers_a_pronouns_referent_then_the_objects_support_then_the_fi
     ps[0].negated = True
     T.choose(ps, None)
     assert [p.kind for p in ps] == ["FURRP", "FURTP"]  # never a negated one
+
+# A support stated with its preposition or verb is the target before a bare noun phrase ------
+
+
+@pytest.mark.parametrize(
+    ("text", "target"),
+    [
+        ("oh the mug, the bed's unmade, sorry, it's on the nightstand", "on the nightstand"),
+        ("the fork, the settee's a mess, anyway it's on the long table", "on the long table"),
+        (
+            "the glasses case, the armchair's new by the way, it is on the little table",
+            "on the little table",
+        ),
+        ("the laptop, the desk", "the desk"),  # a bare noun phrase alone is still the target
+    ],
+)
+def test_a_stated_support_wins_over_a_bare_noun_phrase(text, target):
+    assert targets(text) == [target]
