@@ -12,8 +12,24 @@ from __future__ import annotations
 
 from typing import Any
 
+from scenarios.corpus import gold as G
 from scenarios.corpus import truth as T
-from scenarios.corpus.generate import OBJ, Generator, Part
+from scenarios.corpus.assembly import OBJ, Part
+from scenarios.corpus.generator import Generator
+from shared.schema import Pose
+
+
+def _cond(
+    rid: str, sid: str | None, ins: str, lm: str, age: str | None = None, ad: str | None = None
+) -> dict[str, Any]:
+    return {
+        "id": rid,
+        "scenario": sid,
+        "instruction": ins,
+        "landmark": lm,
+        "age": age,
+        "addressee": ad,
+    }
 
 
 def _mv(text: str, ctype: str) -> Part:
@@ -22,7 +38,7 @@ def _mv(text: str, ctype: str) -> Part:
 
 def _glasses_how(
     g: Generator, first: list[Part], tail: str, landmark: str
-) -> tuple[list[Part], T.Pose]:
+) -> tuple[list[Part], Pose]:
     """'... Go forward and turn right and you'll find the glasses case[ on the table[ ...]]'."""
     furn = g.w.furniture_by_id("end_table")
     moves = [
@@ -53,7 +69,7 @@ def _glasses_how(
                 "next to the couch",
                 "FURRP",
                 parent="furtp",
-                meaning=g.furniture_meaning(
+                meaning=G.furniture_meaning(
                     "paper", furn, "next_to", couch, "couch", "intrinsic", end
                 ),
             ),
@@ -66,7 +82,7 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
 
     # Figure 1 (section III.D): a static description, judged from the living-room entry.
     sofa, couch = g.w.furniture_by_id("sofa_table"), g.w.furniture_by_id("couch")
-    entry = T.entry_pose(g.w, "living_room")
+    entry = g.w.entry_pose("living_room")
     parts = [
         Part(f"{OBJ} is in", "OBTP", key="obtp", meaning={"kind": "object"}),
         Part(" "),
@@ -96,29 +112,20 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
             "to the right side",
             "IRMRP",
             parent="furtp",
-            meaning=g.viewer_meaning("paper-fig1", sofa, "right", entry),
+            meaning=G.viewer_meaning("paper-fig1", sofa, "right", entry),
         ),
         Part(" "),
         Part(
             "behind the couch",
             "FURRP",
             parent="furtp",
-            meaning=g.furniture_meaning(
+            meaning=G.furniture_meaning(
                 "paper-fig1", sofa, "behind", couch, "couch", "intrinsic", entry
             ),
         ),
     ]
-    r = g.make_record(
-        "paper-fig1",
-        "fork",
-        "where",
-        "path",
-        None,
-        None,
-        parts,
-        "the fork",
-        None,
-        sentence_case=False,
+    r = G.make_record(
+        g.w, _cond("paper-fig1", "fork", "where", "path"), parts, "the fork", None, False
     )
     r["rdt_first_node"] = ["ROBOT", "right", "table"]
     r["source"] = "paper, Figure 1 and section III.D"
@@ -127,13 +134,9 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
     # Section II.A: the glasses case, How-Robot, younger and older adults, three landmarks.
     younger = [_mv("walk straight", "ORMRP"), Part(" and "), _mv("take a right", "ORMRP")]
     parts, end = _glasses_how(g, younger, "", "none")
-    r = g.make_record(
-        "paper-younger-how-robot",
-        "glasses_case",
-        "how",
-        "none",
-        "younger",
-        "robot",
+    r = G.make_record(
+        g.w,
+        _cond("paper-younger-how-robot", "glasses_case", "how", "none", "younger", "robot"),
         parts,
         "the glasses case",
         end,
@@ -151,8 +154,12 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
         ),
     ):
         parts, end = _glasses_how(g, [_mv("take a right through the door", "ORMRP")], ".", lm)
-        r = g.make_record(
-            rid, "glasses_case", "how", lm, "older", "robot", parts, "the glasses case", end
+        r = G.make_record(
+            g.w,
+            _cond(rid, "glasses_case", "how", lm, "older", "robot"),
+            parts,
+            "the glasses case",
+            end,
         )
         r["source"] = src
         out.append(r)
@@ -168,7 +175,7 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
     ]
     end = g.walk_moves("paper-withheld", [p.text for p in moves if p.type])
     parts = [*moves, Part("you'll find the target", "OBTP", meaning={"kind": "object"}), Part(".")]
-    r = g.make_record("paper-withheld", None, "how", "none", None, None, parts, "", end)
+    r = G.make_record(g.w, _cond("paper-withheld", None, "how", "none"), parts, "", end)
     r["source"] = (
         "paper, section II.A: the form a description takes when the target object is withheld"
     )

@@ -47,6 +47,26 @@ moves:
     younger:
       robot: ["take a {side}|into the {room}", "turn {side}|into the {room}"]
       human: ["turn to your {side}|into the {room}", "take a {side}|into the {room}"]
+  # walking up to a door in a room that is no hallway (the next move turns to it)
+  straight:
+    older:
+      robot: ["go straight", "go straight ahead"]
+      human: ["go straight ahead", "walk straight ahead"]
+    younger:
+      robot: ["walk straight", "go straight"]
+      human: ["walk straight ahead", "keep walking straight"]
+  # a door straight ahead, walked through
+  through:
+    older:
+      robot: ["go through the door ahead", "go straight through the door"]
+      human: ["go through the door in front of you", "go straight through the door"]
+    younger:
+      robot: ["walk straight through the door", "go through the door ahead"]
+      human: ["walk straight through the door", "go through the door in front of you"]
+  # facing the way first (a door behind the robot, or off its way)
+  turn_around:
+    robot: ["turn around"]
+    human: ["turn around", "turn all the way around"]
   # inside the room: age-invariant (both of the paper's examples say "Go forward and turn right")
   forward:
     robot: ["go forward", "go straight", "keep going straight"]
@@ -62,8 +82,12 @@ moves:
     robot: ["turn {side}", "take a {side}"]
     human: ["turn to your {side}", "make a {side} turn", "turn {side}"]
 
-# How the clauses are joined, by number of moves; {0}.. are moves, {goal} the goal clause.
+# How the clauses are joined, by number of moves; {0}.. are moves, {goal} the goal clause;
+# "any": for other numbers, {moves} is "{0}, {1}, ..., then {n-1}".
 how_patterns:
+  1: ["{0} and {goal}.", "{0}, and {goal}."]
+  2: ["{0} and {1}, and {goal}.", "{0}, then {1}, and {goal}."]
+  any: ["{moves}, and {goal}.", "{moves} and {goal}."]
   3: ["{0}. {1} and {2} and {goal}.", "{0}, {1}, then {2}, and {goal}.",
       "{0}. {1}, then {2} and {goal}."]
   4: ["{0} and {1}. {2} and {3} and {goal}.", "{0}, {1}. {2}, {3}, and {goal}.",
@@ -92,6 +116,21 @@ room_side:
   younger:
     robot: ["on the {side}", "to the {side}"]
     human: ["on your {side}", "to your {side}"]
+
+# the room seen from the start when it is neither left nor right (ahead, behind, or the
+# robot is in it already)
+room_side_other:
+  ahead:
+    robot: ["straight ahead", "ahead"]
+    human: ["straight ahead of you", "in front of you"]
+  behind:
+    robot: ["behind", "behind the robot"]
+    human: ["behind you", "at your back"]
+  here:
+    robot: ["where you are", "where the robot is"]
+    human: ["where you are", "right where you are"]
+# names that make a room a hallway ("go down the hall"); other rooms are crossed "straight"
+hall_names: [hallway, hall, corridor, passage, landing]
 
 # Room references that name no furniture. kind viewer = the paper's ROBOT reference, judged
 # from the pose the description takes; kind region = a part of the room seen from there.
@@ -126,6 +165,31 @@ relations:
   right: ["to the right of the {g}", "on the right side of the {g}"]
   next_to: ["next to the {g}", "beside the {g}", "by the {g}"]
   foot_of: ["at the foot of the {g}"]   # a named intrinsic part: never frame-ambiguous
+
+# Only a bed has a foot ("at the foot of the bed": its intrinsic front).
+foot_of_kinds: [bed]
+
+# In-room moves tried, for a home without hand-written scenarios (each walked before use).
+inside_candidates:
+  - [forward, turn left]
+  - [forward, turn right]
+  - [halfway, turn left]
+  - [halfway, turn right]
+  - [few_steps, turn left]
+  - [few_steps, turn right]
+  - [turn left, forward]
+  - [turn right, forward]
+  - [turn left, few_steps]
+  - [turn right, few_steps]
+  - [forward]
+  - [few_steps]
+  - [halfway]
+  - [turn left]
+  - [turn right]
+
+# The hand-written scenarios below are this home's; any other home's are derived from its
+# world file (scenarios/corpus/spec.py).
+home: two_room_home
 
 # Per scenario: object phrases, names of the target furniture, the in-room route options
 # (after the room is entered), and the references. `path` lists, per instruction, the

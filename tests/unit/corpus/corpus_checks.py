@@ -23,6 +23,13 @@ RELATION_WORDS = {
     "near": ("near",),
     "foot_of": ("foot",),
 }
+SIDE_WORDS = {
+    "left": ("left",),
+    "right": ("right",),
+    "ahead": ("ahead", "front"),
+    "behind": ("behind", "back"),
+    "here": ("where", "here"),
+}
 VIEWER_WORDS = {"front": ("front", "ahead"), "left": ("left",), "right": ("right",)}
 
 
@@ -112,7 +119,8 @@ def meaning_problems(record: dict[str, Any], world: World) -> list[str]:
             if m["room"] != room or not any(contains_name(phrase, n) for n in r.names):
                 out.append(f"{phrase!r} does not name the gold room {room}")
         elif kind == "room_side":
-            if m["room"] != room or m["side"] != T.room_side(world, room) or m["side"] not in ws:
+            side = T.room_side(world, room, furn.center_m) if furn else None
+            if m["room"] != room or m["side"] != side or not set(SIDE_WORDS[m["side"]]) & set(ws):
                 out.append(f"{phrase!r}: the {room} is not on the {m['side']}")
         elif kind == "support":
             if m["name"] not in furn.names or not contains_name(phrase, m["name"]):
@@ -127,12 +135,8 @@ def meaning_problems(record: dict[str, Any], world: World) -> list[str]:
                 out.append(f"{phrase!r}: does not name the {ground.id}")
             if not any(w in ws for w in RELATION_WORDS[m["relation"]]):
                 out.append(f"{phrase!r} does not say {m['relation']}")
-            view = T.Pose.of(m["viewpoint"])
-            if m["relation"] == "foot_of":
-                v = T.intrinsic_holds("front", furn, ground)
-                readings = {"intrinsic": v, "relative": v}
-            else:
-                readings = T.furniture_readings(m["relation"], furn, ground, view)
+            view = T.pose_from(m["viewpoint"])
+            readings = T.furniture_readings(m["relation"], furn, ground, view)
             if readings != m["readings"]:
                 out.append(f"{phrase!r}: stored readings {m['readings']} != {readings}")
             meant = m["frame"] if m["relation"] in T.PROJECTIVE else "intrinsic"
@@ -142,12 +146,12 @@ def meaning_problems(record: dict[str, Any], world: World) -> list[str]:
                 frame = m["frame"]
                 ambiguous = ambiguous or readings["intrinsic"] != readings["relative"]
         elif kind == "viewer":
-            if not T.viewer_holds(m["relation"], furn, T.Pose.of(m["viewpoint"])):
+            if not T.viewer_holds(m["relation"], furn, T.pose_from(m["viewpoint"])):
                 out.append(f"{phrase!r}: the {furn.id} is not {m['relation']} of the viewer")
             if not any(w in ws for w in VIEWER_WORDS[m["relation"]]):
                 out.append(f"{phrase!r} does not say {m['relation']}")
         elif kind == "region":
-            if not T.region_holds(m["region"], furn, world.room(room), T.Pose.of(m["viewpoint"])):
+            if not T.region_holds(m["region"], furn, world.room(room), T.pose_from(m["viewpoint"])):
                 out.append(f"{phrase!r}: the {furn.id} is not in the {m['region']} region")
         elif kind == "object":
             s, e = g.get("object_span", (-1, -1))
@@ -197,48 +201,60 @@ def route_problems(record: dict[str, Any], world: World, grid) -> list[str]:
         meanings[(c["type"], c["text"])].get("kind") != "move" for c in moves
     ):
         return ["the move chunks are not the top-level chunks before the object phrase"]
-    if len(moves) < 3:
-        return [f"only {len(moves)} moves: not [Move] + [Direction] + [Move] + [Direction]"]
+    start_room = T.start_room(world)
     try:
-        steps = [s for c in moves for s in T.steps_of(c["text"])]
+        per_move = [T.steps_of(c["text"]) for c in moves]
     except ValueError as exc:
         return [str(exc)]
-    if not any(s.kind == "turn" for s in steps):
-        return ["a route without a turn"]
-    walk = T.walk(steps, world, grid)
+    steps = [s for ss in per_move for s in ss]
+    walk = T.walk(steps, world, grid, goal_room=g["room"])
     if not walk.ok:
         return [f"route not passable: {walk.reason}"]
+    goal_room = g["room"] or walk.rooms[-1]  # a withheld description: where it leads
+    crosses = goal_room != start_room
+    if len(moves) < (2 if crosses else 1):
+        return [f"only {len(moves)} moves for a route from the {start_room}"]
     out = []
     end = walk.final
-    # moves up to the one turning into (or entering) the room are ORMRP, later ones IRMRP
-    entered_at = next(
-        i
-        for i, c in enumerate(moves)
-        if any(s.kind in ("enter", "turn") for s in T.steps_of(c["text"]))
-    )
+    # moves up to the one entering the room (or turning toward the door it then walks
+    # through) are ORMRP, later ones IRMRP; all are IRMRP when the robot starts inside
+    last_out = -1
+    if crosses:
+        k, n = 0, 0
+        for i, ss in enumerate(per_move):
+            n += len(ss)
+            if _in_room(world, walk.poses[n - 1], goal_room):
+                k = i
+                break
+        last_out = k if any(s.kind == "enter" for s in per_move[k]) else k - 1
     for i, c in enumerate(moves):
-        expect = "ORMTP" if c["type"] == "ORMTP" else "ORMRP" if i <= entered_at else "IRMRP"
+        expect = "ORMTP" if c["type"] == "ORMTP" else "ORMRP" if i <= last_out else "IRMRP"
         if c["type"] != expect:
             out.append(f"move {c['text']!r} is {c['type']}, expected {expect}")
-    if walk.rooms[0] != "hallway" or (g["room"] and walk.rooms[-1] != g["room"]):
+    if walk.rooms[0] != start_room or (g["room"] and walk.rooms[-1] != g["room"]):
         out.append(f"the walk passes {walk.rooms}, not into the {g['room']}")
     if (
         g.get("route_end") is None
-        or math.dist((end.x, end.y), g["route_end"][:2]) > 0.05
-        or abs(T.wrap_angle(end.yaw - g["route_end"][2])) > 1e-3
+        or math.dist((end.x_m, end.y_m), g["route_end"][:2]) > 0.05
+        or abs(T.wrap_angle(end.yaw_rad - g["route_end"][2])) > 1e-3
     ):
-        out.append(f"route_end {g.get('route_end')} but the walk ends at {end.as_list()}")
+        out.append(f"route_end {g.get('route_end')} but the walk ends at {T.pose_list(end)}")
     for m in g["meaning"]:
-        if "viewpoint" in m and math.dist(m["viewpoint"][:2], (end.x, end.y)) > 0.05:
+        if "viewpoint" in m and math.dist(m["viewpoint"][:2], (end.x_m, end.y_m)) > 0.05:
             out.append(f"{m['phrase']!r} is judged from {m['viewpoint']}, not the route's end")
     if g["furniture"]:
         furn = world.furniture_by_id(g["furniture"])
         if not T.goal_in_view(end, furn):
             out.append(
-                f"the walk ends at {end.as_list()} without the {furn.id} "
+                f"the walk ends at {T.pose_list(end)} without the {furn.id} "
                 f"within {T.GOAL_RANGE_M} m and {T.GOAL_CONE_DEG} deg"
             )
     return out
+
+
+def _in_room(world: World, pose, room: str) -> bool:
+    r = world.room_at(pose.x_m, pose.y_m)
+    return r is not None and r.id == room
 
 
 def structure_problems(record: dict[str, Any], world: World) -> list[str]:

@@ -17,7 +17,7 @@ from shared.world import load_world
 from tests.unit.corpus.corpus_checks import contains_name, record_problems
 
 WORLD = load_world()
-GRID = T.world_grid(WORLD)
+GRID = T.corpus_grid(WORLD)
 RECORDS = read_jsonl(CORPUS)
 PAPER_RECORDS = read_jsonl(PAPER)
 

@@ -16,14 +16,14 @@ from tests.unit.corpus.corpus_checks import record_problems
 
 W = load_world()
 F = {f.id: f for f in W.furniture}
-GRID = T.world_grid(W)
-DOOR_VIEW = T.entry_pose(W, "living_room")  # (7.9, 4.5) facing east
-BED_VIEW = T.entry_pose(W, "bedroom")  # (4.1, 6.0) facing west
+GRID = T.corpus_grid(W)
+DOOR_VIEW = W.entry_pose("living_room")  # (7.9, 4.5) facing east
+BED_VIEW = W.entry_pose("bedroom")  # (4.1, 6.0) facing west
 
 
 def test_entry_poses_and_room_sides():
-    assert (DOOR_VIEW.x, DOOR_VIEW.y, DOOR_VIEW.yaw) == (7.9, 4.5, 0.0)
-    assert (BED_VIEW.x, BED_VIEW.y) == (4.1, 6.0) and math.isclose(BED_VIEW.yaw, math.pi)
+    assert (DOOR_VIEW.x_m, DOOR_VIEW.y_m, DOOR_VIEW.yaw_rad) == (7.9, 4.5, 0.0)
+    assert (BED_VIEW.x_m, BED_VIEW.y_m) == (4.1, 6.0) and math.isclose(BED_VIEW.yaw_rad, math.pi)
     assert T.room_side(W, "living_room") == "right" and T.room_side(W, "bedroom") == "left"
 
 
@@ -94,15 +94,21 @@ def test_viewer_relations_and_regions():
 @pytest.mark.parametrize(
     "phrase,steps",
     [
-        ("Take a right through the door", [T.Step("turn", "right"), T.Step("enter")]),
-        ("go through the door on your left", [T.Step("turn", "left"), T.Step("enter")]),
-        ("Walk straight down the hall", [T.Step("forward")]),
-        ("go forward all the way to the wall", [T.Step("forward", to_wall=True)]),
-        ("take a couple of steps forward", [T.Step("forward", distance_m=1.0)]),
-        ("walk to the middle of the room", [T.Step("halfway")]),
-        ("go halfway into the room", [T.Step("halfway")]),  # no door is entered
-        ("turn to your right", [T.Step("turn", "right")]),
-        ("into the living room", [T.Step("enter")]),
+        (
+            "Take a right through the door",
+            [T.Step(kind="turn", side="right"), T.Step(kind="enter")],
+        ),
+        (
+            "go through the door on your left",
+            [T.Step(kind="turn", side="left"), T.Step(kind="enter")],
+        ),
+        ("Walk straight down the hall", [T.Step(kind="forward")]),
+        ("go forward all the way to the wall", [T.Step(kind="forward", to_wall=True)]),
+        ("take a couple of steps forward", [T.Step(kind="forward", distance_m=1.0)]),
+        ("walk to the middle of the room", [T.Step(kind="halfway")]),
+        ("go halfway into the room", [T.Step(kind="halfway")]),  # no door is entered
+        ("turn to your right", [T.Step(kind="turn", side="right")]),
+        ("into the living room", [T.Step(kind="enter")]),
     ],
 )
 def test_move_phrases(phrase, steps):
@@ -126,9 +132,11 @@ def test_the_papers_glasses_case_routes():
     ):
         w = walk(*route)
         assert w.ok, w.reason
-        assert w.rooms == ["hallway", "living_room"]
+        assert w.rooms == ("hallway", "living_room")
         end = w.final
-        assert math.isclose(end.x, 11.75, abs_tol=0.05) and math.isclose(end.y, 4.5, abs_tol=1e-6)
+        assert math.isclose(end.x_m, 11.75, abs_tol=0.05) and math.isclose(
+            end.y_m, 4.5, abs_tol=1e-6
+        )
         assert T.goal_in_view(end, F["end_table"]) and not T.goal_in_view(end, F["side_table"])
 
 
@@ -161,7 +169,7 @@ def test_the_grid_holds_the_outer_walls():
 
 
 def _meaning(**kw):
-    return {"kind": "furniture", "frame": "intrinsic", "viewpoint": DOOR_VIEW.as_list(), **kw}
+    return {"kind": "furniture", "frame": "intrinsic", "viewpoint": T.pose_list(DOOR_VIEW), **kw}
 
 
 def test_referents_are_every_item_the_whole_description_fits():
@@ -174,7 +182,7 @@ def test_referents_are_every_item_the_whole_description_fits():
         "end_table",
     ]
     # both nightstands are beside the bed: its truth conditions cannot choose
-    beside_bed = _meaning(relation="next_to", ground="bed", viewpoint=BED_VIEW.as_list())
+    beside_bed = _meaning(relation="next_to", ground="bed", viewpoint=T.pose_list(BED_VIEW))
     assert T.referents([beside_bed], W, "bedroom") == ["nightstand_north", "nightstand_south"]
     # a support name narrows the items; a region narrows them further
     bedside = {"kind": "support", "name": "bedside table"}
@@ -182,7 +190,7 @@ def test_referents_are_every_item_the_whole_description_fits():
         "kind": "region",
         "region": "far_wall",
         "room": "living_room",
-        "viewpoint": DOOR_VIEW.as_list(),
+        "viewpoint": T.pose_list(DOOR_VIEW),
     }
     assert T.referents([{"kind": "support", "name": "desk"}], W, "bedroom") == ["desk"]
     assert set(T.referents([bedside], W, "bedroom")) == {"nightstand_north", "nightstand_south"}
