@@ -14,6 +14,7 @@ from typing import Any
 from scenarios.corpus.records import chunk
 
 OBJ = "{obj}"
+IS = "{is}"  # the object's copula: "is", or "are" for a plural object ("the keys are")
 TARGET = "the target"
 # a single-word preposition after the copula joins the object phrase ("the fork is in")
 ABSORBED_PREPOSITIONS = {"in", "on", "at", "to", "by", "against", "along"}
@@ -36,6 +37,17 @@ class Part:
     key: str = ""
     parent: str = ""
     meaning: dict[str, Any] | None = None
+
+
+def copula(phrase: str) -> str:
+    """'are' after a plural noun phrase ("the keys", "my glasses"), else 'is'.
+
+    English plural morphology, not a word list: the last word ends in -s but not in -ss,
+    -us or -is ("the glass", "the cactus", "the tennis racket" stay singular), or in -sses.
+    """
+    last = phrase.split()[-1].lower() if phrase.split() else ""
+    plural = last.endswith("sses") or (last.endswith("s") and not last.endswith(("ss", "us", "is")))
+    return "are" if plural else "is"
 
 
 def phrase_and_tail(s: str) -> tuple[str, str]:
@@ -75,7 +87,7 @@ def assemble(
     pos = 0
     obj_span = (-1, -1)
     for p in parts:
-        text = p.text
+        text = p.text.replace(IS, copula(obj))
         if OBJ in text:
             k = text.index(OBJ)
             text = text.replace(OBJ, obj)

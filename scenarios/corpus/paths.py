@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from shared.errors import UnknownRoom
 from shared.geometry import Point
 from shared.schema import Pose
-from shared.world import ENTRY_DEPTH_M, Door, World
+from shared.world import Door, World
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -27,31 +27,8 @@ class DoorPath:
     length_m: float
 
 
-def doors_of(world: World, room_id: str) -> tuple[Door, ...]:
-    """Every door of ``room_id``, in world order."""
-    world.room(room_id)
-    return tuple(d for d in world.doors if room_id in d.between)
-
-
-def other_side(door: Door, room_id: str) -> str:
-    """The room on the far side of ``door`` from ``room_id``."""
-    a, b = door.between
-    return b if a == room_id else a
-
-
-def door_wall(door: Door) -> tuple[str, float]:
-    """(axis, wall coordinate): ``"x"`` for a gap in a north-south wall at x = wall,
-    ``"y"`` for a gap in an east-west wall at y = wall."""
-    axis = getattr(door, "axis", None)
-    if axis is not None:
-        return axis, float(door.wall_m)
-    return "x", float(door.wall_x_m)
-
-
 def entry_pose(world: World, room_id: str, door: Door) -> Pose:
     """Just inside ``room_id`` through ``door``, facing in (the view on walking in)."""
-    if door_wall(door)[0] == "x" and doors_of(world, room_id)[0].id == door.id:
-        return world.entry_pose(room_id)  # the world's own, for a room's first door
     return world.entry_pose(room_id, door.id)
 
 
@@ -61,10 +38,12 @@ def start_pose(world: World) -> Pose:
 
 
 def start_room(world: World, start: Pose | None = None) -> str:
-    p = start or start_pose(world)
-    room = world.room_at(p.x_m, p.y_m)
+    """The room of ``start`` (default: the robot's start pose)."""
+    if start is None:
+        return world.start_room().id
+    room = world.room_at(start.x_m, start.y_m)
     if room is None:
-        raise UnknownRoom(f"({p.x_m:.2f}, {p.y_m:.2f})", [r.id for r in world.rooms])
+        raise UnknownRoom(f"({start.x_m:.2f}, {start.y_m:.2f})", [r.id for r in world.rooms])
     return room.id
 
 
@@ -98,11 +77,11 @@ def door_path(
         if key in done:
             continue
         done.add(key)
-        for d in doors_of(world, room):
+        for d in world.doors_of(room):
             if d.id in ids:
                 continue
             order += 1
-            nxt = other_side(d, room)
+            nxt = d.other(room)
             heapq.heappush(
                 heap, (cost + math.dist(at, d.center), order, nxt, (*ids, d.id), d.center)
             )
@@ -111,8 +90,5 @@ def door_path(
     doors = tuple(by_id[i] for i in best[1])
     rooms = [first]
     for d in doors:
-        rooms.append(other_side(d, rooms[-1]))
+        rooms.append(d.other(rooms[-1]))
     return DoorPath(rooms=tuple(rooms), doors=doors, length_m=best[0])
-
-
-__all__ = ["ENTRY_DEPTH_M", "DoorPath", "door_path", "door_wall", "doors_of", "entry_pose"]

@@ -18,13 +18,22 @@ from typing import TYPE_CHECKING, Any
 
 from scenarios.corpus import truth as T
 from scenarios.corpus.assembly import TemplateError
-from scenarios.corpus.walk import Blocked, Step, Walker
+from scenarios.corpus.walk import ORDINAL_WORDS, Blocked, Step, Walker
 from shared.world import Door
 
 if TYPE_CHECKING:
     from scenarios.corpus.generator import Generator
 
-OUTSIDE_MOVES = ("hall", "straight", "turn_enter", "turn_hall", "turn_into", "through", "orient")
+OUTSIDE_MOVES = (
+    "hall",
+    "straight",
+    "turn_enter",
+    "turn_enter_nth",
+    "turn_hall",
+    "turn_into",
+    "through",
+    "orient",
+)
 INSIDE_MOVES = ("forward", "halfway", "few_steps", "turn")
 # what a move starts with, for the move before it (a "go forward" before a turn seeks doors)
 _FIRST_STEP = {
@@ -35,13 +44,15 @@ _FIRST_STEP = {
     "halfway": "halfway",
     "through": "enter",
     "turn_enter": "turn",
+    "turn_enter_nth": "turn",
     "turn_hall": "turn",
     "turn_into": "turn",
     "turn": "turn",
     "orient": "turn",
 }
 
-Move = tuple[str, str, int]  # (kind, side, index among the inside moves; 0 outside)
+# (kind, side, index among the inside moves; outside 0, or which door on that side)
+Move = tuple[str, str, int]
 
 
 def parse_inside(sid: str, inside: list[str]) -> list[Move]:
@@ -80,15 +91,18 @@ class RouteMaker:
         pool, key = self.pool(kind, side, index)
         ordered = self.g.choices(pool, self.sid, *key, rid=self.rid)
         name = self.g.room_name(self.room)
-        return [p.format(side=side, room=name) for p in ordered]
+        nth = ORDINAL_WORDS.get(index, "") if kind == "turn_enter_nth" else ""
+        return [p.format(side=side, room=name, nth=nth) for p in ordered]
 
     # --- walking --------------------------------------------------------------------------
     @staticmethod
     def _stub(move: Move | None) -> Step | None:
         if move is None:
             return None
-        kind, side, _ = move
-        return Step(kind=_FIRST_STEP[kind], side=side if _FIRST_STEP[kind] == "turn" else "")
+        kind, side, index = move
+        if _FIRST_STEP[kind] != "turn":
+            return Step(kind=_FIRST_STEP[kind])
+        return Step(kind="turn", side=side, ordinal=index if kind == "turn_enter_nth" else 1)
 
     def _try(self, w: Walker, moves: list[Move], after: Move | None) -> list[str] | None:
         """Walk ``moves`` on ``w`` (in place), choosing a true phrase for each; their
@@ -127,8 +141,15 @@ class RouteMaker:
             if side == "ahead" and trial.door_in_front() is door:
                 out.append([*pre, ("through", "", 0)])
             elif side in ("left", "right"):
+                order = [d.id for _, d in trial.side_doors(side)]
+                if door.id not in order:
+                    continue  # in the wall ahead: a turn first makes it a side door
                 walk_up: Move = (self._door_kind(trial), "", 0)
-                if last and self.age == "younger":
+                nth = order.index(door.id) + 1
+                if nth > 1:  # "take the second door on your left"
+                    take_nth: Move = ("turn_enter_nth", side, nth)
+                    out += [[*pre, walk_up, take_nth], [*pre, take_nth]]
+                elif last and self.age == "younger":
                     take: Move = ("turn_hall" if walks_in else "turn_into", side, 0)
                     out += [[*pre, walk_up, take], [*pre, take]]
                 elif self.age == "older" and self.ad == "robot":

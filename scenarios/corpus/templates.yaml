@@ -31,6 +31,14 @@ moves:
     younger:
       robot: ["go through the door on the {side}"]
       human: ["go through the door on your {side}"]
+  # the same, past doors nearer on that side ({nth}: second, third, ...)
+  turn_enter_nth:
+    older:
+      robot: ["take the {nth} door on the {side}"]
+      human: ["take the {nth} door on your {side}", "go through the {nth} door on your {side}"]
+    younger:
+      robot: ["go through the {nth} door on the {side}"]
+      human: ["go through the {nth} door on your {side}"]
   # turning toward the room without naming the door (the next move walks in)
   turn_hall:
     older:

@@ -12,7 +12,7 @@ One import for the generator and the checks; the conditions live in three module
 
 from __future__ import annotations
 
-from scenarios.corpus.paths import door_path, doors_of, entry_pose, start_pose, start_room
+from scenarios.corpus.paths import door_path, entry_pose, start_pose, start_room
 from scenarios.corpus.regions import (
     CORNER_RADIUS_M,
     FIGURE_KINDS,
@@ -81,7 +81,6 @@ __all__ = [
     "box_gap",
     "corpus_grid",
     "door_path",
-    "doors_of",
     "entry_pose",
     "figure_holds",
     "frame_free_holds",

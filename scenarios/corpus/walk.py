@@ -13,12 +13,15 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
 
-from scenarios.corpus.paths import door_wall
+import yaml
+
 from shared.geometry import pose_of, wrap_angle
 from shared.occupancy import OccupancyGrid, world_grid
 from shared.schema import Pose
-from shared.world import ENTRY_DEPTH_M, World
+from shared.world import ENTRY_DEPTH_M, Door, World
 
 FEW_STEPS_M = 1.0  # "a few steps", "a little" (the reasoner's phrase dictionary agrees)
 MIN_ADVANCE_M = 0.3  # a "go forward" that cannot move this far is false
@@ -29,29 +32,24 @@ SIDE_OFFSET_M = 0.3  # a door nearer the heading line is ahead, not on a side
 MAX_RUN_M = 20.0
 
 _WORD = re.compile(r"[a-z]+")
-TURN_SIDES = ("left", "right")
-ENTER_WORDS = {"through", "into", "enter", "door", "doorway", "inside"}
-FORWARD_WORDS = {
-    "forward",
-    "straight",
-    "ahead",
-    "down",
-    "continue",
-    "keep",
-    "walk",
-    "go",
-    "head",
-    "proceed",
-    "move",
-}
-FEW_STEPS = (
-    "a few steps",
-    "a couple of steps",
-    "a couple steps",
-    "a little",
-    "a bit",
-    "a step or two",
-)
+WORDS_FILE = Path(__file__).resolve().parent / "walk_words.yaml"
+
+
+def _load_words(path: Path = WORDS_FILE) -> dict[str, Any]:
+    with open(path, encoding="utf-8") as f:
+        data = yaml.safe_load(f)
+    if not isinstance(data, dict) or data.get("format") != "fetch-corpus-walk-words/1":
+        raise ValueError(f"{path}: not a fetch-corpus-walk-words/1 file")
+    return data
+
+
+WORDS = _load_words()
+TURN_SIDES = tuple(WORDS["turn_sides"])
+ENTER_WORDS = frozenset(WORDS["enter"])
+FORWARD_WORDS = frozenset(WORDS["forward"])
+FEW_STEPS = tuple(WORDS["few_steps"])
+ORDINALS: dict[str, int] = dict(WORDS["ordinals"])
+ORDINAL_WORDS = {n: w for w, n in ORDINALS.items()}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -62,6 +60,7 @@ class Step:
 
     kind: str
     side: str = ""
+    ordinal: int = 1  # a turn to the second door on that side, ...
     distance_m: float | None = None
     to_wall: bool = False  # "go forward to the wall": what stops the robot must be a wall
 
@@ -78,19 +77,21 @@ def steps_of(move: str) -> list[Step]:
     low = move.lower()
     ws = _WORD.findall(low)
     sides = [s for s in TURN_SIDES if s in ws]
-    if "around" in ws and ("turn" in ws or "about" in ws):
+    around = WORDS["around"]
+    if around["word"] in ws and any(w in ws for w in around["with"]):
         sides.append("around")
     if len(sides) > 1:
         raise ValueError(f"two turn directions in {move!r}")
-    steps = [Step(kind="turn", side=sides[0])] if sides else []
-    if "halfway" in ws or "middle" in ws:  # "go halfway into the room" enters no door
+    nth = [ORDINALS[w] for w in ws if w in ORDINALS]
+    steps = [Step(kind="turn", side=sides[0], ordinal=nth[0] if nth else 1)] if sides else []
+    if any(w in ws for w in WORDS["halfway"]):  # "go halfway into the room" enters no door
         steps.append(Step(kind="halfway"))
     elif any(w in ENTER_WORDS for w in ws):
         steps.append(Step(kind="enter"))
     elif any(p in low for p in FEW_STEPS):
         steps.append(Step(kind="forward", distance_m=FEW_STEPS_M))
     elif not sides and any(w in FORWARD_WORDS for w in ws):
-        steps.append(Step(kind="forward", to_wall="wall" in ws))
+        steps.append(Step(kind="forward", to_wall=WORDS["to_wall"] in ws))
     if not steps:
         raise ValueError(f"no move in {move!r}")
     return steps
@@ -198,28 +199,41 @@ class Walker:
             d += SAMPLE_M
         return d
 
-    def door_ahead(self, side: str) -> float | None:
-        """Distance ahead to the centre line of the nearest door on ``side`` (None if none)."""
+    def doors_here(self) -> tuple[Door, ...]:
+        """The doors of the room the robot is in."""
+        room = self.room()
+        return self.world.doors_of(room) if room else ()
+
+    def side_doors(self, side: str) -> list[tuple[float, Door]]:
+        """(distance ahead to its centre line, door) of each door of this room in a wall
+        alongside the robot on ``side``, nearest first."""
         hx, hy = self.heading()
-        best = None
-        for door in self.world.doors:
+        out = []
+        for door in self.doors_here():
+            alongside = abs(hy) > 0.5 if door.axis == "x" else abs(hx) > 0.5
             dx, dy = door.center[0] - self.pose.x_m, door.center[1] - self.pose.y_m
             along = dx * hx + dy * hy
             lateral = dx * -hy + dy * hx  # > 0: on the left
-            if along < -0.05 or (lateral > 0) != (side == "left") or abs(lateral) < SIDE_OFFSET_M:
+            if not alongside or along < -0.05 or abs(lateral) < SIDE_OFFSET_M:
                 continue
-            if best is None or along < best:
-                best = max(along, 0.0)
-        return best
+            if (lateral > 0) == (side == "left"):
+                out.append((max(along, 0.0), door))
+        return sorted(out, key=lambda t: t[0])
+
+    def door_ahead(self, side: str, ordinal: int = 1) -> float | None:
+        """Distance ahead to the centre line of the ``ordinal``-th door on ``side`` (None
+        if there is none)."""
+        doors = self.side_doors(side)
+        return doors[ordinal - 1][0] if len(doors) >= ordinal else None
 
     def door_in_front(self):
-        """The nearest door straight ahead that the robot fits through (None if none)."""
+        """The nearest door of this room straight ahead that the robot fits through."""
         hx, hy = self.heading()
         best = None
-        for door in self.world.doors:
+        for door in self.doors_here():
             dx, dy = door.center[0] - self.pose.x_m, door.center[1] - self.pose.y_m
             along, lateral = dx * hx + dy * hy, dx * -hy + dy * hx
-            across = abs(hx) > 0.5 if door_wall(door)[0] == "x" else abs(hy) > 0.5
+            across = abs(hx) > 0.5 if door.axis == "x" else abs(hy) > 0.5
             fits = across and along > 0.0 and abs(lateral) <= door.width_m / 2 - 0.2
             if fits and (best is None or along < best[0]):
                 best = (along, door)
@@ -241,9 +255,9 @@ class Walker:
             self.advance(d)
         elif s.kind == "turn":
             if s.side != "around" and self.seeking() and nxt is not None and nxt.kind == "enter":
-                d = self.door_ahead(s.side)
+                d = self.door_ahead(s.side, s.ordinal)
                 if d is None:
-                    raise Blocked(f"step {i + 1}: no door on the {s.side} ahead")
+                    raise Blocked(f"step {i + 1}: no door {s.ordinal} on the {s.side} ahead")
                 if d > 0.01:
                     self.advance(d)
             turn = {"left": math.pi / 2, "right": -math.pi / 2, "around": math.pi}[s.side]
@@ -256,8 +270,10 @@ class Walker:
                     f"({self.pose.x_m:.2f}, {self.pose.y_m:.2f})"
                 )
             hx, hy = self.heading()
-            axis, wall = door_wall(door)
-            to_wall = (wall - self.pose.x_m) / hx if axis == "x" else (wall - self.pose.y_m) / hy
+            if door.axis == "x":
+                to_wall = (door.wall_m - self.pose.x_m) / hx
+            else:
+                to_wall = (door.wall_m - self.pose.y_m) / hy
             self.advance(to_wall + ENTRY_DEPTH_M)
         else:
             raise ValueError(f"unknown step {s.kind!r}")
@@ -268,7 +284,7 @@ class Walker:
             return
         d = None
         if self.seeking() and nxt is not None and nxt.kind == "turn" and nxt.side != "around":
-            d = self.door_ahead(nxt.side)
+            d = self.door_ahead(nxt.side, nxt.ordinal)
         if d is None:
             d = self.free_run()
             if s.to_wall:

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 from scenarios.corpus import truth as T
 from scenarios.corpus.assembly import (
     ABSORBED_PREPOSITIONS,
+    IS,
     OBJ,
     Part,
     TemplateError,
@@ -70,7 +71,7 @@ def where_parts(
     room_m = {"kind": "room", "room": room}
     if pattern in ("obtp_first", "look", "figure1"):
         parts = [
-            Part(f"{OBJ} is in", "OBTP", key="obtp", meaning=obj),
+            Part(f"{OBJ} {IS} in", "OBTP", key="obtp", meaning=obj),
             Part(" "),
             Part(f"the {rname}", "ORMTP", key="ormtp", meaning=room_m),
             Part(" "),
@@ -89,9 +90,9 @@ def where_parts(
     elif pattern == "room_first":
         first = rest[0]
         word, _, after = first.text.partition(" ")
-        obtp = f"{OBJ} is"
+        obtp = f"{OBJ} {IS}"
         if word in ABSORBED_PREPOSITIONS and after:
-            obtp, first.text = f"{OBJ} is {word}", after
+            obtp, first.text = f"{OBJ} {IS} {word}", after
         parts = [
             Part(f"in the {rname}", "ORMTP", key="ormtp", meaning=room_m),
             Part(" "),
