@@ -1,23 +1,32 @@
-"""Noisy variants of the template corpus, in the style of real speech.
+"""Noisy variants of the template corpus, in the style of typed and transcribed speech.
 
 ``python -m scenarios.corpus.perturb`` reads ``fetch_corpus.jsonl`` and writes
 ``fetch_corpus_noisy.jsonl``: one variant per record (id suffix ``-noisy``, ``source_id`` the
 clean record), the same schema, and ``noise`` listing what was done. Deterministic: each
 record's noise comes from ``random.Random`` seeded with the seed and the record id.
 
-The noise (each with its own probability; every record gets at least one kind):
-contractions ("you will" -> "you'll", "the fork is" -> "the fork's"), one mild misspelling of
-a content word of five letters or more (one edit, never the first letter; not in every
-record), repeated words and false starts ("the, the table", "go- go forward"), fillers
-("um", "uh", "you know", "I think", "like"), dropped punctuation, lower case, and a few in
-ALL CAPS.
+The noise (each with its own probability; every record gets at least one kind; the words
+it draws on are in ``noise_words.yaml``):
+
+- **speech recognition**: a word heard as another that sounds the same or nearly so
+  ("to" -> "too"/"two", "right" -> "write", "couch" -> "coach"), and short words dropped
+  ("go down hall", "take right");
+- **typing**: typos at any position of any word of three letters or more, the first letter
+  included (a neighbouring key, a letter dropped, doubled, two letters swapped, a letter
+  inserted), one or two per record in about half of them; a missing space between two
+  words ("thetable");
+- **speech**: contractions ("you will" -> "you'll", "the fork is" -> "the fork's"),
+  repeated words and false starts ("the, the table", "go- go forward"), fillers ("um",
+  "uh", "you know", "I think", "like");
+- **transcript form**: dropped punctuation, lower case, and a few in ALL CAPS.
 
 The gold follows the text: every edit moves the spans after it. Noise inserted between two
 words of a chunk lies inside its span ("on the, the table", "on um the table"); noise
 inserted where a chunk begins or ends lies outside it, be it a filler ("um, the fork is in")
 or the abandoned first copy of a false start ("go- go forward": the move is "go forward").
-A contraction or misspelling inside a chunk changes the chunk's text and length.
-The withheld text is the noisy text with the (noisy) object phrase replaced by "the target".
+A word dropped, respelt or misheard inside a chunk changes the chunk's text and length; no
+edit joins or splits words across a chunk's edge. The withheld text is the noisy text with
+the (noisy) object phrase replaced by "the target".
 """
 
 from __future__ import annotations
@@ -30,76 +39,30 @@ from copy import deepcopy
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from scenarios.corpus.records import CORPUS, NOISY, preorder, read_jsonl, write_jsonl
 
-SEED = "fetch-noise/1"
-FILLERS = ["um", "uh", "you know", "I think", "like", "um,", "uh,", "you know,"]
-REPEATABLE = {
-    "the",
-    "go",
-    "on",
-    "to",
-    "turn",
-    "take",
-    "in",
-    "walk",
-    "a",
-    "and",
-    "is",
-    "it",
-    "you",
-    "then",
-    "left",
-    "right",
-}
-CONTRACTIONS = [
-    (r"\byou will\b", "you'll"),
-    (r"\bYou will\b", "You'll"),
-    (r"\bit is\b", "it's"),
-    (r"\byou are\b", "you're"),
-    (r"\bthere is\b", "there's"),
-]
-NOT_MISSPELLED = {
-    "should",
-    "would",
-    "could",
-    "about",
-    "there",
-    "where",
-    "which",
-    "their",
-    "after",
-    "until",
-    "target",
-}
-KEYBOARD_NEIGHBOURS = {
-    "a": "qs",
-    "b": "vn",
-    "c": "xv",
-    "d": "sf",
-    "e": "wr",
-    "f": "dg",
-    "g": "fh",
-    "h": "gj",
-    "i": "uo",
-    "j": "hk",
-    "k": "jl",
-    "l": "k",
-    "m": "n",
-    "n": "bm",
-    "o": "ip",
-    "p": "o",
-    "q": "w",
-    "r": "et",
-    "s": "ad",
-    "t": "ry",
-    "u": "yi",
-    "v": "cb",
-    "w": "qe",
-    "x": "zc",
-    "y": "tu",
-    "z": "x",
-}
+SEED = "fetch-noise/2"
+WORDS_FILE = Path(__file__).resolve().parent / "noise_words.yaml"
+
+
+def load_words(path: Path = WORDS_FILE) -> dict[str, Any]:
+    with open(path, encoding="utf-8") as f:
+        data = yaml.safe_load(f)
+    if not isinstance(data, dict) or data.get("format") != "fetch-corpus-noise/1":
+        raise ValueError(f"{path}: not a fetch-corpus-noise/1 file")
+    return data
+
+
+WORDS = load_words()
+FILLERS: list[str] = WORDS["fillers"]
+REPEATABLE = set(WORDS["repeatable"])
+CONTRACTIONS: list[tuple[str, str]] = [tuple(c) for c in WORDS["contractions"]]
+HOMOPHONES: dict[str, list[str]] = {str(k): v for k, v in WORDS["homophones"].items()}
+DROPPABLE = set(WORDS["droppable"])
+KEYBOARD_NEIGHBOURS: dict[str, str] = WORDS["keyboard_neighbours"]
+TYPO_KINDS = ("neighbour", "drop", "double", "swap", "insert")
 _WORD = re.compile(r"[A-Za-z]+(?:'[A-Za-z]+)?")
 
 
@@ -140,18 +103,35 @@ def _words(text: str) -> list[re.Match[str]]:
     return list(_WORD.finditer(text))
 
 
-def _misspell(word: str, rng: random.Random) -> str:
-    i = rng.randrange(1, len(word) - 1)  # never the first letter, nor past the end
-    kind = rng.choice(["drop", "double", "swap", "neighbour"])
+def _case_like(model: str, new: str) -> str:
+    if model.isupper() and len(model) > 1:
+        return new.upper()
+    if model[:1].isupper():
+        return new[:1].upper() + new[1:]
+    return new
+
+
+def typo(word: str, rng: random.Random) -> str:
+    """One typing slip anywhere in ``word``, the first letter included."""
+    i = rng.randrange(len(word))
+    kind = rng.choice(TYPO_KINDS)
+    c = word[i]
+    near = KEYBOARD_NEIGHBOURS.get(c.lower(), "e")
     if kind == "drop":
         return word[:i] + word[i + 1 :]
     if kind == "double":
-        return word[:i] + word[i] + word[i:]
-    if kind == "swap" and word[i] != word[i + 1]:
-        return word[:i] + word[i + 1] + word[i] + word[i + 2 :]
-    c = word[i].lower()
-    sub = rng.choice(KEYBOARD_NEIGHBOURS.get(c, "e"))
-    return word[:i] + (sub.upper() if word[i].isupper() else sub) + word[i + 1 :]
+        return word[:i] + c + word[i:]
+    if kind == "swap":
+        j = i + 1 if i + 1 < len(word) else i - 1
+        a, b = sorted((i, j))
+        if word[a] != word[b]:
+            return word[:a] + word[b] + word[a] + word[b + 1 :]
+        kind = "neighbour"
+    sub = rng.choice(near)
+    sub = sub.upper() if c.isupper() else sub
+    if kind == "insert":
+        return word[:i] + sub + word[i:]
+    return word[:i] + sub + word[i + 1 :]
 
 
 def perturb_record(record: dict[str, Any], seed: str = SEED) -> dict[str, Any]:
@@ -194,8 +174,7 @@ def perturb_record(record: dict[str, Any], seed: str = SEED) -> dict[str, Any]:
     return out
 
 
-def _apply_noise(sp: Spans, rng: random.Random, noise: list[str], obj: list[int]) -> None:
-    # contractions: "you will" -> "you'll", the object's copula "the fork is" -> "the fork's"
+def _contractions(sp: Spans, rng: random.Random, noise: list[str], obj: list[int]) -> None:
     for pattern, short in CONTRACTIONS:
         for m in reversed(list(re.finditer(pattern, sp.text))):
             if rng.random() < 0.7 and not sp.straddles(m.start(), m.end() - m.start()):
@@ -205,22 +184,69 @@ def _apply_noise(sp: Spans, rng: random.Random, noise: list[str], obj: list[int]
     if m and rng.random() < 0.5 and not sp.straddles(obj[1], 3):
         sp.edit(obj[1], 3, "'s")
         noise.append("contraction: <object> is -> <object>'s")
-    # one mild misspelling, in about a third of the records
-    if rng.random() < 0.35:
-        cands = [
-            w
-            for w in _words(sp.text)
-            if len(w.group(0)) >= 5
-            and w.group(0).isalpha()
-            and w.group(0).lower() not in NOT_MISSPELLED
-        ]
+
+
+def _misheard(sp: Spans, rng: random.Random, noise: list[str]) -> None:
+    """Speech recognition: homophones and near-homophones, and short words dropped."""
+    heard = 0
+    for w in reversed(_words(sp.text)):
+        options = HOMOPHONES.get(w.group(0).lower())
+        if options and heard < 2 and rng.random() < 0.045:
+            new = _case_like(w.group(0), rng.choice(options))
+            sp.edit(w.start(), len(w.group(0)), new)
+            noise.append(f"misheard: {w.group(0)} -> {new}")
+            heard += 1
+    if rng.random() < 0.3:
+        cands = []
+        for w in _words(sp.text):
+            pos, n = w.start(), len(w.group(0)) + 1  # the word and the space after it
+            if (
+                w.group(0).lower() in DROPPABLE
+                and sp.text[pos + n - 1 : pos + n] == " "
+                and not sp.straddles(pos, n)
+                and not any(pos <= s and e <= pos + n for s, e in sp.spans)
+            ):
+                cands.append(w)
         if cands:
             w = rng.choice(cands)
-            bad = _misspell(w.group(0), rng)
-            sp.edit(w.start(), len(w.group(0)), bad)
-            noise.append(f"misspelling: {w.group(0)} -> {bad}")
+            sp.edit(w.start(), len(w.group(0)) + 1, "")
+            noise.append(f"dropped word: {w.group(0)}")
+
+
+def _typed(sp: Spans, rng: random.Random, noise: list[str]) -> None:
+    """Typing: typos anywhere in a word, and a missing space."""
+    n = 0 if rng.random() < 0.5 else (2 if rng.random() < 0.25 else 1)
+    for _ in range(n):
+        cands = [w for w in _words(sp.text) if len(w.group(0)) >= 3 and w.group(0).isalpha()]
+        if not cands:
+            break
+        w = rng.choice(cands)
+        bad = typo(w.group(0), rng)
+        sp.edit(w.start(), len(w.group(0)), bad)
+        noise.append(f"typo: {w.group(0)} -> {bad}")
+    if rng.random() < 0.2:
+        cands = []
+        ws = _words(sp.text)
+        for a, b in zip(ws, ws[1:], strict=False):
+            pos = a.end()
+            if b.start() != pos + 1 or sp.text[pos] != " ":
+                continue
+            inside = any(s < pos and pos + 1 < e for s, e in sp.spans)
+            at_edge = any(s in (pos, pos + 1) or e in (pos, pos + 1) for s, e in sp.spans)
+            if inside or not at_edge:
+                cands.append((a, b))
+        if cands:
+            a, b = rng.choice(cands)
+            sp.edit(a.end(), 1, "")
+            noise.append(f"missing space: {a.group(0)} {b.group(0)}")
+
+
+def _apply_noise(sp: Spans, rng: random.Random, noise: list[str], obj: list[int]) -> None:
+    _contractions(sp, rng, noise, obj)
+    _misheard(sp, rng, noise)
+    _typed(sp, rng, noise)
     # repeated words and false starts
-    if rng.random() < 0.5:
+    if rng.random() < 0.4:
         cands = [w for w in _words(sp.text) if w.group(0).lower() in REPEATABLE]
         if cands:
             w = rng.choice(cands)
@@ -229,8 +255,7 @@ def _apply_noise(sp: Spans, rng: random.Random, noise: list[str], obj: list[int]
             noise.append(f"repetition: {rep.strip()} {w.group(0)}")
     # fillers: before a word, inside a chunk or between chunks
     for _ in range(rng.choice([0, 0, 1, 1, 2])):
-        ws = _words(sp.text)
-        w = rng.choice(ws)
+        w = rng.choice(_words(sp.text))
         filler = rng.choice(FILLERS)
         sp.edit(w.start(), 0, filler + " ")
         noise.append(f"filler: {filler.strip(',')}")

@@ -6,10 +6,8 @@ import pytest
 
 from scenarios.corpus import perturb
 from scenarios.corpus.records import CORPUS, NOISY, preorder, read_jsonl
-from shared.world import load_world
-from tests.unit.corpus.corpus_checks import span_problems, withheld_problems
+from tests.unit.corpus.corpus_checks import span_problems
 
-WORLD = load_world()
 CLEAN = {r["id"]: r for r in read_jsonl(CORPUS)}
 NOISY_RECORDS = read_jsonl(NOISY)
 
@@ -32,7 +30,17 @@ def test_noisy_gold_spans_cut_the_text_exactly(record):
     g = record["gold"]
     assert span_problems(record["text"], g["chunks"], "text") == []
     assert span_problems(record["withheld"], g["withheld_chunks"], "withheld") == []
-    assert withheld_problems(record, WORLD) == []
+    # the withheld text is the noisy text with the noisy object phrase replaced, exactly
+    # (a name search would trip on misheard furniture: "computer desk" -> "computer disk")
+    s0, e0 = g["object_span"]
+    phrase = record["text"][s0:e0]
+    target = (
+        "THE TARGET"
+        if phrase.isupper()
+        else ("The target" if phrase[:1].isupper() else "the target")
+    )
+    assert record["withheld"] == record["text"][:s0] + target + record["text"][e0:]
+    assert "target" not in phrase.lower()
     src = CLEAN[record["source_id"]]
     shape = [(c["type"], len(c["children"])) for c in preorder(src["gold"]["chunks"])]
     assert [(c["type"], len(c["children"])) for c in preorder(g["chunks"])] == shape
@@ -46,27 +54,59 @@ def test_noisy_gold_spans_cut_the_text_exactly(record):
         assert record[k] == src[k]
 
 
-def test_every_kind_of_noise_occurs_and_misspellings_are_mild():
+def test_every_kind_of_noise_occurs():
     kinds = {}
     for r in NOISY_RECORDS:
         for n in r["noise"]:
             kinds.setdefault(n.split(":")[0], []).append((r, n))
     assert {
         "contraction",
-        "misspelling",
+        "typo",
+        "misheard",
+        "dropped word",
+        "missing space",
         "repetition",
         "filler",
         "punctuation dropped",
         "lower case",
         "all caps",
     } <= set(kinds)
-    with_typo = {r["id"] for r, _ in kinds["misspelling"]}
-    assert 0 < len(with_typo) < 0.7 * len(NOISY_RECORDS)  # not in every record
-    for _, n in kinds["misspelling"]:
-        good, bad = re.fullmatch(r"misspelling: (\w+) -> (\w+)", n).groups()
-        assert len(good) >= 5 and good[0] == bad[0] and one_edit(good, bad), n
+    with_typo = {r["id"] for r, _ in kinds["typo"]}
+    assert 0 < len(with_typo) < 0.8 * len(NOISY_RECORDS)  # not in every record
     fillers = {n.split(": ")[1] for _, n in kinds["filler"]}
     assert {"um", "uh", "you know", "I think", "like"} <= fillers
+    for _, n in kinds["misheard"]:
+        heard, said = re.fullmatch(r"misheard: (\S+) -> (.+)", n).groups()
+        assert said.lower() in perturb.HOMOPHONES[heard.lower()], n
+
+
+def test_typos_fall_anywhere_in_a_word_the_first_letter_too():
+    typos = [
+        re.fullmatch(r"typo: (\w+) -> (\w+)", n).groups()
+        for r in NOISY_RECORDS
+        for n in r["noise"]
+        if n.startswith("typo")
+    ]
+    assert all(one_edit(good, bad) for good, bad in typos), typos
+    assert any(good[0] != bad[0] for good, bad in typos)  # the first letter is not spared
+    assert any(len(good) <= 4 for good, _ in typos)  # nor are short words
+
+
+def test_the_typo_kinds_and_their_determinism():
+    import random
+
+    word = "forward"
+    seen = {}
+    for k in range(400):
+        bad = perturb.typo(word, random.Random(k))
+        assert one_edit(word, bad), bad
+        seen.setdefault(len(bad) - len(word), set()).add(bad)
+    assert seen[-1] and seen[1] and seen[0]  # letters dropped, added (doubled), replaced
+    assert "orward" in seen[-1]  # the first letter deleted
+    assert "ofrward" in seen[0] or any(b[0] != "f" for b in seen[0])
+    assert [perturb.typo(word, random.Random(7)) for _ in range(3)] == [
+        perturb.typo(word, random.Random(7)) for _ in range(3)
+    ]
 
 
 def one_edit(a, b):
