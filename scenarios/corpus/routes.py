@@ -90,6 +90,8 @@ class RouteMaker:
         kind, side, index = move
         pool, key = self.pool(kind, side, index)
         ordered = self.g.choices(pool, self.sid, *key, rid=self.rid)
+        if not self.g.spec(self.sid).hand and kind in INSIDE_MOVES:
+            ordered += self.g.t.get("fallback_moves", {}).get(kind, {}).get(self.ad, [])
         name = self.g.room_name(self.room)
         nth = ORDINAL_WORDS.get(index, "") if kind == "turn_enter_nth" else ""
         return [p.format(side=side, room=name, nth=nth) for p in ordered]
@@ -197,6 +199,8 @@ class RouteMaker:
         said = self._try(w, inside, None)
         if said is None:
             raise TemplateError(f"{self.rid}: the moves {inside} are not passable")
+        if not moves + inside:
+            raise TemplateError(f"{self.rid}: a route of no moves")
         return moves + inside, phrases + said
 
 

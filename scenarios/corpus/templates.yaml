@@ -194,6 +194,12 @@ inside_candidates:
   - [halfway]
   - [turn left]
   - [turn right]
+  - []   # the goal is in view on walking in
+# Phrasings tried after a slot's own pool for a home without hand-written scenarios (every
+# human "forward" of the pool says "to the wall", which furniture in the way makes false).
+fallback_moves:
+  forward:
+    human: ["keep walking forward", "walk straight ahead"]
 
 # The hand-written scenarios below are this home's; any other home's are derived from its
 # world file (scenarios/corpus/spec.py).
