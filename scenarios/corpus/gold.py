@@ -143,7 +143,13 @@ def make_record(
     ambiguous, frame, notes = frames(world, meanings, furn)
     fits = T.referents(meanings, world, room)
     if furn.id not in fits:
-        raise TemplateError(f"{rid}: the description does not fit its own {furn.id}")
+        named = any(m.get("kind") == "support" for m in meanings)
+        why = (
+            ""
+            if named or furn.table_like
+            else f" (no support named, and the {furn.category} is no table)"
+        )
+        raise TemplateError(f"{rid}: the description does not fit its own {furn.id}{why}")
     gold = {
         "chunks": chunks,
         "withheld_chunks": wchunks,

@@ -199,8 +199,9 @@ class RouteMaker:
         said = self._try(w, inside, None)
         if said is None:
             raise TemplateError(f"{self.rid}: the moves {inside} are not passable")
-        if not moves + inside:
-            raise TemplateError(f"{self.rid}: a route of no moves")
+        if len(moves + inside) < (2 if path.doors else 1):
+            # [Move] + [Direction] + ...: a route into another room has two moves at least
+            raise TemplateError(f"{self.rid}: a route of {len(moves + inside)} moves")
         return moves + inside, phrases + said
 
 
