@@ -93,9 +93,10 @@ eval-natural: $(STAMP)
 
 # Whole fetches in the hand-written and generated homes, on the in-memory bus and through the
 # mesh, both modes: results/homes/report.md and success_per_home.png.
-HOMES_CORPORA ?= scenarios/corpus/homes
+# LIMIT: about this many template descriptions per home (0: all of them).
+LIMIT ?= 20
 eval-homes: $(STAMP)
-	$(PY) -m services.experiment.homes_eval --homes $(HOMES) --corpus-dir $(HOMES_CORPORA) --out results/homes
+	$(PY) -m services.experiment.homes_eval --homes $(HOMES) --limit $(LIMIT) --out results/homes
 
 # The README's key table and docs/protocol.md, from deploy/graph.yaml.
 docs: $(STAMP)

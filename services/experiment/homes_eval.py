@@ -1,8 +1,10 @@
 """``python -m services.experiment.homes_eval`` (``make eval-homes``): whole fetches in many
 homes, on the in-memory bus and through the real mesh, in paper and verified mode.
 
-For every world file of ``--homes`` (folders joined with ``:``) that has a description file
-``<corpus-dir>/<home>.jsonl``, the descriptions are fetched in that home. Per bus and mode,
+For every world file of ``--homes`` (folders joined with ``:``), the template corpus of that
+home is generated (``scenarios.corpus.generate --homes``, into ``OUT/corpora``; ``--corpus-dir``
+uses description files already written instead) and fetched in that home; ``--limit N``
+takes about N descriptions per home, evenly spread. Per bus and mode,
 ``OUT/<bus>/<mode>/trials.jsonl`` holds the records; ``OUT/report.md`` has success, SPL,
 path length and spin per home and overall, every failure with its reason, and whether the
 two buses gave identical records; ``OUT/success_per_home.png`` plots success per home.
@@ -28,7 +30,6 @@ from shared.worlds import Worlds  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 DEFAULT_HOMES = "scenarios/homes:scenarios/homes/generated"
-DEFAULT_CORPORA = "scenarios/corpus/homes"
 MODES = ("paper", "verified")
 NOT_COMPARED = ("wall_duration_s", "recording", "robot")
 
@@ -51,6 +52,17 @@ def gather(homes: str, corpus_dir: Path, out: Path, limit: int) -> tuple[Path, l
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return out, names
+
+
+def generate_corpora(homes: str, out: Path) -> Path:
+    """The template corpus of every home of ``homes``, one file each, in ``out``."""
+    for folder in homes.split(":"):
+        cmd = [sys.executable, "-m", "scenarios.corpus.generate", "--homes", folder]
+        done = subprocess.run([*cmd, "--out", str(out)], cwd=REPO, text=True, capture_output=True)
+        print(done.stdout.strip())
+        if done.returncode != 0:
+            raise SystemExit(f"corpus generation failed for {folder}:\n{done.stderr[-3000:]}")
+    return out
 
 
 def run_bus(corpus: Path, homes: str, out: Path, in_process: bool, robots: int) -> None:
@@ -163,7 +175,9 @@ def main(argv: list[str] | None = None) -> int:
         prog="python -m services.experiment.homes_eval", description=__doc__
     )
     p.add_argument("--homes", default=DEFAULT_HOMES)
-    p.add_argument("--corpus-dir", type=Path, default=Path(DEFAULT_CORPORA))
+    p.add_argument(
+        "--corpus-dir", type=Path, default=None, help="use these corpora (default: generate)"
+    )
     p.add_argument("--out", type=Path, default=Path("results/homes"))
     p.add_argument("--limit", type=int, default=0, help="at most about this many per home")
     p.add_argument("--robots", type=int, default=2, help="robots at once through the mesh")
@@ -176,7 +190,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.descriptions:
         corpus, names = from_file(args.descriptions, target)
     else:
-        corpus, names = gather(args.homes, args.corpus_dir, target, args.limit)
+        corpora = args.corpus_dir or generate_corpora(args.homes, args.out / "corpora")
+        corpus, names = gather(args.homes, corpora, target, args.limit)
     if not names:
         print(f"error: no description files for these homes in {args.corpus_dir}", file=sys.stderr)
         return 2
