@@ -26,13 +26,13 @@ from services import experiment as _experiment_pkg  # noqa: F401
 from services.experiment import __main__ as experiment
 from services.experiment.__main__ import DEFAULT_TEXT, free_endpoint
 from services.experiment.client import MeshClient
+from services.experiment.grounding_eval import CORPUS
 from services.experiment.inprocess import run_local
 from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import wait_alive
 from services.mesh.processes import Launcher
 from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
-from services.reasoner.evaluation import CORPUS
 from shared import keys, metrics
 from shared.bus import open_client
 from shared.codec import encode

@@ -105,6 +105,14 @@ def _build(cls: type, data: dict[str, Any], key: str, prefix: str = "") -> Any:
     return cls(**kwargs)
 
 
+def from_dict(cls: type, data: dict[str, Any], where: str = "") -> Any:
+    """A dataclass (a message or a part of one) from plain data, validated as ``decode``
+    validates (a JSON file's chunk tree, say); :class:`DecodeError` names the field."""
+    if not isinstance(data, dict):
+        raise DecodeError(where, "", f"expected a map, got {type(data).__name__}")
+    return _build(cls, data, where)
+
+
 def decode(payload: bytes, cls: type[T], key: str = "") -> T:
     """Decode and validate ``payload`` as a ``cls`` message, or raise :class:`DecodeError`."""
     data = _unpack(payload, cls, key)

@@ -189,7 +189,7 @@ def _stream_of(payload: bytes) -> str:
 def test_reasoner_grounding_queryable(services, client):
     """The planner's query: a valid one is answered with both frames; a bad one gets an
     error reply and an error event, and the reasoner keeps answering."""
-    from services.reasoner.evaluation import percepts_of
+    from services.experiment.grounding_eval import percepts_of
     from shared.schema import GroundingQuery, GroundingReply, Pose
     from shared.world import load_world
 

@@ -318,6 +318,7 @@ def test_choose_prefers_a_pronouns_referent_then_the_objects_support_then_the_fi
     T.choose(ps, None)
     assert [p.kind for p in ps] == ["FURRP", "FURTP"]  # never a negated one
 
+
 # A support stated with its preposition or verb is the target before a bare noun phrase ------
 
 

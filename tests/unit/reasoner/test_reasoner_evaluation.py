@@ -6,8 +6,8 @@ other frame points to another item)."""
 import pytest
 
 from scenarios.corpus.records import read_jsonl
+from services.experiment.grounding_eval import CORPUS, FRAME, NOISY, SEVERAL, UNAMBIGUOUS, evaluate
 from services.parser.vocabulary import Names
-from services.reasoner.evaluation import CORPUS, FRAME, NOISY, SEVERAL, UNAMBIGUOUS, evaluate
 from services.reasoner.translator import Translator
 from shared.world import load_world
 

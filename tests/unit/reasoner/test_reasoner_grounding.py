@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from services.reasoner.evaluation import percepts_of
+from services.experiment.grounding_eval import percepts_of
 from services.reasoner.grounding import ground
 from services.reasoner.relations import hof_degree
 from shared.geometry import Box

@@ -1,4 +1,4 @@
-"""``python -m services.reasoner.evaluation``: grounding with perfect perception.
+"""``python -m services.experiment.grounding_eval``: grounding with perfect perception.
 
 For every corpus description: translate its chunks (gold chunks, and the parser's), perceive
 every furniture item of the gold room at once, and rank the candidates from the pose
@@ -205,7 +205,9 @@ def report(outcomes: list[Outcome], label: str) -> list[str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m services.reasoner.evaluation", description=__doc__)
+    p = argparse.ArgumentParser(
+        prog="python -m services.experiment.grounding_eval", description=__doc__
+    )
     p.add_argument("--corpus", type=Path, default=CORPUS)
     p.add_argument(
         "--noisy", type=Path, default=NOISY, help="noisy variants, chunked by the parser"
