@@ -11,14 +11,14 @@ from collections.abc import Generator
 
 import numpy as np
 
-from shared.grounding import Grounding
+from shared.grounding import TIE_SHARE, Grounding
 from shared.schema import Pose
 from shared.world import Room
 
 Command = tuple[float, float]
 MAX_LOOKOUTS = 8
 MIN_GAIN = 0.5  # turn toward unseen places only when they promise this much
-PROMISE_MARGIN = 1.3  # an unseen place must promise this much more than the best seen
+PROMISE_MARGIN = 1.0 / TIE_SHARE  # an unseen place must promise to beat the best seen, not tie it
 MIN_PROMISING_CELLS = 3  # fewer unseen promising cells than this cannot hide a table
 
 
