@@ -1,7 +1,8 @@
 """Which room a description means (paper section III.D, step 2): the room it names (not
-one passed on the way, nor the start room), else the room whose door the route takes (the
-side, and count, of its door seen from the start pose), else the one room holding every
-furniture item it names."""
+one passed on the way or left, nor the start room, nor one walked through on the way to
+another), else the room the route's doors lead into, walked from the start
+(:mod:`services.reasoner.walker`), else the one room holding every furniture item it
+names, else the room the robot is in."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from services.reasoner.dictionary import contains, words
 from services.reasoner.discourse import reading
 from services.reasoner.home import Home
 from services.reasoner.routes import MOTION_CHUNKS, door_side, entering, is_motion
+from services.reasoner.walker import walk_route
 from shared.geometry import wrap_angle
 from shared.schema import Chunk
 
@@ -34,24 +36,27 @@ def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = F
     return next(rm for rm in doors[ordinal][1].between if start is None or rm != start.id)
 
 
-def choose_room(home: Home, seq: list[Chunk]) -> tuple[str, str]:
+def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]:
     """(room id, why) of the description's chunks, or ("", "") when none can be derived."""
     named_rooms = [
         (room, c) for c in seq if c.type == "ORMTP" for room in home.rooms_in(reading(c))
     ]
     # the room the robot starts in is the way ("down the hall"), not the goal; nor is a
     # room passed on the way ("go past the family room door", "walk by the bedroom")
-    passing = home.family("passing") | home.family("passing_verbs")
+    passing = home.family("passing") | home.family("passing_verbs") | home.family("leaving_words")
     goals = [
         (room, c)
         for room, c in named_rooms
         if (home.start is None or room != home.start.id) and not set(words(reading(c))) & passing
     ]
+    # "go through the kitchen into the dining room": a room walked through is the way
+    ways = {id(c) for _, c in goals[:-1] if "through" in words(reading(c))}
+    goals = [(room, c) for room, c in goals if id(c) not in ways] or goals
     for room, c in goals or named_rooms:
         return room, f"named in '{c.text}'"
-    door = room_by_door(home, seq)
-    if door[0]:
-        return door
+    for found in (walk_route(home, seq), room_by_door(home, seq)):
+        if found[0]:
+            return found
     named = [n for c in seq if c.type in ("FURTP", "FURRP") for n in home.furniture_in(reading(c))]
     candidates = None
     for n in named:
@@ -59,6 +64,13 @@ def choose_room(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         candidates = rooms if candidates is None else candidates & rooms
     if candidates and len(candidates) == 1:
         return next(iter(candidates)), f"the only room with {', '.join(named)}"
+    # nothing says another room: the object is where the robot is ("it's right in front
+    # of you"), unless the description names a kind of room this home lacks
+    says_what = any(c.type in ("OBTP", "FURTP") for c in seq)
+    lacks = missing_room(home, text or " ".join(reading(c) for c in seq))
+    fits = candidates is None or (home.start is not None and home.start.id in candidates)
+    if home.start is not None and says_what and not lacks and fits:
+        return home.start.id, "the room the robot is in (the description names no other)"
     return "", ""
 
 

@@ -104,7 +104,7 @@ class Translator:
         obj_name, target_name = (obj or [""])[0], (target or [DEFAULT_TARGET])[0]
 
         seq = discourse.resolve_pronouns(seq, target_name, home.furniture_in, self.d)
-        room, why = rooms.choose_room(home, seq)
+        room, why = rooms.choose_room(home, seq, text)
         guidance = routes.walk_guidance(home, seq)
         guidance.update(routes.turns_in(home, seq))
         placed = [rooms.inside(home, c, room) for c in seq if id(c) not in guidance]

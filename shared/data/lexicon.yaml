@@ -139,6 +139,11 @@ words:
   entering_only: [in, inside, just, then, and, now, on, right, through, into, that, it, the,
                   "@doors", there, room]
   into_words: [in, inside, through, into]
+  # walking along, which makes the next bare turn the turn in at a door ("walk down the
+  # hall and take a right")
+  forward_words: [straight, forward, forwards, ahead, down, along, up, continue, keep]
+  # leaving a room is not going there ("exit the bedroom and ...", "out of the kitchen")
+  leaving_words: [exit, exiting, leave, leaving, out]
 
   # --- directions ---
   # Words giving a direction (in region phrases and moves); `directions` below maps them.

@@ -1,0 +1,153 @@
+"""Which room a route leads to, walked on the home's map from the robot's start pose.
+
+The route's motion phrases are read in the order said, with a pose that moves as the words
+do, so a door "on your left" is judged from where the robot is at that point of the route
+and the way it faces then, not from the start:
+
+- a door phrase ("the door on your right", "the second door on the left", "through the
+  door ahead", "out the door behind you") takes that door of the room the robot is in:
+  doors on that side and not behind it, counted by how far ahead they are;
+- a bare turn ("take a right") after walking along, or right before going in, is the turn
+  in at the next door on that side; otherwise it turns the robot where it stands;
+- "turn around" after walking along happens at the far end of the room;
+- walking through a door puts the robot just inside the room beyond it, facing in, so a
+  later door phrase is judged from there (a route through one room into another).
+
+The room of the last door walked through is the route's room. Pure geometry on the world's
+rooms and doors; no word lists here (they are the lexicon's).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from services.reasoner.dictionary import contains, words
+from services.reasoner.discourse import reading
+from services.reasoner.home import Home
+from services.reasoner.routes import MOTION_CHUNKS, door_side, entering, is_motion
+from shared.geometry import wrap_angle
+from shared.schema import Chunk
+from shared.world import Door
+
+AHEAD_SLACK_M = 0.5  # a door this far behind the robot's shoulder still counts as ahead
+SIDE_MIN_M = 0.2  # a door this far to one side is on that side
+AHEAD_RAD = math.radians(60)  # "the door ahead": within this bearing
+END_GAP_M = 0.6  # "turn around" after walking along: this far before the far wall
+
+
+@dataclass
+class _State:
+    x: float
+    y: float
+    yaw: float
+    room: str
+    walked: bool = False  # walked along since the last turn or door
+    through: str = ""  # the last door walked through
+    why: str = ""
+
+
+def _frame(s: _State, door: Door) -> tuple[float, float]:
+    """(ahead, to the left) of the robot, metres, of a door's middle."""
+    dx, dy = door.center[0] - s.x, door.center[1] - s.y
+    c, n = math.cos(s.yaw), math.sin(s.yaw)
+    return dx * c + dy * n, -dx * n + dy * c
+
+
+def _doors(home: Home, s: _State) -> list[Door]:
+    world = home.world
+    return list(world.doors_of(s.room)) if s.room else list(world.doors)
+
+
+def pick_door(
+    home: Home, s: _State, side: str, ordinal: int, behind: bool
+) -> tuple[Door | None, str]:
+    """The door a phrase means and how it was counted ("door 2 on the left")."""
+    doors = [d for d in _doors(home, s) if d.id != s.through]
+    framed = [(d, *_frame(s, d)) for d in doors]
+    if side:
+        sign = 1.0 if side == "left" else -1.0
+        on = [(a, d) for d, a, lat in framed if sign * lat > SIDE_MIN_M and a > -AHEAD_SLACK_M]
+        on.sort(key=lambda t: t[0])  # (ahead, door): doors compare only on a tie
+        if not on:
+            return None, ""
+        if ordinal < len(on):
+            return on[ordinal][1], f"door {ordinal + 1} on the {side}"
+        return on[0][1], f"no door {ordinal + 1} on the {side}, so the first"
+    if ordinal > 0:  # "the second door": counted along the way, on either side
+        on = sorted((a, d) for d, a, _ in framed if a > -AHEAD_SLACK_M)
+        if ordinal < len(on):
+            return on[ordinal][1], f"door {ordinal + 1} along the way"
+        return (on[0][1], f"no door {ordinal + 1}, so the first") if on else (None, "")
+    if behind:
+        back = [(math.hypot(a, lat), d) for d, a, lat in framed if a < 0]
+        return (min(back, key=lambda t: t[0])[1], "the door behind") if back else (None, "")
+    ahead = [(abs(math.atan2(lat, a)), math.hypot(a, lat), d) for d, a, lat in framed]
+    ahead = [t for t in ahead if t[0] < AHEAD_RAD]
+    return (min(ahead, key=lambda t: (t[1], t[0]))[2], "the door ahead") if ahead else (None, "")
+
+
+def _go_through(home: Home, s: _State, door: Door, why: str) -> None:
+    other = door.between[1] if door.between[0] == s.room else door.between[0]
+    if s.room and s.room not in door.between:
+        other = door.between[0]
+    entry = home.world.entry_pose(other, door.id)
+    s.x, s.y, s.yaw, s.room = entry.x_m, entry.y_m, entry.yaw_rad, other
+    s.walked, s.through, s.why = False, door.id, why
+
+
+def _to_far_end(home: Home, s: _State) -> None:
+    if not s.room:
+        return
+    b = home.world.room(s.room).bounds
+    c, n = math.cos(s.yaw), math.sin(s.yaw)
+    reach = []
+    for v, lo, hi, p in ((c, b.xmin, b.xmax, s.x), (n, b.ymin, b.ymax, s.y)):
+        if abs(v) > 1e-6:
+            reach.append(((hi if v > 0 else lo) - p) / v)
+    t = max(0.0, min(reach, default=0.0) - END_GAP_M)
+    s.x, s.y = s.x + t * c, s.y + t * n
+
+
+def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
+    """(room id, why) of the room the route's doors lead into, or ("", "") when the route
+    walks through no door."""
+    world = home.world
+    r = world.robot
+    start = world.room_at(r.start_x_m, r.start_y_m)
+    s = _State(r.start_x_m, r.start_y_m, r.start_yaw_rad, start.id if start else "")
+    ordered = sorted(seq, key=lambda c: c.start)
+    doors, forward = home.family("doors"), home.family("forward_words")
+    for k, c in enumerate(ordered):
+        text = reading(c)
+        ws = words(text)
+        # a move, or a way through ("through the door on your left"); "by the door" is not
+        motion = c.type in MOTION_CHUNKS or is_motion(home, text)
+        if not motion and not set(ws) & home.family("path_prepositions"):
+            continue
+        if any(contains(ws, t) >= 0 for t in home.lex.phrase_family("turn_around")):
+            if s.walked:
+                _to_far_end(home, s)
+            s.yaw, s.walked = wrap_angle(s.yaw + math.pi), False
+        side = door_side(home, ws)
+        if set(ws) & doors or (c.type == "ORMRP" and side and not s.through):
+            ordinal = home.d.door_ordinal(text)
+            door, how = pick_door(home, s, side, ordinal, "behind" in ws)
+            if door is not None:
+                _go_through(home, s, door, f"{how} ({door.id}): '{c.text}'")
+                continue
+        if side and motion and not s.through:
+            nxt = ordered[k + 1] if k + 1 < len(ordered) else None
+            going_in = nxt is not None and (
+                nxt.type == "ORMTP" or entering(home, words(reading(nxt)))
+            )
+            door, how = pick_door(home, s, side, 0, False) if s.walked or going_in else (None, "")
+            if door is not None:
+                _go_through(home, s, door, f"the turn in at {how} ({door.id}): '{c.text}'")
+                continue
+            s.yaw = wrap_angle(s.yaw + (math.pi / 2 if side == "left" else -math.pi / 2))
+            s.walked = False
+            continue
+        if set(ws) & forward and not s.through:
+            s.walked = True
+    return (s.room, s.why) if s.through else ("", "")
