@@ -12,7 +12,7 @@ from dataclasses import replace
 from services.reasoner.dictionary import contains, words
 from services.reasoner.discourse import reading
 from services.reasoner.home import Home
-from services.reasoner.routes import MOTION_CHUNKS, door_side, entering, is_motion
+from services.reasoner.routes import door_side, is_motion
 from services.reasoner.walker import walk_route
 from shared.geometry import wrap_angle
 from shared.schema import Chunk
@@ -54,9 +54,9 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]
     goals = [(room, c) for room, c in goals if id(c) not in ways] or goals
     for room, c in goals or named_rooms:
         return room, f"named in '{c.text}'"
-    for found in (walk_route(home, seq), room_by_door(home, seq)):
-        if found[0]:
-            return found
+    walked = walk_route(home, seq)
+    if walked[0]:
+        return walked
     named = [n for c in seq if c.type in ("FURTP", "FURRP") for n in home.furniture_in(reading(c))]
     candidates = None
     for n in named:
@@ -72,42 +72,6 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]
     if home.start is not None and says_what and not lacks and fits:
         return home.start.id, "the room the robot is in (the description names no other)"
     return "", ""
-
-
-def room_by_door(home: Home, seq: list[Chunk]) -> tuple[str, str]:
-    """The room whose door the route takes, read in the order said: the side (and count)
-    of a door phrase or of the route's ORMRP ("through the door on the right", "Hall,
-    first door right", "until there's a door on your right"); failing that, the first
-    side said before going in ("straight up the hall, on your left, go in"). After
-    "turn around" left and right swap and doors count from the far end."""
-    flipped, first_side = False, ""
-    doors = home.family("doors")
-    for c in sorted(seq, key=lambda c: c.start):
-        text, ws = reading(c), words(reading(c))
-        if any(contains(ws, t) >= 0 for t in home.lex.phrase_family("turn_around")):
-            flipped = not flipped
-        side = door_side(home, ws)
-        ordinal = home.d.door_ordinal(text)  # "the second door", "past the first"
-        if (c.type == "ORMRP" or set(ws) & doors) and (side or ordinal > 0):
-            return _door_room(home, side, ordinal, flipped, c)
-        if not first_side and side and c.type in (*MOTION_CHUNKS, "IRMRP"):
-            first_side = side
-        if first_side and entering(home, ws):
-            return _door_room(home, first_side, 0, flipped, c)
-    return "", ""
-
-
-def _door_room(home: Home, side: str, ordinal: int, flipped: bool, c: Chunk) -> tuple[str, str]:
-    if flipped and side:
-        side = "left" if side == "right" else "right"
-    room = room_on_side(home, side, ordinal, from_far_end=flipped)
-    where = f"door {ordinal + 1} on the {side or 'way'}"
-    if not room and ordinal > 0:  # no such door: the nearest one that side
-        room = room_on_side(home, side, 0, from_far_end=flipped)
-        where = f"no door {ordinal + 1} on the {side or 'way'}, so the first"
-    if flipped:
-        where += " (turned around)"
-    return room, f"{where}: '{c.text}'"
 
 
 def inside(home: Home, c: Chunk, room: str) -> Chunk:

@@ -130,7 +130,8 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
                 _to_far_end(home, s)
             s.yaw, s.walked = wrap_angle(s.yaw + math.pi), False
         side = door_side(home, ws)
-        if set(ws) & doors or (c.type == "ORMRP" and side and not s.through):
+        counted = "one" in ws and bool(set(ws) & home.family("ordinals"))  # "the second one"
+        if set(ws) & doors or counted:
             ordinal = home.d.door_ordinal(text)
             door, how = pick_door(home, s, side, ordinal, "behind" in ws)
             if door is not None:

@@ -141,7 +141,7 @@ words:
   into_words: [in, inside, through, into]
   # walking along, which makes the next bare turn the turn in at a door ("walk down the
   # hall and take a right")
-  forward_words: [straight, forward, forwards, ahead, down, along, up, continue, keep]
+  forward_words: [straight, forward, forwards, ahead, down, along, up, continue, keep, end]
   # leaving a room is not going there ("exit the bedroom and ...", "out of the kitchen")
   leaving_words: [exit, exiting, leave, leaving, out]
 
