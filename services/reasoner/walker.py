@@ -47,6 +47,12 @@ class _State:
     why: str = ""
 
 
+def _square(yaw: float) -> float:
+    """A turn ends square to the walls (rooms are axis-aligned): a person told to turn
+    left in a hall faces along it, whatever angle they stood at before."""
+    return wrap_angle(round(yaw / (math.pi / 2)) * (math.pi / 2))
+
+
 def _frame(s: _State, door: Door) -> tuple[float, float]:
     """(ahead, to the left) of the robot, metres, of a door's middle."""
     dx, dy = door.center[0] - s.x, door.center[1] - s.y
@@ -128,7 +134,7 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         if any(contains(ws, t) >= 0 for t in home.lex.phrase_family("turn_around")):
             if s.walked:
                 _to_far_end(home, s)
-            s.yaw, s.walked = wrap_angle(s.yaw + math.pi), False
+            s.yaw, s.walked = _square(s.yaw + math.pi), False
         side = door_side(home, ws)
         counted = "one" in ws and bool(set(ws) & home.family("ordinals"))  # "the second one"
         if set(ws) & doors or counted:
@@ -137,16 +143,15 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
             if door is not None:
                 _go_through(home, s, door, f"{how} ({door.id}): '{c.text}'")
                 continue
-        if side and motion and not s.through:
-            nxt = ordered[k + 1] if k + 1 < len(ordered) else None
-            going_in = nxt is not None and (
-                nxt.type == "ORMTP" or entering(home, words(reading(nxt)))
-            )
+        nxt = ordered[k + 1] if k + 1 < len(ordered) else None
+        going_in = nxt is not None and (nxt.type == "ORMTP" or entering(home, words(reading(nxt))))
+        # a turn ("take a right", "on your left, go in"); a bare "on your right" is a place
+        if side and (is_motion(home, text) or going_in) and not s.through:
             door, how = pick_door(home, s, side, 0, False) if s.walked or going_in else (None, "")
             if door is not None:
                 _go_through(home, s, door, f"the turn in at {how} ({door.id}): '{c.text}'")
                 continue
-            s.yaw = wrap_angle(s.yaw + (math.pi / 2 if side == "left" else -math.pi / 2))
+            s.yaw = _square(s.yaw + (math.pi / 2 if side == "left" else -math.pi / 2))
             s.walked = False
             continue
         if set(ws) & forward and not s.through:
