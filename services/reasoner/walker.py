@@ -145,9 +145,12 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
                 continue
         nxt = ordered[k + 1] if k + 1 < len(ordered) else None
         going_in = nxt is not None and (nxt.type == "ORMTP" or entering(home, words(reading(nxt))))
-        # a turn ("take a right", "on your left, go in"); a bare "on your right" is a place
-        if side and (is_motion(home, text) or going_in) and not s.through:
-            door, how = pick_door(home, s, side, 0, False) if s.walked or going_in else (None, "")
+        # a turn ("take a right", "on your left, go in"); a bare "on your right" is a place.
+        # Before any door, a turn after walking along is the turn in at the next door on
+        # that side; inside a room, only a turn right before going in is.
+        if side and (is_motion(home, text) or going_in):
+            turn_in = going_in or (s.walked and not s.through)
+            door, how = pick_door(home, s, side, 0, False) if turn_in else (None, "")
             if door is not None:
                 _go_through(home, s, door, f"the turn in at {how} ({door.id}): '{c.text}'")
                 continue
