@@ -64,6 +64,7 @@ rooms:
   kitchen: [kitchen, kitchenette]
   dining room: [dining room, dining area]
   bedroom: [bedroom, master bedroom, main bedroom, bed room, guest bedroom]
+  guest room: [guest room, spare room, box room]
   hallway: [hallway, hall, corridor, landing, passage, entryway, entrance hall, foyer]
   bathroom: [bathroom, toilet, loo, washroom, restroom, wc]
   garage: [garage]

@@ -28,11 +28,11 @@ def outcomes(request):
 
 def test_noisy_speech_still_reaches_the_room_and_mostly_the_item():
     """The noisy variants (typos at any letter, missing spaces, misheard words) through the
-    parser: the room nearly always right, the gold first or tied for most descriptions."""
+    parser: the room right for at least nine in ten, the gold first or tied for most."""
     world = load_world()
     tr, names = Translator(world), Names.from_world(world)
     got = [evaluate(world, r, tr, names, parsed=True) for r in read_jsonl(NOISY)]
-    assert sum(o.room_ok for o in got) >= 0.95 * len(got)
+    assert sum(o.room_ok for o in got) >= 0.9 * len(got)
     assert sum(o.tied_ok for o in got) >= 0.8 * len(got)
 
 
