@@ -1,1 +1,1 @@
-"""Start, stop and inspect the service mesh described by ``deploy/mesh.toml``."""
+"""Start, stop and inspect the service mesh described by ``deploy/graph.yaml``."""

@@ -137,8 +137,11 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
             s.yaw, s.walked = _square(s.yaw + math.pi), False
         side = door_side(home, ws)
         counted = "one" in ws and bool(set(ws) & home.family("ordinals"))  # "the second one"
-        if set(ws) & doors or counted:
-            ordinal = home.d.door_ordinal(text)
+        ordinal = home.d.door_ordinal(text)
+        # a door the route takes: with a verb, a way through, a side or a count ("the
+        # door in it" only describes a wall)
+        taken = is_motion(home, text) or set(ws) & home.family("path_prepositions")
+        if (set(ws) & doors or counted) and (taken or side or ordinal > 0 or "behind" in ws):
             door, how = pick_door(home, s, side, ordinal, "behind" in ws)
             if door is not None:
                 _go_through(home, s, door, f"{how} ({door.id}): '{c.text}'")
