@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import signal
 import warnings
 from collections.abc import Iterator
@@ -79,14 +80,29 @@ def errors(collector: Collector) -> list[ErrorEvent]:
     return [decode(p, ErrorEvent) for p in collector.on(keys.error_key(ROBOT, "recorder"))]
 
 
+PROBES = f"{keys.ROOT}/rec_probe/"
+
+
+def drain(client: zenoh.Session, collector: Collector) -> None:
+    """Send a marker and wait until it comes back: whatever reached the router before it
+    (stray probes, a replay that has exited) has reached the collector too."""
+    mark, token = keys.key("rec_probe", "mark"), os.urandom(8)
+    client.put(mark, token)
+    assert wait_for(lambda: token in collector.on(mark))
+
+
 def synced_collector(client: zenoh.Session) -> Collector:
     """A ``fetch/**`` collector known to be routed (a probe came back through the router)."""
     collector = Collector(client, keys.everything())
     probe = keys.key("rec_probe", "probe")
     assert wait_for(lambda: (client.put(probe, b"?"), bool(collector.on(probe)))[1])
-    wait_for(lambda: False, timeout=0.2)  # let stray probes drain
+    drain(client, collector)
     collector.samples.clear()
     return collector
+
+
+def replayed(collector: Collector) -> list[tuple[str, bytes]]:
+    return [(k, p) for k, p in collector.samples if not k.startswith(PROBES)]
 
 
 def test_recorder_records_trials_and_survives_bad_input(recorder, client: zenoh.Session):
@@ -193,9 +209,8 @@ def test_replay_publishes_every_sample_in_order(
             warnings.simplefilter("error")  # a closed file has its footer: no legacy warning
             expected = [(s.key, s.payload) for s in read_raw_samples(path)]
         assert expected == samples
-        assert wait_for(lambda: len(collector.samples) >= len(expected))
-        wait_for(lambda: False, timeout=0.3)
-        assert collector.samples == expected
+        drain(client, collector)  # the replay has exited: all it sent is in
+        assert replayed(collector) == expected
     finally:
         collector.close()
 
@@ -213,9 +228,8 @@ def test_replay_only_selected_streams(
             for k, p in samples
             if k in (keys.key(ROBOT, keys.ODOM), keys.key(ROBOT, keys.TRIAL_END))
         ]
-        assert wait_for(lambda: len(collector.samples) >= len(expected))
-        wait_for(lambda: False, timeout=0.3)
-        assert collector.samples == expected
+        drain(client, collector)  # the replay has exited: all it sent is in
+        assert replayed(collector) == expected
     finally:
         collector.close()
 
