@@ -1,4 +1,4 @@
-"""Zenoh session factory and the small runtime every service's ``service.py`` uses.
+"""The Zenoh session factory every process uses (the runtime of nodes is ``shared.runtime``).
 
 Sessions are always loopback-safe by default: multicast scouting off and explicit endpoints.
 The router endpoint comes from ``--router``, else ``$FETCH_ROUTER``, else

@@ -42,11 +42,6 @@ class Worlds:
         reg.default = default or worlds[0].name
         return reg
 
-    def add(self, world: World, wid: str | None = None) -> str:
-        wid = wid or world.name
-        self._loaded[wid] = world
-        return wid
-
     def ids(self) -> list[str]:
         return sorted(set(self.paths) | set(self._loaded))
 

@@ -1,7 +1,7 @@
 """Trial bookkeeping of the simulator, per robot: reset, lock-step / real-time ticks, budget.
 
 Pure logic (no Zenoh): every method takes a decoded message and returns the publications it
-causes as ``(stream, message)`` pairs, for ``service.py`` to put on ``fetch/<robot>/<stream>``.
+causes as ``(stream, message)`` pairs, which the node (``node.py``) returns to its bus.
 
 * ``start``: reset the robot's own physics to the start pose, tick 0, publish odometry 0.
 * ``command``: lock-step, a command for the current tick of the current trial advances one
