@@ -141,8 +141,9 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         # a door the route takes: with a verb, a way through, a side or a count ("the
         # door in it" only describes a wall)
         taken = is_motion(home, text) or set(ws) & home.family("path_prepositions")
-        if (set(ws) & doors or counted) and (taken or side or ordinal > 0 or "behind" in ws):
-            door, how = pick_door(home, s, side, ordinal, "behind" in ws)
+        behind = bool(set(ws) & home.family("behind_words"))
+        if (set(ws) & doors or counted) and (taken or side or ordinal > 0 or behind):
+            door, how = pick_door(home, s, side, ordinal, behind)
             if door is not None:
                 _go_through(home, s, door, f"{how} ({door.id}): '{c.text}'")
                 continue

@@ -143,6 +143,8 @@ words:
   # walking along, which makes the next bare turn the turn in at a door ("walk down the
   # hall and take a right")
   forward_words: [straight, forward, forwards, ahead, down, along, up, continue, keep, end]
+  # "out the door behind you": the door at the robot's back
+  behind_words: [behind]
   # leaving a room is not going there ("exit the bedroom and ...", "out of the kitchen")
   leaving_words: [exit, exiting, leave, leaving, out]
 
