@@ -34,16 +34,30 @@ def make_config(
     listen: list[str] | None = None,
     config_file: str | None = None,
 ) -> zenoh.Config:
-    """A Zenoh configuration with multicast scouting off and the given explicit endpoints."""
+    """A Zenoh configuration with multicast scouting off and the given explicit endpoints.
+
+    Without a file, the whole configuration is written here: mode, multicast off, and both
+    endpoint lists (loopback ones, from the callers). A deployment file keeps its own
+    endpoints unless ``connect``/``listen`` are given; multicast is forced off either way."""
     config_file = config_file or os.environ.get(ENV_ZENOH_CONFIG) or None
-    # a bare Config() is safe here only because multicast and both endpoint lists are set next
-    conf = zenoh.Config.from_file(config_file) if config_file else zenoh.Config()
+    if not config_file:
+        return zenoh.Config.from_json5(
+            json.dumps(
+                {
+                    "mode": mode,
+                    "scouting": {"multicast": {"enabled": False}},
+                    "connect": {"endpoints": list(connect or [])},
+                    "listen": {"endpoints": list(listen or [])},
+                }
+            )
+        )
+    conf = zenoh.Config.from_file(config_file)
     conf.insert_json5("mode", json.dumps(mode))
     conf.insert_json5("scouting/multicast/enabled", "false")
-    if connect is not None or not config_file:
-        conf.insert_json5("connect/endpoints", json.dumps(list(connect or [])))
-    if listen is not None or not config_file:
-        conf.insert_json5("listen/endpoints", json.dumps(list(listen or [])))
+    if connect is not None:
+        conf.insert_json5("connect/endpoints", json.dumps(list(connect)))
+    if listen is not None:
+        conf.insert_json5("listen/endpoints", json.dumps(list(listen)))
     return conf
 
 
