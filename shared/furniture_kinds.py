@@ -14,8 +14,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from shared.data_file import read_yaml
 from shared.errors import WorldFileError
 from shared.geometry import Point
 
@@ -92,12 +91,7 @@ def read_kinds(path: Path | str = KINDS_FILE) -> dict[str, FurnitureKind]:
 @lru_cache(maxsize=8)
 def _read_kinds(file: str) -> dict[str, FurnitureKind]:
     path = Path(file)
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise WorldFileError(path, "(file)", "", f"cannot read: {exc}") from None
-    except yaml.YAMLError as exc:
-        raise WorldFileError(path, "(file)", "", f"not valid YAML: {exc}") from None
+    raw = read_yaml(path, lambda reason: WorldFileError(path, "(file)", "", reason))
     if not isinstance(raw, dict) or raw.get("format") != KINDS_FORMAT:
         got = raw.get("format") if isinstance(raw, dict) else None
         raise WorldFileError(path, "(top)", "format", f"expected {KINDS_FORMAT!r}, got {got!r}")

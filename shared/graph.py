@@ -14,9 +14,8 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from shared import keys
+from shared.data_file import read_yaml
 from shared.errors import GraphFileError, UndeclaredKey, UnknownNode
 from shared.schema import MESSAGE_TYPES, Message
 
@@ -133,12 +132,7 @@ def _streams(file: Path, where: str, value: Any, pairs: bool) -> dict:
 @cache
 def load_graph(path: Path = DEFAULT_GRAPH) -> Graph:
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise GraphFileError(f"{path}: cannot read: {exc}") from None
-    except yaml.YAMLError as exc:
-        raise GraphFileError(f"{path}: not valid YAML: {exc}") from None
+    data = read_yaml(path, lambda reason: GraphFileError(f"{path}: {reason}"))
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         _fail(path, "(top)", f"expected format {FORMAT!r}")
     router = data.get("router") or {}

@@ -10,7 +10,6 @@ declares the queryable. ``run()`` returns when nothing is left in flight.
 
 from __future__ import annotations
 
-import logging
 from collections import deque
 from collections.abc import Callable
 
@@ -18,20 +17,10 @@ from shared import keys
 from shared.codec import decode, encode
 from shared.errors import DecodeError, QueryError
 from shared.graph import ALL, Graph, NodeSpec
-from shared.node import Node, answer, check_handlers, checked, dispatch
+from shared.node import BusContext, Node, answer, check_handlers, checked, dispatch
 from shared.schema import Message
 
 Tap = Callable[[str, bytes], None]  # (key, payload) of every sample, for an observer
-
-
-class _Context:
-    def __init__(self, bus: MemoryBus, spec: NodeSpec) -> None:
-        self.bus, self.spec = bus, spec
-        self.log = logging.getLogger(f"fetch.{spec.id}")
-
-    def query(self, robot, stream, request, reply_cls, timeout_s=5.0):
-        self.spec.check_query(stream)
-        return self.bus.query(robot, stream, request, reply_cls)
 
 
 class MemoryBus:
@@ -41,7 +30,7 @@ class MemoryBus:
         for node in nodes:
             spec = graph.node(node.id)
             check_handlers(spec, node)
-            node.attach(_Context(self, spec))
+            node.attach(BusContext(spec, self.query))
             self.nodes.append((spec, node))
         self.queue: deque[tuple[str, bytes]] = deque()
         self.taps: list[Tap] = []
@@ -74,7 +63,10 @@ class MemoryBus:
         self.delivered += n
         return n
 
-    def query(self, robot: str, stream: str, request: Message, reply_cls: type) -> Message:
+    def query(
+        self, robot: str, stream: str, request: Message, reply_cls: type, timeout_s: float = 0.0
+    ) -> Message:
+        """Answered at once by the node declaring ``stream`` (``timeout_s`` is moot here)."""
         key_expr = keys.key(robot, stream)
         for spec, node in self.nodes:
             if stream in spec.queryables:

@@ -44,6 +44,22 @@ class Context(Protocol):
         ...
 
 
+class BusContext:
+    """The :class:`Context` a bus gives a node: its logger, and queries checked against
+    the node's declared ones and sent with the bus's own ``ask(robot, stream, request,
+    reply_cls, timeout_s)``."""
+
+    def __init__(self, spec: NodeSpec, ask: Callable[..., Message]) -> None:
+        self.spec, self._ask = spec, ask
+        self.log = logging.getLogger(f"fetch.{spec.id}")
+
+    def query(
+        self, robot: str, stream: str, request: Message, reply_cls: type[T], timeout_s: float = 5.0
+    ) -> T:
+        self.spec.check_query(stream)
+        return self._ask(robot, stream, request, reply_cls, timeout_s)
+
+
 class Node:
     """Base of every node: its graph id, its bus context, and error events."""
 

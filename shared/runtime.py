@@ -28,22 +28,12 @@ from shared.bus import open_client, router_endpoint
 from shared.codec import decode, encode
 from shared.errors import DecodeError, QueryError
 from shared.graph import ALL, Graph, NodeSpec, load_graph
-from shared.node import Node, answer, check_handlers, checked, dispatch
+from shared.node import BusContext, Node, answer, check_handlers, checked, dispatch
 from shared.schema import Message
 
 Item = tuple[
     str, object
 ]  # ("sample", (spec, node, key, payload)) | ("query", ...) | ("stop", None)
-
-
-class _Context:
-    def __init__(self, runtime: Runtime, spec: NodeSpec) -> None:
-        self.runtime, self.spec = runtime, spec
-        self.log = logging.getLogger(f"fetch.{spec.id}")
-
-    def query(self, robot, stream, request, reply_cls, timeout_s=5.0):
-        self.spec.check_query(stream)
-        return self.runtime.query(robot, stream, request, reply_cls, timeout_s)
 
 
 class Runtime:
@@ -60,7 +50,7 @@ class Runtime:
         for node in nodes:
             spec = graph.node(node.id)
             check_handlers(spec, node)
-            node.attach(_Context(self, spec))
+            node.attach(BusContext(spec, self.query))
             self.nodes.append((spec, node))
         self.name = name or self.nodes[0][0].id
         self._router, self._config_file = router, config_file

@@ -9,7 +9,7 @@ The model (rooms, doors in any wall, walls, furniture of kinds, scenarios) lives
 from shared.errors import WorldFileError
 from shared.furniture_kinds import KINDS_FILE, FurnitureKind
 from shared.world_check import derive_walls
-from shared.world_load import load_world, load_world_or_exit
+from shared.world_load import load_world
 from shared.world_model import (
     DEFAULT_WORLD,
     ENTRY_DEPTH_M,
@@ -41,5 +41,4 @@ __all__ = [
     "WorldFileError",
     "derive_walls",
     "load_world",
-    "load_world_or_exit",
 ]

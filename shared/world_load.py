@@ -9,12 +9,10 @@ runs the sanity checks of :mod:`shared.world_check`. Anything broken or insane r
 from __future__ import annotations
 
 import math
-import sys
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from shared.data_file import read_yaml
 from shared.errors import WorldFileError
 from shared.furniture_kinds import FurnitureKind, merge_kinds, read_kinds
 from shared.geometry import Point
@@ -231,12 +229,7 @@ def _unique(path: Path, section: str, ids: list[str]) -> None:
 def load_world(path: str | Path = DEFAULT_WORLD) -> World:
     """The world of a ``fetch-world/1`` file, checked for sanity (see the module doc)."""
     path = Path(path)
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise WorldFileError(path, "(file)", "", f"cannot read: {exc}") from None
-    except yaml.YAMLError as exc:
-        raise WorldFileError(path, "(file)", "", f"not valid YAML: {exc}") from None
+    raw = read_yaml(path, lambda reason: WorldFileError(path, "(file)", "", reason))
     top = _Reader(path, "(top)", raw)
     if top.get("format", None) != FORMAT:
         top.fail("format", f"expected {FORMAT!r}, got {top.get('format', None)!r}")
@@ -278,12 +271,3 @@ def load_world(path: str | Path = DEFAULT_WORLD) -> World:
     )
     check_world(path, world)
     return world
-
-
-def load_world_or_exit(path: str | Path = DEFAULT_WORLD) -> World:
-    """For command-line entries: the world, or the loader's error on stderr and exit 2."""
-    try:
-        return load_world(path)
-    except WorldFileError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        raise SystemExit(2) from None

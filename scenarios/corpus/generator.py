@@ -101,14 +101,7 @@ class Generator:
         else:
             parts = where_parts(self, rid, sid, lm, age, ad, spec)
         obj_phrase = self.pick(sc["object"][ad], sid, "object", ad, rid=rid)
-        conditions = {
-            "id": rid,
-            "scenario": sid,
-            "instruction": ins,
-            "landmark": lm,
-            "age": age,
-            "addressee": ad,
-        }
+        conditions = G.conditions(rid, sid, ins, lm, age, ad)
         return G.make_record(
             self.w, conditions, parts, obj_phrase, route_end, rid != self.fig1.get("id")
         )

@@ -170,3 +170,17 @@ def make_record(
     if notes:
         gold["note"] = " ".join(notes)
     return {**head, "text": text, "withheld": wtext, **tail, "gold": gold}
+
+
+def conditions(
+    rid: str, sid: str | None, ins: str, lm: str, age: str | None = None, ad: str | None = None
+) -> dict[str, Any]:
+    """The conditions a record was assembled under (its id and the paper's factors)."""
+    return {
+        "id": rid,
+        "scenario": sid,
+        "instruction": ins,
+        "landmark": lm,
+        "age": age,
+        "addressee": ad,
+    }

@@ -19,19 +19,6 @@ from scenarios.corpus.generator import Generator
 from shared.schema import Pose
 
 
-def _cond(
-    rid: str, sid: str | None, ins: str, lm: str, age: str | None = None, ad: str | None = None
-) -> dict[str, Any]:
-    return {
-        "id": rid,
-        "scenario": sid,
-        "instruction": ins,
-        "landmark": lm,
-        "age": age,
-        "addressee": ad,
-    }
-
-
 def _mv(text: str, ctype: str) -> Part:
     return Part(text, ctype, meaning={"kind": "move"})
 
@@ -125,7 +112,7 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
         ),
     ]
     r = G.make_record(
-        g.w, _cond("paper-fig1", "fork", "where", "path"), parts, "the fork", None, False
+        g.w, G.conditions("paper-fig1", "fork", "where", "path"), parts, "the fork", None, False
     )
     r["rdt_first_node"] = ["ROBOT", "right", "table"]
     r["source"] = "paper, Figure 1 and section III.D"
@@ -136,7 +123,7 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
     parts, end = _glasses_how(g, younger, "", "none")
     r = G.make_record(
         g.w,
-        _cond("paper-younger-how-robot", "glasses_case", "how", "none", "younger", "robot"),
+        G.conditions("paper-younger-how-robot", "glasses_case", "how", "none", "younger", "robot"),
         parts,
         "the glasses case",
         end,
@@ -156,7 +143,7 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
         parts, end = _glasses_how(g, [_mv("take a right through the door", "ORMRP")], ".", lm)
         r = G.make_record(
             g.w,
-            _cond(rid, "glasses_case", "how", lm, "older", "robot"),
+            G.conditions(rid, "glasses_case", "how", lm, "older", "robot"),
             parts,
             "the glasses case",
             end,
@@ -175,7 +162,7 @@ def paper_examples(g: Generator) -> list[dict[str, Any]]:
     ]
     end = g.walk_moves("paper-withheld", [p.text for p in moves if p.type])
     parts = [*moves, Part("you'll find the target", "OBTP", meaning={"kind": "object"}), Part(".")]
-    r = G.make_record(g.w, _cond("paper-withheld", None, "how", "none"), parts, "", end)
+    r = G.make_record(g.w, G.conditions("paper-withheld", None, "how", "none"), parts, "", end)
     r["source"] = (
         "paper, section II.A: the form a description takes when the target object is withheld"
     )

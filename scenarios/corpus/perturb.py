@@ -39,20 +39,21 @@ from copy import deepcopy
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from scenarios.corpus.records import CORPUS, NOISY, preorder, read_jsonl, write_jsonl
+from scenarios.corpus.records import (
+    CORPUS,
+    NOISY,
+    preorder,
+    read_jsonl,
+    read_word_file,
+    write_jsonl,
+)
 
 SEED = "fetch-noise/2"
 WORDS_FILE = Path(__file__).resolve().parent / "noise_words.yaml"
 
 
 def load_words(path: Path = WORDS_FILE) -> dict[str, Any]:
-    with open(path, encoding="utf-8") as f:
-        data = yaml.safe_load(f)
-    if not isinstance(data, dict) or data.get("format") != "fetch-corpus-noise/1":
-        raise ValueError(f"{path}: not a fetch-corpus-noise/1 file")
-    return data
+    return read_word_file(path, "fetch-corpus-noise/1")
 
 
 WORDS = load_words()

@@ -11,6 +11,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 CHUNK_TYPES = ("ORMTP", "ORMRP", "FURTP", "FURRP", "OBTP", "OBRP", "IRMRP")
 # the chunker's nesting: references sit under the target they qualify
 PARENT_OF = {"ORMRP": "ORMTP", "FURRP": "FURTP", "IRMRP": "FURTP", "OBRP": "OBTP"}
@@ -55,3 +57,12 @@ def chunk(
     type_: str, text: str, start: int, end: int, children: list[dict[str, Any]] | None = None
 ) -> dict[str, Any]:
     return {"type": type_, "text": text, "start": start, "end": end, "children": children or []}
+
+
+def read_word_file(path: Path, fmt: str) -> dict[str, Any]:
+    """A YAML word file of the corpus tools, checked to be of format ``fmt``."""
+    with open(path, encoding="utf-8") as f:
+        data = yaml.safe_load(f)
+    if not isinstance(data, dict) or data.get("format") != fmt:
+        raise ValueError(f"{path}: not a {fmt} file")
+    return data

@@ -16,8 +16,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from scenarios.corpus.records import read_word_file
 from shared.geometry import pose_of, wrap_angle
 from shared.occupancy import OccupancyGrid, world_grid
 from shared.schema import Pose
@@ -36,11 +35,7 @@ WORDS_FILE = Path(__file__).resolve().parent / "walk_words.yaml"
 
 
 def _load_words(path: Path = WORDS_FILE) -> dict[str, Any]:
-    with open(path, encoding="utf-8") as f:
-        data = yaml.safe_load(f)
-    if not isinstance(data, dict) or data.get("format") != "fetch-corpus-walk-words/1":
-        raise ValueError(f"{path}: not a fetch-corpus-walk-words/1 file")
-    return data
+    return read_word_file(path, "fetch-corpus-walk-words/1")
 
 
 WORDS = _load_words()
