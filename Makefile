@@ -80,7 +80,7 @@ eval-parser: $(STAMP)
 	$(PY) -m services.parser.evaluation
 
 eval-reasoner: $(STAMP)
-	$(PY) -m services.reasoner.evaluation
+	$(PY) -m services.experiment.grounding_eval
 
 # Whole fetches on the natural descriptions of scenarios/examples/ (in one process).
 NATURAL ?= $(wildcard scenarios/examples/*.jsonl)

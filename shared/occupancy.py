@@ -85,6 +85,17 @@ class OccupancyGrid:
     def free(self, x: float, y: float) -> bool:
         return not self.blocked[self.cell(x, y)]
 
+    def reachable_from(self, start: Point):
+        """A test ``(x, y) -> bool``: is the point's cell free and joined to ``start``'s
+        (the nearest free cell to it) by free cells, on the map as it is now."""
+        s = self.nearest_free(self.cell(*start))
+        if s is None:
+            return lambda x, y: False
+        # 4-connected, as A* cuts no blocked corner
+        _, labels = cv2.connectedComponents((~self.blocked).astype(np.uint8), connectivity=4)
+        mine = labels == labels[s]
+        return lambda x, y: bool(mine[self.cell(x, y)])
+
     # --- planning ----------------------------------------------------------------------
     def nearest_free(self, rc: tuple[int, int], max_r: int = 6) -> tuple[int, int] | None:
         if not self.blocked[rc]:

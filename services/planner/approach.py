@@ -1,5 +1,6 @@
 """Sub-task 3: approach the chosen furniture at a spot from which its top can be seen, and
-turn the viewing cone on it (stepping back instead when already too close in front of it).
+turn the viewing cone on it (stepping back instead when already too close in front of it);
+in verified mode, look again from other spots at what of the top is not seen yet.
 
 Mixed into :class:`services.planner.behaviour.FetchBehaviour`.
 """
@@ -10,103 +11,121 @@ import math
 from collections.abc import Generator
 
 from services.planner.motions import NO_PROGRESS_TICKS
-from services.planner.viewpoints import sees_top, viewpoints
-from shared.geometry import Box, wrap_angle
+from services.planner.viewpoints import Spot, TopView
+from shared.geometry import wrap_angle
 from shared.grounding import box_of
 from shared.schema import FurniturePercept
 
 Command = tuple[float, float]
 TURN_COST_M = 0.4  # choosing a viewpoint: a radian of turning costs as much as 0.4 m
+GOOD_SHARE = 0.9  # a spot is good when it shows this share of what the best spot shows
 BACK_OFF_M, BACK_OFF_MPS = 0.8, 0.25  # the most the robot steps back to see a top, and how fast
 BACK_OFF_RAD = 0.6  # ... when the top is within this bearing of its heading
-LONG_TOP_M = 1.2  # a top at least this long is looked along, end to end, in verified mode
-END_SHARE = 0.8  # ... at points this share of its half-length from the middle
-ALONG_M = 1.0  # ... from this far in front of an end it cannot make out from where it is
+MAX_LOOKS = 3  # verified mode: spots looked from after the first, at what is still unseen
+LEFT_SHARE = 0.05  # ... while more than this share of the top is unseen
+MAX_TRIES = 6  # spots tried in turn when the robot cannot reach one
+FAILED_NEAR_M = 0.5  # ... a spot it could not reach rules out those this near it
 
 
 class Approach:
     """Approach and face a furniture item (needs the behaviour's state)."""
 
-    def _approach(self, f: FurniturePercept) -> Generator[Command, None, bool]:
-        top = box_of(f)
+    def _top_view(self, f: FurniturePercept) -> TopView:
         boxes = [(box_of(g), g.height_m) for g in self.memory.furniture.values()]
-        spots = viewpoints(
-            top, f.height_m, self.r.sensor, list(self.world.walls), boxes, free=self.grid.free
-        )
+        view = TopView(box_of(f), f.height_m, self.r.sensor, list(self.world.walls), boxes)
+        view.observe(*self.pose)
+        self.top_view = view  # every tick's pose marks what it shows (``step``)
+        return view
+
+    def _approach(self, f: FurniturePercept) -> Generator[Command, None, bool]:
+        """Go to the cheapest good spot to see the top from, and face it. False when no
+        spot shows any of it, or none can be reached."""
+        view = self._top_view(f)
+        spots = view.spots(self.grid.reachable_from(self.pose[:2]))
         if not spots:
             return False
-        x, y, yaw = self.pose
-        cx, cy = top.center
-        backed = yield from self._back_off(top, f.height_m, boxes)
+        best = max(s.shows for s in spots)
+        backed = yield from self._back_off(view, GOOD_SHARE * best)
         if backed:
             self._set(behaviour="face", detail=f"turning the viewing cone on {f.id}")
-            yield from self._face(math.atan2(cy - self.pose[1], cx - self.pose[0]))
+            yield from self._face(view.aim(*self.pose[:2]))
             return True
+        ok = yield from self._visit(view, spots, f.id)
+        return ok
 
-        def cost(spot):
-            """Metres to drive plus the turning it takes (``TURN_COST_M`` per radian):
-            toward the spot, then at it toward the furniture; a spot next to the robot is
-            a turn on the spot."""
-            (sx, sy), _ = spot
-            d = math.hypot(sx - x, sy - y)
-            facing = math.atan2(cy - sy, cx - sx)
-            if d < 0.2:
-                return d + TURN_COST_M * abs(wrap_angle(facing - yaw))
-            travel = math.atan2(sy - y, sx - x)
-            turns = abs(wrap_angle(travel - yaw)) + abs(wrap_angle(facing - travel))
-            return d + TURN_COST_M * turns
-
-        spots.sort(key=cost)
-        for (gx, gy), _ in spots[:6]:
-            facing = math.atan2(cy - gy, cx - gx)
-            pre = (gx - 0.35 * math.cos(facing), gy - 0.35 * math.sin(facing))
-            lead = pre if self.grid.free(*pre) and self.grid.segment_free(pre, (gx, gy)) else None
-            ok = yield from self._goto((gx, gy), tolerance_m=0.12, via=lead)
-            if ok:
+    def _visit(
+        self, view: TopView, spots: list[Spot], fid: str, until=None
+    ) -> Generator[Command, None, bool]:
+        """Drive to the cheapest of the spots that show nearly the most (then to the others),
+        and face as it says. A spot that cannot be reached rules out those near it, and the
+        rest are checked again on the map as it is then."""
+        best = max(s.shows for s in spots)
+        order = sorted(spots, key=lambda s: (s.shows < GOOD_SHARE * best, self._spot_cost(s)))
+        failed: list[Spot] = []
+        for _ in range(MAX_TRIES):
+            reach = self.grid.reachable_from(self.pose[:2])
+            left = [
+                s
+                for s in order
+                if reach(s.x_m, s.y_m)
+                and all(math.hypot(s.x_m - f.x_m, s.y_m - f.y_m) > FAILED_NEAR_M for f in failed)
+            ]
+            if not left:
+                return False
+            s = left[0]
+            facing = s.yaw_rad
+            pre = (s.x_m - 0.35 * math.cos(facing), s.y_m - 0.35 * math.sin(facing))
+            goal = (s.x_m, s.y_m)
+            lead = pre if self.grid.free(*pre) and self.grid.segment_free(pre, goal) else None
+            ok = yield from self._goto(goal, tolerance_m=0.12, via=lead, until=until)
+            if ok or (until is not None and until()):
                 break
+            failed.append(s)
         else:
             return False
-        self._set(behaviour="face", detail=f"turning the viewing cone on {f.id}")
-        yield from self._face(math.atan2(cy - self.pose[1], cx - self.pose[0]))
+        self._set(behaviour="face", detail=f"turning the viewing cone on {fid}")
+        yield from self._face(s.yaw_rad, until=until)
         return True
 
-    def _look_along(self, f: FurniturePercept, seen) -> Generator[Command, None, None]:
-        """Turn the cone on each end of a long top in turn (nearer end first), stopping as
-        soon as ``seen()``: from one spot facing its middle, a long counter's ends can lie
-        outside the viewing cone, as a person looks along it."""
-        top = box_of(f)
-        hx, hy = (top.xmax - top.xmin) / 2, (top.ymax - top.ymin) / 2
-        if 2 * max(hx, hy) < LONG_TOP_M:
-            return
-        cx, cy = top.center
-        if hx >= hy:
-            ends = [(cx - END_SHARE * hx, cy), (cx + END_SHARE * hx, cy)]
-        else:
-            ends = [(cx, cy - END_SHARE * hy), (cx, cy + END_SHARE * hy)]
-        x, y, _ = self.pose
-        reach = self.r.sensor.small_object_recognition_range_m - 0.5
-        for ex, ey in sorted(ends, key=lambda e: math.hypot(e[0] - x, e[1] - y)):
-            self._set(behaviour="look_along", detail=f"looking along {f.id}")
-            if math.hypot(ex - self.pose[0], ey - self.pose[1]) > reach:
-                # too far to make out a small object: walk up to that end, in front of it
-                front = f.front_yaw_rad
-                spot = (ex + ALONG_M * math.cos(front), ey + ALONG_M * math.sin(front))
-                if self.grid.free(*spot):
-                    yield from self._goto(spot, tolerance_m=0.25, until=seen)
-            yield from self._face(math.atan2(ey - self.pose[1], ex - self.pose[0]), until=seen)
-            if seen():
+    def _spot_cost(self, s: Spot) -> float:
+        """Metres to drive plus the turning it takes (``TURN_COST_M`` per radian): toward the
+        spot, then at it toward the top; a spot next to the robot is a turn on the spot."""
+        x, y, yaw = self.pose
+        d = math.hypot(s.x_m - x, s.y_m - y)
+        if d < 0.2:
+            return d + TURN_COST_M * abs(wrap_angle(s.yaw_rad - yaw))
+        travel = math.atan2(s.y_m - y, s.x_m - x)
+        turns = abs(wrap_angle(travel - yaw)) + abs(wrap_angle(s.yaw_rad - travel))
+        return d + TURN_COST_M * turns
+
+    def _look_again(self, f: FurniturePercept, seen) -> Generator[Command, None, None]:
+        """Verified mode, the object not seen on the top yet: look from the spots that show
+        most of what is still unseen (the far end of a long counter, the other side of a
+        bed), as a person walks round a table, until ``seen()`` or little is left unseen."""
+        view = self.top_view if self.top_view is not None else self._top_view(f)
+        for _ in range(MAX_LOOKS):
+            if seen() or view.unseen_share <= LEFT_SHARE:
+                return
+            here = view.spot_at(*self.pose[:2], fresh=True)
+            spots = view.spots(self.grid.reachable_from(self.pose[:2]), fresh=True)
+            if here.shows:
+                spots.append(here)
+            if not spots:
+                return
+            self._set(behaviour="look_again", detail=f"looking at the rest of {f.id}")
+            ok = yield from self._visit(view, spots, f.id, until=seen)
+            if not ok:
                 return
 
-    def _back_off(self, top: Box, height_m: float, boxes) -> Generator[Command, None, bool]:
+    def _back_off(self, view: TopView, enough: float) -> Generator[Command, None, bool]:
         """Too close to a top the robot already faces: step straight back until it is in
         view (a person steps back rather than turning around to walk to a spot behind).
         False, without moving, when backing up cannot give a view."""
         x, y, yaw = self.pose
-        cx, cy = top.center
+        cx, cy = view.top.center
         if abs(wrap_angle(math.atan2(cy - y, cx - x) - yaw)) > BACK_OFF_RAD:
             return False
-        walls = list(self.world.walls)
-        if sees_top((x, y), top, height_m, self.r.sensor, walls, boxes):
+        if view.spot_at(x, y).shows >= enough:
             return True  # already in view: only the facing is left
         goal = None
         for k in range(1, int(BACK_OFF_M / 0.05) + 1):
@@ -114,7 +133,7 @@ class Approach:
             p = (x - d * math.cos(yaw), y - d * math.sin(yaw))
             if not self.grid.free(*p) or not self.grid.segment_free((x, y), p):
                 return False
-            if sees_top(p, top, height_m, self.r.sensor, walls, boxes):
+            if view.spot_at(*p).shows >= enough:
                 goal = p
                 break
         if goal is None:

@@ -26,6 +26,7 @@ from services.planner.coverage import Coverage
 from services.planner.motions import Motions
 from services.planner.route import Route
 from services.planner.search import Search
+from services.planner.viewpoints import TopView
 from shared.errors import GroundingRefused, QueryError, UnknownId
 from shared.geometry import pose_of
 from shared.grounding import Candidate, Grounding, box_of, candidate_order
@@ -104,6 +105,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
         self.pose = (self.r.start_x_m, self.r.start_y_m, self.r.start_yaw_rad)
         self.map_version = 0
         self.coverage: Coverage | None = None
+        self.top_view: TopView | None = None  # the top being looked at, and what of it was seen
         self._grounding: tuple[tuple, Grounding] | None = None
         self._prediction: tuple[int, Pose] | None = None
         self._script = self._run()
@@ -122,6 +124,8 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             self.memory.objects[o.name] = o
         if self.coverage is not None:
             self.coverage.observe(*self.pose)
+        if self.top_view is not None:
+            self.top_view.observe(*self.pose)
         if self.outcome is not None:
             return (0.0, 0.0)
         try:
@@ -222,8 +226,10 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 return Outcome(Status.ARRIVED, why, room.id, fid)
             if not self._object_on(fid):
                 item = self.memory.furniture[fid]
-                yield from self._look_along(item, lambda fid=fid: self._object_on(fid))
+                yield from self._look_again(item, lambda fid=fid: self._object_on(fid))
             if self._object_on(fid):
+                o = self.memory.objects[chain.object]  # seen, maybe on the way: turn to it
+                yield from self._face(math.atan2(o.y_m - self.pose[1], o.x_m - self.pose[0]))
                 return Outcome(
                     Status.ARRIVED, f"{chain.object} confirmed on {fid}; {why}", room.id, fid
                 )

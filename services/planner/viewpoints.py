@@ -1,117 +1,120 @@
-"""Where to stand to see what lies on a furniture top, from the robot's own sensor model.
+"""Where to stand to see what may lie on a furniture top, from the robot's own sensor model.
 
-The planner reasons only with what it knows (structure walls and perceived furniture): a
-viewpoint is good when the top's centre is in range of small-object recognition, inside the
-vertical field of view, not closer than the depth sensor's minimum range, and not hidden
-by a wall or a taller perceived item.
+The planner knows the structure's walls, the furniture it has perceived and its own sensor
+(:class:`shared.sensing.Sight`, the rule the perception oracle applies to the true world). A
+small object lying anywhere on a top has its middle at least :data:`PROBE_DZ_M` above it, so
+a :class:`TopView` samples the top at that height and keeps which samples the robot has had
+in view. A spot is worth how many still-unseen samples it shows while facing the middle of
+what is unseen, judged with room to spare (:data:`MARGIN_RAD`, :data:`MARGIN_M`): the robot
+stops near a chosen spot, not exactly on it.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 
-from shared.geometry import Box, Point, segments_intersect
+import numpy as np
+
+from shared.geometry import Box, Point
+from shared.sensing import Sight, top_samples
 from shared.world import SensorSpec
 
-
-def sight_clear(
-    sensor_xy: Point,
-    sensor_h: float,
-    target: tuple[float, float, float],
-    walls: list[tuple[Point, Point]],
-    boxes: list[tuple[Box, float]],
-) -> bool:
-    for p, q in walls:
-        if segments_intersect(sensor_xy, target[:2], p, q):
-            return False
-    for box, height in boxes:
-        span = box.segment_interval(sensor_xy, target[:2])
-        if span is None:
-            continue
-        z0 = sensor_h + span[0] * (target[2] - sensor_h)
-        z1 = sensor_h + span[1] * (target[2] - sensor_h)
-        if min(z0, z1) < height - 1e-6:
-            return False
-    return True
+PROBE_DZ_M = 0.02
+"""The least height of a small object's middle above the top it lies on."""
+SPACING_M = 0.10
+"""Spacing of the samples on a top."""
+MARGIN_RAD = math.radians(3.0)
+"""The cone is judged this much narrower on each side than it is."""
+MARGIN_M = 0.10
+"""... and its ranges this much shorter at either end."""
+DIRECTIONS = 48
+"""Candidate spots lie on rays in this many directions around the top ..."""
+RING_STEP_M = 0.10
+"""... every this far from its edge."""
+NEAREST_M = 0.30
+"""The nearest candidate to a top's edge (closer, the robot cannot stand in front of it)."""
 
 
-def viewpoints(
-    top: Box,
-    top_height_m: float,
-    sensor: SensorSpec,
-    walls,
-    boxes,
-    free=lambda x, y: True,
-    margin_m: float = 0.12,
-) -> list[tuple[Point, float]]:
-    """Candidate (position, distance to the top's centre) to look at the top from."""
-    tan_v = math.tan(math.radians(sensor.vertical_fov_deg) / 2)
-    drop = sensor.height_m - top_height_m
-    near = max(sensor.min_range_m + margin_m, abs(drop) / tan_v + margin_m)
-    far = sensor.small_object_recognition_range_m - margin_m
-    cx, cy = top.center
-    out = []
-    for k in range(48):
-        a = 2 * math.pi * k / 48
-        ux, uy = math.cos(a), math.sin(a)
-        for extra in (0.05, 0.25, 0.45, 0.7):
-            # distance from the centre so that the nearest top edge is `near` + extra away
-            r = _exit_distance(top, ux, uy) + near + extra
-            x, y = cx + ux * r, cy + uy * r
-            if math.hypot(r, drop) > far or not free(x, y):  # the top's centre in range
-                continue
-            if sight_clear(
-                (x, y),
-                sensor.height_m,
-                (cx, cy, top_height_m),
-                walls,
-                [(b, h) for b, h in boxes if b != top],
-            ):
-                out.append(((x, y), r))
-                break
-    return out
+@dataclass(frozen=True, kw_only=True)
+class Spot:
+    """A place to look from: stand at (x_m, y_m) facing yaw_rad; it shows ``shows`` samples
+    of the top not seen yet."""
+
+    x_m: float
+    y_m: float
+    yaw_rad: float
+    shows: int
 
 
-def sees_top(
-    xy: Point,
-    top: Box,
-    top_height_m: float,
-    sensor: SensorSpec,
-    walls,
-    boxes,
-    margin_m: float = 0.12,
-) -> bool:
-    """From ``xy``, facing its centre, all of the top is in view: its nearest edge far enough
-    for the vertical field of view and the minimum range, its farthest corner within
-    small-object recognition range, its width inside the horizontal field of view, and
-    nothing hides its centre. Stricter than the spots :func:`viewpoints` offers, since it
-    judges where the robot already is and the object may lie anywhere on the top."""
-    tan_v = math.tan(math.radians(sensor.vertical_fov_deg) / 2)
-    drop = sensor.height_m - top_height_m
-    near = max(sensor.min_range_m + margin_m, abs(drop) / tan_v + margin_m)
-    far = sensor.small_object_recognition_range_m - margin_m
-    cx, cy = top.center
-    nx = min(max(xy[0], top.xmin), top.xmax)
-    ny = min(max(xy[1], top.ymin), top.ymax)
-    if math.hypot(xy[0] - nx, xy[1] - ny) < near:
-        return False
-    corners = [
-        (top.xmin, top.ymin),
-        (top.xmin, top.ymax),
-        (top.xmax, top.ymin),
-        (top.xmax, top.ymax),
-    ]
-    if max(math.hypot(math.hypot(xy[0] - px, xy[1] - py), drop) for px, py in corners) > far:
-        return False
-    mid = math.atan2(cy - xy[1], cx - xy[0])
-    spread = max(
-        abs(math.remainder(math.atan2(py - xy[1], px - xy[0]) - mid, math.tau))
-        for px, py in corners
-    )
-    if spread > math.radians(sensor.horizontal_fov_deg) / 2 - math.radians(3):
-        return False
-    others = [(b, h) for b, h in boxes if b != top]
-    return sight_clear(xy, sensor.height_m, (cx, cy, top_height_m), walls, others)
+class TopView:
+    """One furniture top as the robot's sensor would see it, and what of it has been seen."""
+
+    def __init__(
+        self,
+        top: Box,
+        height_m: float,
+        sensor: SensorSpec,
+        walls: list[tuple[Point, Point]],
+        boxes: list[tuple[Box, float]],
+    ) -> None:
+        self.top = top
+        others = [(b, h) for b, h in boxes if b != top]
+        self.sight = Sight(sensor, walls, others, MARGIN_RAD, MARGIN_M)
+        self.reach_m = min(sensor.max_range_m, sensor.small_object_recognition_range_m)
+        cx, cy = top.center
+        self.points = top_samples(
+            cx, cy, top.xmax - top.xmin, top.ymax - top.ymin, height_m + PROBE_DZ_M, SPACING_M
+        )
+        self.seen = np.zeros(len(self.points), bool)
+
+    def shown(self, x: float, y: float, yaw: float) -> np.ndarray:
+        """(n,) bool: the samples in view from pose (x, y, yaw)."""
+        return self.sight.in_view(self.points, self.reach_m, x, y, yaw)
+
+    def observe(self, x: float, y: float, yaw: float) -> None:
+        self.seen |= self.shown(x, y, yaw)
+
+    @property
+    def unseen_share(self) -> float:
+        return float(np.count_nonzero(~self.seen)) / len(self.seen)
+
+    def aim(self, x: float, y: float, fresh: bool = False) -> float:
+        """The heading from (x, y) toward the top's middle (with ``fresh``, the middle of
+        what is not seen yet)."""
+        rest = self.points[~self.seen] if fresh and not self.seen.all() else self.points
+        mx, my = rest[:, 0].mean(), rest[:, 1].mean()
+        return math.atan2(my - y, mx - x)
+
+    def spot_at(self, x: float, y: float, fresh: bool = False) -> Spot:
+        """Looking from (x, y): facing the middle of the top (with ``fresh``, of what is not
+        seen yet), how many of its samples (not seen yet) are in view."""
+        yaw = self.aim(x, y, fresh)
+        shown = self.shown(x, y, yaw)
+        if fresh:
+            shown &= ~self.seen
+        return Spot(x_m=x, y_m=y, yaw_rad=yaw, shows=int(np.count_nonzero(shown)))
+
+    def spots(
+        self, free: Callable[[float, float], bool] = lambda x, y: True, fresh: bool = False
+    ) -> list[Spot]:
+        """Free places around the top that show some of it (with ``fresh``: some of it not
+        seen yet)."""
+        cx, cy = self.top.center
+        out = []
+        for k in range(DIRECTIONS):
+            a = 2 * math.pi * k / DIRECTIONS
+            ux, uy = math.cos(a), math.sin(a)
+            edge = _exit_distance(self.top, ux, uy)
+            for extra in np.arange(NEAREST_M, self.reach_m + 1e-9, RING_STEP_M):
+                x, y = cx + ux * (edge + extra), cy + uy * (edge + extra)
+                if not free(x, y):
+                    continue
+                s = self.spot_at(x, y, fresh)
+                if s.shows:
+                    out.append(s)
+        return out
 
 
 def _exit_distance(box: Box, ux: float, uy: float) -> float:

@@ -5,7 +5,8 @@ import math
 import pytest
 
 from services.experiment.inprocess import run_local
-from services.planner.viewpoints import sees_top, viewpoints
+from services.planner.approach import LEFT_SHARE, MAX_LOOKS
+from services.planner.viewpoints import TopView
 from shared.geometry import Box
 from shared.world import load_world
 
@@ -16,24 +17,48 @@ TOP = NIGHTSTAND.box  # 0.45 m square, 0.6 m high, at (0.3, 5.15) by the west wa
 WALLS = list(WORLD.walls)
 
 
+def shows_all(xy, boxes=()) -> bool:
+    view = TopView(TOP, NIGHTSTAND.height_m, SENSOR, WALLS, list(boxes))
+    return view.spot_at(*xy).shows == len(view.points)
+
+
 def test_a_top_is_seen_from_a_good_distance_not_from_too_close_or_too_far():
-    h = NIGHTSTAND.height_m
     # 1 m from the sensor, a 0.6 m top is below the vertical field of view
-    assert not sees_top((1.2, 5.15), TOP, h, SENSOR, WALLS, [])
-    assert sees_top((1.8, 5.15), TOP, h, SENSOR, WALLS, [])
-    # beyond small-object recognition range (2.5 m) for the top's far corner
-    assert not sees_top((2.9, 5.15), TOP, h, SENSOR, WALLS, [])
+    assert not shows_all((1.2, 5.15))
+    assert shows_all((1.8, 5.15))
+    # beyond small-object recognition range (2.5 m) for the top's far side
+    assert not shows_all((2.9, 5.15))
     # a taller item in between hides it
     cabinet = (Box(1.0, 4.9, 1.3, 5.4), 1.5)
-    assert not sees_top((1.8, 5.15), TOP, h, SENSOR, WALLS, [cabinet])
+    assert not shows_all((1.8, 5.15), [cabinet])
 
 
-def test_every_offered_viewpoint_is_in_range_and_clear():
-    spots = viewpoints(TOP, NIGHTSTAND.height_m, SENSOR, WALLS, [])
-    assert spots
-    for (x, y), r in spots:
-        assert math.hypot(x - 0.3, y - 5.15) == pytest.approx(r)
-        assert r <= SENSOR.small_object_recognition_range_m
+def test_every_offered_spot_shows_some_of_the_top_from_within_range():
+    view = TopView(TOP, NIGHTSTAND.height_m, SENSOR, WALLS, [])
+    spots = view.spots()
+    assert spots and max(s.shows for s in spots) == len(view.points)
+    for s in spots:
+        assert 0 < s.shows <= len(view.points)
+        assert TOP.distance(s.x_m, s.y_m) <= SENSOR.small_object_recognition_range_m
+        assert s.yaw_rad == pytest.approx(math.atan2(5.15 - s.y_m, 0.3 - s.x_m), abs=0.02)
+
+
+def test_what_was_seen_is_not_offered_again_and_the_rest_of_a_long_top_is():
+    counter = Box(0.5, 0.5, 3.3, 1.1)  # 2.8 m long, 0.9 m high, against a south wall
+    walls = [((0.0, 0.5), (6.0, 0.5))]
+    view = TopView(counter, 0.9, SENSOR, walls, [])
+    first = max(view.spots(), key=lambda s: s.shows)
+    view.observe(first.x_m, first.y_m, first.yaw_rad)
+    assert view.spot_at(first.x_m, first.y_m, fresh=True).shows == 0
+    assert 0 < view.unseen_share < 1
+    for _ in range(MAX_LOOKS):  # as many looks again as verified mode takes
+        if view.unseen_share <= LEFT_SHARE:
+            break
+        rest = view.spots(fresh=True)
+        assert rest, "no spot shows the rest of the counter"
+        best = max(rest, key=lambda s: s.shows)
+        view.observe(best.x_m, best.y_m, best.yaw_rad)
+    assert view.unseen_share <= LEFT_SHARE
 
 
 def test_the_robot_steps_back_rather_than_turning_around():
