@@ -86,6 +86,7 @@ class BehaviourView:
 class Memory:
     furniture: dict[str, FurniturePercept] = field(default_factory=dict)
     objects: dict[str, ObjectPercept] = field(default_factory=dict)
+    in_view: set[str] = field(default_factory=set)  # the objects of the latest percepts
 
 
 class FetchBehaviour(Route, Search, Approach, Motions):
@@ -122,6 +123,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 self.map_version += 1
         for o in p.objects:
             self.memory.objects[o.name] = o
+        self.memory.in_view = {o.name for o in p.objects}
         if self.coverage is not None:
             self.coverage.observe(*self.pose)
         if self.top_view is not None:
@@ -228,8 +230,9 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 item = self.memory.furniture[fid]
                 yield from self._look_again(item, lambda fid=fid: self._object_on(fid))
             if self._object_on(fid):
-                o = self.memory.objects[chain.object]  # seen, maybe on the way: turn to it
-                yield from self._face(math.atan2(o.y_m - self.pose[1], o.x_m - self.pose[0]))
+                if chain.object not in self.memory.in_view:  # seen on the way: turn to it
+                    o = self.memory.objects[chain.object]
+                    yield from self._face(math.atan2(o.y_m - self.pose[1], o.x_m - self.pose[0]))
                 return Outcome(
                     Status.ARRIVED, f"{chain.object} confirmed on {fid}; {why}", room.id, fid
                 )
