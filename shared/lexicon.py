@@ -3,15 +3,13 @@ one home.
 
 ``load_lexicon()`` reads the data file once (cached) and refuses a broken one with
 :class:`~shared.errors.LexiconError` naming the file, the entry and what is wrong.
-``home_names(world)`` applies it to a home: every name the world file gives a room,
-furniture item or object, plus every synonym of the lexicon that reaches the home through
-a kind: "the settee" is the home's couch when an item's category or one of its names is a
-word of the kind ``couch``, whatever the world file calls it. The parser's mentions and the
-reasoner's lookups both come from it, so the two services read every name alike.
+``shared.home_names.home_names(world)`` applies it to one home; ``words(text)`` is how
+its phrases are matched in text.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
@@ -21,11 +19,23 @@ from typing import Any
 import yaml
 
 from shared.errors import LexiconError
-from shared.world import World
 
 FORMAT = "fetch-lexicon/1"
 DEFAULT_LEXICON = Path(__file__).resolve().parent / "data" / "lexicon.yaml"
 Name = tuple[str, ...]
+_WORD = re.compile(r"[a-z]+(?:-[a-z]+)?")
+
+
+def words(text: str) -> list[str]:
+    """The words of ``text`` as the lexicon's phrases are matched: lower case letters and
+    hyphens ("left-hand"), an apostrophe splitting ("you're": you, re)."""
+    return _WORD.findall(text.lower().replace("\u2019", "'"))
+
+
+def contains(ws: list[str], phrase: Name | list[str]) -> int:
+    """Index of the first occurrence of ``phrase`` in ``ws``, or -1."""
+    n, target = len(phrase), tuple(phrase)
+    return next((i for i in range(len(ws) - n + 1) if tuple(ws[i : i + n]) == target), -1)
 
 
 class _Loader(yaml.SafeLoader):
@@ -70,6 +80,14 @@ class Lexicon:
     distance_units: Mapping[str, float]
     numbers: Mapping[str, float]
     vague_counts: Mapping[str, float]
+    # phrases read whole (longest first): relation -> direction, frame cues, region phrases,
+    # distance cues (words, metres, until); the region reference of a phrase's words
+    furniture_relations: tuple[tuple[Name, str], ...] = ()
+    frame_cues: tuple[tuple[Name, str], ...] = ()
+    region_phrases: tuple[tuple[Name, str], ...] = ()
+    distances: tuple[tuple[Name, float, str], ...] = ()
+    region_references: tuple[tuple[str, frozenset[str]], ...] = ()
+    undirected_regions: Mapping[str, str] | None = None  # word -> the direction it stands for
 
     def family(self, name: str) -> frozenset[str]:
         """The words of family ``name``; a missing family is a broken file."""
@@ -200,6 +218,40 @@ def _split_before(
     return out
 
 
+def _phrase_table(r: _Reader, key: str) -> tuple[tuple[Name, str], ...]:
+    """``key: {value: [phrases]}`` as (words, value) pairs, longest phrase first."""
+    pairs = [
+        (tuple(words(p)), str(v))
+        for v, ps in r.section(key, dict).items()
+        for p in r.strings(f"{key}: {v}", ps)
+    ]
+    return tuple(sorted(pairs, key=lambda x: -len(x[0])))
+
+
+def _distances(r: _Reader) -> tuple[tuple[Name, float, str], ...]:
+    out = []
+    for k, e in enumerate(r.section("distances", list)):
+        entry = f"distances: entry {k + 1}"
+        metres = e.get("metres") if isinstance(e, dict) else None
+        if isinstance(metres, bool) or not isinstance(metres, int | float):
+            raise r.fail(entry, "needs 'words' and a number 'metres'")
+        until = str(e.get("until", ""))
+        out += [(tuple(words(w)), float(metres), until) for w in r.strings(entry, e.get("words"))]
+    return tuple(sorted(out, key=lambda x: -len(x[0])))
+
+
+def _region_references(
+    r: _Reader, fams: Mapping[str, frozenset[str]]
+) -> tuple[tuple[str, frozenset[str]], ...]:
+    out = []
+    for k, e in enumerate(r.section("region_references", list)):
+        entry = f"region_references: entry {k + 1}"
+        if not isinstance(e, dict) or not isinstance(e.get("reference"), str):
+            raise r.fail(entry, "needs 'reference' and 'words'")
+        out.append((e["reference"], frozenset(_resolve(r, fams, entry, e.get("words")))))
+    return tuple(out)
+
+
 def _kinds(r: _Reader, key: str) -> dict[str, tuple[str, ...]]:
     out: dict[str, tuple[str, ...]] = {}
     seen: dict[str, str] = {}
@@ -266,102 +318,14 @@ def load_lexicon(path: str | Path = DEFAULT_LEXICON) -> Lexicon:
         distance_units=r.numbers("distance_units", float),
         numbers=r.numbers("numbers", float),
         vague_counts=r.numbers("vague_counts", float),
+        furniture_relations=_phrase_table(r, "furniture_relations"),
+        frame_cues=_phrase_table(r, "frame_cues"),
+        region_phrases=_phrase_table(r, "region_phrases"),
+        distances=_distances(r),
+        region_references=_region_references(r, fams),
+        undirected_regions={
+            w: str(d)
+            for k, d in r.section("undirected_regions", dict).items()
+            for w in _resolve(r, fams, f"undirected_regions: {k}", [str(k)])
+        },
     )
-
-
-# --- the lexicon in one home -----------------------------------------------------------
-
-
-@dataclass(frozen=True, kw_only=True)
-class HomeNames:
-    """Every name that reaches a room, furniture item or object of one home, as word tuples.
-
-    ``rooms`` maps to room ids; ``furniture`` to a name the world file gives the items it
-    means (their category or one of their names, which grounding matches); ``objects`` to
-    the object's name. ``missing_rooms`` are the names of the kinds of room the lexicon
-    knows and this home lacks ("kitchen"), longest first."""
-
-    rooms: Mapping[Name, str]
-    furniture: Mapping[Name, str]
-    objects: Mapping[Name, str]
-    missing_rooms: tuple[str, ...]
-
-
-def _key(name: str) -> Name:
-    return tuple(name.lower().split())
-
-
-def _furniture(world: World, lex: Lexicon) -> dict[Name, str]:
-    """World names first (each its own canonical name), then the lexicon's synonyms of the
-    kinds the home's items belong to: a synonym maps to the name all items of its kind
-    share, the kind's own name when they all have it."""
-    out: dict[Name, str] = {}
-    items: dict[str, list[tuple[str, ...]]] = {}  # kind -> the names of each item of it
-    for f in world.furniture:
-        names = tuple(n.lower() for n in (*f.names, f.category))
-        for n in names:
-            out.setdefault(_key(n), n)
-        kinds = {lex.furniture_kind(n) or (n if n == f.category.lower() else "") for n in names}
-        for kind in kinds - {""}:
-            items.setdefault(kind, []).append(names)
-    for kind, of_kind in items.items():
-        shared = [n for n in of_kind[0] if all(n in names for names in of_kind)]
-        if not shared:
-            continue  # items of one kind with no name in common: no synonym reaches them
-        canon = kind if kind in shared else shared[0]
-        for word in lex.furniture.get(kind, ()):
-            out.setdefault(_key(word), canon)
-    return out
-
-
-def _rooms(world: World, lex: Lexicon) -> tuple[dict[Name, str], tuple[str, ...]]:
-    out: dict[Name, str] = {}
-    of_kind: dict[str, list[str]] = {}
-    for room in world.rooms:
-        for n in room.names:
-            out.setdefault(_key(n), room.id)
-        for kind in {lex.room_kind(n) for n in (*room.names, room.id.replace("_", " "))} - {""}:
-            of_kind.setdefault(kind, []).append(room.id)
-    missing: list[str] = []
-    for kind, names in lex.rooms.items():
-        rooms = of_kind.get(kind, [])
-        if len(rooms) > 1:  # several rooms of one kind: the one the kind's own name names
-            rooms = [r for r in rooms if out.get(_key(kind)) == r]
-        if len(rooms) == 1:
-            for n in names:
-                out.setdefault(_key(n), rooms[0])
-        elif not of_kind.get(kind):
-            missing += [n for n in names if _key(n) not in out]
-    return out, tuple(sorted(missing, key=lambda n: (-len(n), n)))
-
-
-def _objects(world: World) -> dict[Name, str]:
-    out: dict[Name, str] = {}
-    for s in world.scenarios:
-        for n in (*s.target.names, s.target.object):
-            out[_key(n)] = s.target.object
-    for d in world.distractors:
-        out.setdefault(_key(d.object), d.object)
-    return out
-
-
-_HOMES: dict[tuple[int, int], tuple[World, Lexicon, HomeNames]] = {}
-
-
-def home_names(world: World, lexicon: Lexicon | None = None) -> HomeNames:
-    """The lexicon's names in ``world`` (cached per world and lexicon)."""
-    lex = lexicon or load_lexicon()
-    got = _HOMES.get((id(world), id(lex)))
-    if got is not None and got[0] is world and got[1] is lex:
-        return got[2]
-    rooms, missing = _rooms(world, lex)
-    names = HomeNames(
-        rooms=rooms,
-        furniture=_furniture(world, lex),
-        objects=_objects(world),
-        missing_rooms=missing,
-    )
-    if len(_HOMES) > 16:
-        _HOMES.clear()
-    _HOMES[(id(world), id(lex))] = (world, lex, names)
-    return names

@@ -74,6 +74,80 @@ class TrialStart(Message):
 
 
 @dataclass(frozen=True, kw_only=True)
+class Phrase:
+    """A chunk's words read once by the shared lexicon (``shared/phrase_reader.py``): what
+    it is about and every spatial reading the reasoner needs, normalised to the lexicon's
+    families and the home's names. No field holds a word as said.
+
+    Names: ``head`` is the home's name of what the chunk is about (``head_kind`` "room": a
+    room id; "furniture": the name the world file gives the items; "object": the object's
+    name; "" and "" when it names none); ``rooms``, ``furniture`` and ``objects`` every one
+    it names, in order. ``modifiers``: words telling one item of a kind from another ("small",
+    "round"), outside any name.
+
+    Directions (the lexicon's ``directions``: left right front back middle): ``directions``
+    every one named, in order; ``side`` the left or right a door is on (nearest a door
+    word, else the first); ``region`` and ``reference`` the room region the words name
+    ("the back right corner": back, right; ROOM, WALL or ROBOT); ``relation`` the furniture
+    relation family ("behind": back; "next to": side; "between"; "foot"; "" when none).
+
+    Counts and lengths: ``ordinal`` the place counted ("the second door": 2, "past the first
+    door": 2, the one after it; "the first table": 1; None when none is said) and
+    ``counted`` what it counts ("door", "one", a furniture name, or ""); ``distance_m`` a
+    step's length in metres (counted: ``counted_distance``; or a phrase's, "a few steps":
+    1.0; None when the words give none) and ``until`` where a step ends ("middle", "wall").
+
+    The rest are roles of the words in a route or a description, each named for the
+    lexicon family or phrase table it reads.
+    """
+
+    head_kind: str = ""
+    head: str = ""
+    rooms: list[str] = field(default_factory=list)
+    furniture: list[str] = field(default_factory=list)
+    objects: list[str] = field(default_factory=list)
+    modifiers: list[str] = field(default_factory=list)
+    directions: list[str] = field(default_factory=list)
+    side: str = ""
+    region: list[str] = field(default_factory=list)
+    reference: str = "ROBOT"
+    relation: str = ""
+    ordinal: int | None = None
+    counted: str = ""
+    distance_m: float | None = None
+    counted_distance: bool = False
+    until: str = ""
+    frame: str = ""  # the frame the words state ("as you face it": relative), or ""
+    negated: bool = False  # under a negation: it states no constraint ("not by the wall")
+    # under a negation that is not part of its furniture relation ("not behind the couch";
+    # "not far from the couch" is the relation "side")
+    relation_negated: bool = False
+    motion: bool = False  # a move: a verb of turning or travelling among its first words
+    turn: bool = False  # a turn to the left or right ("turn left", "take a right")
+    toward: bool = False  # goes toward something ("walk over to", "head towards")
+    entering: bool = False  # only a motion verb and "in"/"through": the entering itself
+    way_in: bool = False  # a counted or sided door: the way into the room
+    door: bool = False  # names a door
+    door_count: bool = False  # names a door or counts one ("take the second one")
+    counts_one: bool = False  # an ordinal and "one" ("the second one on the left")
+    passing: bool = False  # passing or leaving ("past", "pass", "exit")
+    through: bool = False  # a way through ("through the kitchen")
+    path: bool = False  # a path preposition ("down", "through", "along")
+    forward: bool = False  # walking along ("straight", "down", "continue")
+    behind: bool = False  # behind the addressee ("out the door behind you")
+    turn_around: bool = False  # "turn around"
+    ends_move: bool = False  # opens with "until": where a move ends
+    keeping: bool = False  # how to walk ("keeping the bed on your left")
+    bare_side: bool = False  # a side and nothing else ("on your left")
+    introduces: bool = False  # introduces an item ("there's a couch", "you'll see the bed")
+    names_room: bool = False  # tells the room by what it holds ("the room with the tv")
+    named_part: bool = False  # a named side of the item ("at the back of the couch")
+    room_place: bool = False  # a whole region phrase of the room ("across from the door")
+    from_item: bool = False  # opens with "from": a viewpoint ("from the dresser")
+    seat: bool = False  # opens with a seat preposition ("in the recliner")
+
+
+@dataclass(frozen=True, kw_only=True)
 class Chunk:
     """A semantic chunk (paper Table I); ``start``/``end`` index characters of the text."""
 
@@ -85,11 +159,14 @@ class Chunk:
     # the words the parser read, lower case: spelling corrected, fillers and false starts
     # dropped ("behinnd uh the coich" -> "behind the couch"); "" when not known (gold chunks)
     norm: str = ""
+    # those words read once by the shared lexicon in the trial's home (the parser fills it;
+    # None when not known: gold chunks, or a chunk tree written by hand)
+    phrase: Phrase | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
 class ChunkTree(Message):
-    SCHEMA: ClassVar[str] = "fetch.ChunkTree/2"
+    SCHEMA: ClassVar[str] = "fetch.ChunkTree/3"
 
     text: str
     world: str  # the trial's home (world id), whose names the chunks were read with

@@ -8,7 +8,8 @@ subject that starts a clause without one; perspective clauses set apart) and cla
 phrases (each opened by a preposition or relation word; a negation's scope is one phrase)
 -> join a move's words, a path and its side, an appositive -> label each phrase with a
 chunk type (a self-repair replacing a phrase before it: ``repairs``), choose the target
-furniture -> nest references under the targets they qualify.
+furniture -> nest references under the targets they qualify, each chunk with its typed phrase
+(``shared.phrase_reader``: its words read once by the lexicon in the home).
 
 Conventions (also those of the gold corpus): a copula and the preposition right after it
 belong to the object phrase ("the fork is in"); a motion clause's verb, direction and path
@@ -238,15 +239,18 @@ def _absorb_copula(p: Phrase, ps: list[Phrase], k: int) -> None:
             ps.pop(k + 1)
 
 
-def _nest(phrases: list[Phrase], text: str) -> list[Chunk]:
+def _nest(phrases: list[Phrase], text: str, names: V.Names) -> list[Chunk]:
     def chunk(p: Phrase, children: list[Chunk]) -> Chunk:
+        said = text[p.start : p.end]
+        norm = " ".join(p.reading or [t.norm for t in p.toks if not t.punct])
         return Chunk(
             type=p.kind,
-            text=text[p.start : p.end],
+            text=said,
             start=p.start,
             end=p.end,
             children=children,
-            norm=" ".join(p.reading or [t.norm for t in p.toks if not t.punct]),
+            norm=norm,
+            phrase=names.reader.read(norm or said, p.kind),  # the lexicon's one reading
         )
 
     ormtp = next((p for p in phrases if p.kind == "ORMTP"), None)
@@ -284,7 +288,7 @@ def chunk_text(text: str, names: V.Names) -> ChunkResult:
         mark_mentions(toks, names)
         labelled = _label(clauses(toks))
         _mark_object_references(labelled)
-        chunks = _nest(labelled, text)
+        chunks = _nest(labelled, text, names)
         if not chunks:
             return ChunkResult(
                 chunks=[], ok=False, message="no spatial chunk found in the description"

@@ -2,15 +2,18 @@
 
 Every word list is data (``shared/data/lexicon.yaml``, loaded by ``shared.lexicon``); this
 module only names the families the parser's rules read, and combines a few of them. The
-world file, extended by the lexicon's synonyms of its kinds (``shared.lexicon.home_names``),
-supplies every name of rooms, furniture and objects.
+world file, extended by the lexicon's synonyms of its kinds (``shared.home_names``),
+supplies every name of rooms, furniture and objects; the home's phrase reader
+(``shared.phrase_reader``) reads each chunk's words into its typed phrase.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from shared.lexicon import Name, home_names, load_lexicon
+from shared.home_names import home_names
+from shared.lexicon import Name, load_lexicon
+from shared.phrase_reader import PhraseReader
 from shared.world import World
 
 LEX = load_lexicon()
@@ -119,6 +122,7 @@ class Names:
     rooms: dict[Name, str]  # name -> room id ("" for the start room: a path)
     furniture: dict[Name, str]  # name -> the world's name of the items it means
     objects: dict[Name, str]
+    reader: PhraseReader  # each chunk's words to its typed phrase, in this home
 
     @classmethod
     def from_world(cls, world: World) -> Names:
@@ -131,4 +135,5 @@ class Names:
         objects = dict(home.objects)
         for g in GENERIC_OBJECT:
             objects.setdefault((g,), "")
-        return cls(rooms=rooms, furniture=furniture, objects=objects)
+        reader = PhraseReader(world, LEX)
+        return cls(rooms=rooms, furniture=furniture, objects=objects, reader=reader)

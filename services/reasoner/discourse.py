@@ -1,6 +1,5 @@
 """What a description says across its phrases, read before its nodes are built or after:
-which item "it" is, a viewer imagined in a seat, a relation seen from another item, and
-phrases that name a part or a room rather than a relation.
+which item "it" is, a viewer imagined in a seat, and a relation seen from another item.
 
 Pure functions over chunks and RDT nodes; the translator calls them
 (``services/reasoner/translator.py``).
@@ -9,14 +8,16 @@ Pure functions over chunks and RDT nodes; the translator calls them
 from __future__ import annotations
 
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 
-from services.reasoner.dictionary import Dictionary, words
+from services.reasoner.home import Home, reading
 from shared.lexicon import Lexicon, load_lexicon
-from shared.schema import Chunk, RdtNode
+from shared.phrase_reader import PROJECTIVE
+from shared.schema import Chunk, Phrase, RdtNode
 
-PROJECTIVE = ("front", "back", "left", "right")  # directions whose frame matters
+__all__ = ["PROJECTIVE", "imagined_viewer", "reading", "resolve_pronouns", "seen_from"]
+
 # "of it", "behind it", "next to it": "it" as the ground of a relation; "its left side"
 PRONOUN = re.compile(r"\b(?<!')it\b(?!')(?!\s*'s)")
 ITS = re.compile(r"\bits\s+((?:[a-z]+-)?[a-z]+(?:\s+side|\s+end)?)")
@@ -29,53 +30,28 @@ def _imagined(lex: Lexicon) -> re.Pattern[str]:
     return re.compile(rf"\bif you(?: were| was)? (?:{verbs})\b[^,.;]*")
 
 
-def reading(c: Chunk) -> str:
-    """What the dictionary reads: the parser's cleaned words (spelling corrected, fillers
-    dropped) when it sent them, else the chunk's text."""
-    return c.norm or c.text
-
-
-def names_room(c: Chunk, lex: Lexicon | None = None) -> bool:
-    """ "go in the room with the tv", "the room that has the bed": furniture that tells the
-    room, not a relation of the target."""
-    ws = words(reading(c))
-    holding = (lex or load_lexicon()).family("room_holding")
-    return "room" in ws and bool(holding & set(ws[ws.index("room") :]))
-
-
-def names_part(c: Chunk, lex: Lexicon | None = None) -> bool:
-    """ "at the back of the couch", "along the front of the dresser": a named side of the
-    item, its own whatever the viewpoint (not "in back of", "in front of": projective)."""
-    ws = words(reading(c))
-    named = (lex or load_lexicon()).family("named_sides")
-    for i in range(len(ws) - 2):
-        if ws[i] == "the" and ws[i + 1] in named and ws[i + 2] == "of":
-            return i == 0 or ws[i - 1] != "in"
-    return False
-
-
 def _pronoun(text: str) -> bool:
     return bool(PRONOUN.search(text) or ITS.search(text))
 
 
-def resolve_pronouns(
-    seq: list[Chunk], target: str, furniture_in: Callable[[str], list[str]], d: Dictionary
-) -> list[Chunk]:
+def resolve_pronouns(seq: list[Chunk], target: str, home: Home) -> list[Chunk]:
     """ "along the back of it", "on its left-hand side", "right behind it": in a relation
     or region phrase naming no furniture, "it" is the furniture named last before it in
     the text (never the target itself: "the little table on its left" is left of
     something else). Such a phrase is then a furniture reference (FURRP) whose reading
-    (``norm``) names the item; its text stays as said."""
+    (``norm``) names the item, and whose typed phrase is that reading's; its text stays as
+    said."""
     resolved: dict[int, Chunk] = {}
     last = ""
     for c in sorted(seq, key=lambda c: c.start):
+        names = home.phrase(c).furniture
         text = reading(c)
-        names = furniture_in(text)
         if c.type in ("FURRP", "IRMRP") and not names and last and _pronoun(text):
             ref = f"the {last}"
             text = PRONOUN.sub(ref, ITS.sub(rf"the \1 of {ref}", text))
-            if d.furniture_relation(text):
-                resolved[id(c)] = replace(c, type="FURRP", norm=text)
+            phrase = home.reader.read(text, "FURRP")  # words rewritten here: read again
+            if phrase.relation:
+                resolved[id(c)] = replace(c, type="FURRP", norm=text, phrase=phrase)
         for n in names:
             if n != target:
                 last = n
@@ -86,11 +62,13 @@ def imagined_viewer(
     nodes: list[RdtNode],
     text: str,
     furniture_in: Callable[[str], list[str]],
+    phrases: Mapping[str, Phrase],
     lex: Lexicon | None = None,
 ) -> tuple[list[RdtNode], str]:
     """ "If you sat in the recliner, the statue would be on the table at your right hand":
     the viewer is imagined in that item, so "your right" is the item's own right (a
-    furniture relation in its intrinsic frame), and "in the recliner" is no relation."""
+    furniture relation in its intrinsic frame), and "in the recliner" is no relation.
+    ``phrases``: the typed phrase of each node's chunk, by the chunk's text."""
     lex = lex or load_lexicon()
     m = _imagined(lex).search(text.lower()) if text else None
     names = furniture_in(m.group(0)) if m else []
@@ -101,29 +79,29 @@ def imagined_viewer(
     for n in nodes:
         if n.reference == "ROBOT" and n.direction in PROJECTIVE:
             n = replace(n, reference="FURNITURE", reference_object=seat, frame="intrinsic")
-        elif (
-            n.reference == "FURNITURE"
-            and n.reference_object == seat
-            and words(n.phrase)[:1]
-            and words(n.phrase)[0] in lex.family("seat_prepositions")
-        ):
+        elif n.reference == "FURNITURE" and n.reference_object == seat and _of(n, phrases).seat:
             continue  # "in the recliner": where the viewer sits
         out.append(n)
     return out, seat
 
 
-def seen_from(nodes: list[RdtNode], d: Dictionary) -> list[RdtNode]:
+def _of(n: RdtNode, phrases: Mapping[str, Phrase]) -> Phrase:
+    return phrases.get(n.phrase) or Phrase()
+
+
+def seen_from(nodes: list[RdtNode], phrases: Mapping[str, Phrase]) -> list[RdtNode]:
     """ "on the other side of the bed from the dresser": a relation followed by "from
-    <item>" alone is seen from that item (relative frame, viewer the item)."""
+    <item>" alone is seen from that item (relative frame, viewer the item). ``phrases``: the
+    typed phrase of each node's chunk, by the chunk's text."""
     out: list[RdtNode] = []
     for n in nodes:
         prev = out[-1] if out else None
-        ws = words(n.phrase)
+        p = _of(n, phrases)
         if (
             prev is not None
             and n.reference == "FURNITURE"
-            and ws[:1] == ["from"]
-            and not d.furniture_relation(n.phrase)
+            and p.from_item
+            and not p.relation
             and prev.reference == "FURNITURE"
             and prev.direction in PROJECTIVE
         ):

@@ -1,64 +1,50 @@
-"""What the translator reads a description against: one home's names, through the shared
-lexicon (``shared.lexicon.home_names``), the phrase dictionary and the lexicon's word
-families.
+"""What the translator reads a description against: one home's names and the lexicon's
+word families, through the shared phrase reader (``shared.phrase_reader``).
 
-``Home.furniture_in("the fork is behind the settee")`` is ``["couch"]`` in a home whose
-couch the world file names [couch, sofa]: a synonym reaches an item through its kind.
+The translator reads each chunk's typed phrase (``Chunk.phrase``, filled once by the
+parser). ``Home.phrase(chunk)`` is that phrase, or, for a chunk that has none (a gold chunk,
+a chunk tree written by hand, or words the reasoner rewrote: "behind it" read "behind the
+couch"), the reader's reading of its words: the one place the reasoner reads words of a
+chunk itself.
 """
 
 from __future__ import annotations
 
-from services.reasoner.dictionary import Dictionary, words
-from shared.lexicon import Lexicon, Name, home_names
+from shared.lexicon import Lexicon
+from shared.phrase_reader import PhraseReader
+from shared.schema import Chunk, Phrase
 from shared.world import Room, World
 
-NameTable = tuple[tuple[Name, str], ...]
 
-
-def _longest_first(table: dict[Name, str]) -> NameTable:
-    return tuple(sorted(table.items(), key=lambda x: -len(x[0])))
-
-
-def find(text: str, table: NameTable) -> list[str]:
-    """The canonical names of every name of ``table`` in ``text``, in order (longest match)."""
-    ws = words(text)
-    found, i = [], 0
-    while i < len(ws):
-        for name, canon in table:
-            if tuple(ws[i : i + len(name)]) == name:
-                found.append(canon)
-                i += len(name) - 1
-                break
-        i += 1
-    return found
+def reading(c: Chunk) -> str:
+    """The words of a chunk as the parser read them (spelling corrected, fillers dropped)
+    when it sent them, else the chunk's text."""
+    return c.norm or c.text
 
 
 class Home:
-    """A world read through the lexicon: its names, the dictionary and the word families."""
+    """A world read through the lexicon: its names and the word families."""
 
-    def __init__(self, world: World, dictionary: Dictionary) -> None:
+    def __init__(self, world: World, lexicon: Lexicon | None = None) -> None:
         self.world = world
-        self.d = dictionary
-        self.lex: Lexicon = dictionary.lexicon
-        names = home_names(world, self.lex)
-        self.room_names = _longest_first(dict(names.rooms))
-        self.furniture_names = _longest_first(dict(names.furniture))
-        self.object_names = _longest_first(dict(names.objects))
-        self.missing_rooms = names.missing_rooms
+        self.reader = PhraseReader(world, lexicon)
+        self.lex: Lexicon = self.reader.lex
         r = world.robot
         self.start: Room | None = world.room_at(r.start_x_m, r.start_y_m)
 
-    def family(self, name: str) -> frozenset[str]:
-        return self.lex.family(name)
+    def phrase(self, c: Chunk) -> Phrase:
+        """The chunk's typed phrase; a chunk without one is read from its words (the
+        fallback: gold chunks, hand-written trees, words the reasoner rewrote)."""
+        return c.phrase if c.phrase is not None else self.reader.read(reading(c), c.type)
 
     def rooms_in(self, text: str) -> list[str]:
-        return find(text, self.room_names)
+        return self.reader.rooms_in(text)
 
     def furniture_in(self, text: str) -> list[str]:
-        return find(text, self.furniture_names)
+        return self.reader.furniture_in(text)
 
     def objects_in(self, text: str) -> list[str]:
-        return find(text, self.object_names)
+        return self.reader.objects_in(text)
 
     def rooms_holding(self, furniture_name: str) -> set[str]:
         return {

@@ -1,39 +1,33 @@
 """Notes of a translation: what a person should know about the phrases the dictionary read
-loosely or not at all ("'in the corner' not understood: ignored"), never dropped silently."""
+loosely or not at all ("'in the corner' not understood: ignored"), never dropped silently.
+Read from each chunk's typed phrase (``Home.phrase``)."""
 
 from __future__ import annotations
 
-from services.reasoner import discourse
-from services.reasoner.dictionary import words
-from services.reasoner.discourse import reading
 from services.reasoner.home import Home
-from services.reasoner.nodes import introduces
-from services.reasoner.routes import a_way_in, entering
-from shared.schema import Chunk, RdtNode
+from shared.schema import Chunk, Phrase, RdtNode
 
 
-def _furniture_note(home: Home, c: Chunk, rel: tuple[str, str] | None, viewers: set[str]) -> str:
-    text = reading(c)
-    if words(text)[:1] == ["from"] and set(home.furniture_in(text)) & viewers:
+def _furniture_note(c: Chunk, p: Phrase, viewers: set[str]) -> str:
+    if p.from_item and set(p.furniture) & viewers:
         return f"'{c.text}': the relation before it is seen from there"
-    if not home.furniture_in(text):
+    if not p.furniture:
         return f"'{c.text}' names no furniture of this home: ignored"
-    if not rel and introduces(home, text):
+    if not p.relation and p.introduces:
         return f"'{c.text}' introduces an item: no relation to it"
-    if discourse.names_room(c, home.lex):
+    if p.names_room:
         return f"'{c.text}' tells the room by what it holds"
-    if not rel:
+    if not p.relation:
         return f"'{c.text}': relation not in the dictionary, read as near it"
     return ""
 
 
-def _region_note(home: Home, c: Chunk) -> str:
-    text = reading(c)
-    if entering(home, words(text)):
+def _region_note(c: Chunk, p: Phrase) -> str:
+    if p.entering:
         return ""  # "go in", "step inside": the entering itself
-    if home.d.stated_frame(text):
+    if p.frame:
         return f"'{c.text}' states the viewpoint"
-    if a_way_in(home, text):
+    if p.way_in:
         return ""  # the door the room was chosen by
     return f"'{c.text}' not understood: ignored"
 
@@ -44,13 +38,14 @@ def notes(home: Home, seq: list[Chunk], nodes: list[RdtNode]) -> list[str]:
     viewers = {n.viewer_object for n in nodes if n.viewer_object}
     out = []
     for c in seq:
-        rel = home.d.furniture_relation(reading(c)) if c.type == "FURRP" else None
-        if c.type in ("FURRP", "IRMRP") and home.d.negated(reading(c), rel[1] if rel else ""):
+        p = home.phrase(c)
+        negated = p.relation_negated if c.type == "FURRP" else p.negated
+        if c.type in ("FURRP", "IRMRP") and negated:
             note = f"'{c.text}' is negated: it states no constraint, ignored"
         elif c.type == "FURRP":
-            note = _furniture_note(home, c, rel, viewers)
+            note = _furniture_note(c, p, viewers)
         elif c.type == "IRMRP" and c.text not in used:
-            note = _region_note(home, c)
+            note = _region_note(c, p)
         else:
             note = ""
         if note:

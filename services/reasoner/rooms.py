@@ -9,10 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from services.reasoner.dictionary import contains, words
-from services.reasoner.discourse import reading
 from services.reasoner.home import Home
-from services.reasoner.routes import door_side, is_motion
 from services.reasoner.walker import walk_route
 from shared.geometry import wrap_angle
 from shared.schema import Chunk
@@ -38,26 +35,23 @@ def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = F
 
 def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]:
     """(room id, why) of the description's chunks, or ("", "") when none can be derived."""
-    named_rooms = [
-        (room, c) for c in seq if c.type == "ORMTP" for room in home.rooms_in(reading(c))
-    ]
+    named_rooms = [(room, c) for c in seq if c.type == "ORMTP" for room in home.phrase(c).rooms]
     # the room the robot starts in is the way ("down the hall"), not the goal; nor is a
     # room passed on the way ("go past the family room door", "walk by the bedroom")
-    passing = home.family("passing") | home.family("passing_verbs") | home.family("leaving_words")
     goals = [
         (room, c)
         for room, c in named_rooms
-        if (home.start is None or room != home.start.id) and not set(words(reading(c))) & passing
+        if (home.start is None or room != home.start.id) and not home.phrase(c).passing
     ]
     # "go through the kitchen into the dining room": a room walked through is the way
-    ways = {id(c) for _, c in goals[:-1] if "through" in words(reading(c))}
+    ways = {id(c) for _, c in goals[:-1] if home.phrase(c).through}
     goals = [(room, c) for room, c in goals if id(c) not in ways] or goals
     for room, c in goals or named_rooms:
         return room, f"named in '{c.text}'"
     walked = walk_route(home, seq)
     if walked[0]:
         return walked
-    named = [n for c in seq if c.type in ("FURTP", "FURRP") for n in home.furniture_in(reading(c))]
+    named = [n for c in seq if c.type in ("FURTP", "FURRP") for n in home.phrase(c).furniture]
     candidates = None
     for n in named:
         rooms = home.rooms_holding(n)
@@ -67,7 +61,7 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]
     # nothing says another room: the object is where the robot is ("it's right in front
     # of you"), unless the description names a kind of room this home lacks
     says_what = any(c.type in ("OBTP", "FURTP") for c in seq)
-    lacks = missing_room(home, text or " ".join(reading(c) for c in seq))
+    lacks = missing_room(home, text or " ".join(c.norm or c.text for c in seq))
     fits = candidates is None or (home.start is not None and home.start.id in candidates)
     if home.start is not None and says_what and not lacks and fits:
         return home.start.id, "the room the robot is in (the description names no other)"
@@ -77,13 +71,10 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]
 def inside(home: Home, c: Chunk, room: str) -> Chunk:
     """A side phrase taken for the room's side that cannot be ("the bedroom, then it's
     over to your right" when the bedroom's door is on the left) says where inside."""
-    if c.type != "ORMRP" or not room or is_motion(home, reading(c)):
+    p = home.phrase(c)
+    if c.type != "ORMRP" or not room or p.motion or not p.side or p.door:
         return c
-    ws = words(reading(c))
-    side = door_side(home, ws)
-    if not side or set(ws) & home.family("doors"):
-        return c
-    on_side = room_on_side(home, side)
+    on_side = room_on_side(home, p.side)
     if not on_side or on_side == room:
         return c
     return replace(c, type="IRMRP")
@@ -92,5 +83,4 @@ def inside(home: Home, c: Chunk, room: str) -> Chunk:
 def missing_room(home: Home, text: str) -> str:
     """A kind of room the description names that this home does not have ("the fork is
     in the kitchen"), or ""."""
-    ws = words(text)
-    return next((n for n in home.missing_rooms if contains(ws, n.split()) >= 0), "")
+    return home.reader.missing_room(text)

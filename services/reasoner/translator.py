@@ -9,7 +9,10 @@
    their moves in order (``nodes``). A node without a target defaults to a table-like item
    ("table"). Phrases telling how to walk are guidance, not nodes (``routes``).
 Every result carries the phrases it came from and notes on what was read loosely
-(``notes``). Names are the home's through the shared lexicon (``home``).
+(``notes``). Each chunk is read from its typed phrase (``Chunk.phrase``: its words read once,
+by the parser, through the shared lexicon in the home); ``Home.phrase`` is the one fallback
+for a chunk without one. The whole description's text is read only for what a speaker
+may say outside any chunk: a stated frame, a viewer imagined in a seat, a missing room.
 """
 
 from __future__ import annotations
@@ -17,9 +20,8 @@ from __future__ import annotations
 from dataclasses import KW_ONLY, dataclass, field, replace
 
 from services.reasoner import discourse, nodes, notes, rooms, routes
-from services.reasoner.dictionary import Dictionary
-from services.reasoner.discourse import reading as _read
 from services.reasoner.home import Home
+from shared.lexicon import Lexicon
 from shared.schema import Chunk, RdtChain, RdtNode, Status
 from shared.world import World
 
@@ -68,10 +70,10 @@ def preorder(chunks: list[Chunk]) -> list[Chunk]:
 
 
 class Translator:
-    def __init__(self, world: World, dictionary: Dictionary | None = None) -> None:
+    def __init__(self, world: World, lexicon: Lexicon | None = None) -> None:
         self.world = world
-        self.d = dictionary or Dictionary.load()
-        self.home = Home(world, self.d)
+        self.home = Home(world, lexicon)
+        self.reader = self.home.reader
 
     def rooms_in(self, text: str) -> list[str]:
         return self.home.rooms_in(text)
@@ -93,25 +95,24 @@ class Translator:
         if not seq:
             return Translation(Status.UNPARSEABLE, "no chunks to translate")
         sources = [f"{c.type}: {c.text}" for c in seq]
-        motions = [
-            c for c in seq if c.type in routes.MOTION_CHUNKS and routes.is_motion(home, _read(c))
-        ]
+        motions = [c for c in seq if c.type in routes.MOTION_CHUNKS and home.phrase(c).motion]
         kind = "dynamic" if motions else "static"
-        obj = next((home.objects_in(_read(c))[:1] for c in seq if c.type == "OBTP"), [""])
+        obj = next((home.phrase(c).objects[:1] for c in seq if c.type == "OBTP"), [""])
         target = next(
-            (home.furniture_in(_read(c))[:1] for c in seq if c.type == "FURTP"), [DEFAULT_TARGET]
+            (home.phrase(c).furniture[:1] for c in seq if c.type == "FURTP"), [DEFAULT_TARGET]
         )
         obj_name, target_name = (obj or [""])[0], (target or [DEFAULT_TARGET])[0]
 
-        seq = discourse.resolve_pronouns(seq, target_name, home.furniture_in, self.d)
+        seq = discourse.resolve_pronouns(seq, target_name, home)
         room, why = rooms.choose_room(home, seq, text)
         guidance = routes.walk_guidance(home, seq)
         guidance.update(routes.turns_in(home, seq))
         placed = [rooms.inside(home, c, room) for c in seq if id(c) not in guidance]
         build = nodes.dynamic_nodes if kind == "dynamic" else nodes.static_nodes
-        found = discourse.seen_from(build(home, placed, target_name), self.d)
-        found, imagined = discourse.imagined_viewer(found, text, home.furniture_in, home.lex)
-        frame = self.d.stated_frame(text or " ".join(_read(c) for c in seq))
+        typed = {c.text: home.phrase(c) for c in placed}
+        found = discourse.seen_from(build(home, placed, target_name), typed)
+        found, imagined = discourse.imagined_viewer(found, text, home.furniture_in, typed, home.lex)
+        frame = self.reader.stated_frame(text or " ".join(c.norm or c.text for c in seq))
         if frame:
             found = [
                 replace(n, frame=frame)

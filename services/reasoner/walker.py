@@ -14,7 +14,7 @@ and the way it faces then, not from the start:
   later door phrase is judged from there (a route through one room into another).
 
 The room of the last door walked through is the route's room. Pure geometry on the world's
-rooms and doors; no word lists here (they are the lexicon's).
+rooms and doors, read from each chunk's typed phrase (``Home.phrase``); no word lists here.
 """
 
 from __future__ import annotations
@@ -22,10 +22,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from services.reasoner.dictionary import contains, words
-from services.reasoner.discourse import reading
 from services.reasoner.home import Home
-from services.reasoner.routes import MOTION_CHUNKS, door_side, entering, is_motion
+from services.reasoner.routes import MOTION_CHUNKS
 from shared.geometry import wrap_angle
 from shared.schema import Chunk
 from shared.world import Door
@@ -123,36 +121,32 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
     start = world.room_at(r.start_x_m, r.start_y_m)
     s = _State(r.start_x_m, r.start_y_m, r.start_yaw_rad, start.id if start else "")
     ordered = sorted(seq, key=lambda c: c.start)
-    doors, forward = home.family("doors"), home.family("forward_words")
     for k, c in enumerate(ordered):
-        text = reading(c)
-        ws = words(text)
+        p = home.phrase(c)
         # a move, or a way through ("through the door on your left"); "by the door" is not
-        motion = c.type in MOTION_CHUNKS or is_motion(home, text)
-        if not motion and not set(ws) & home.family("path_prepositions"):
+        motion = c.type in MOTION_CHUNKS or p.motion
+        if not motion and not p.path:
             continue
-        if any(contains(ws, t) >= 0 for t in home.lex.phrase_family("turn_around")):
+        if p.turn_around:
             if s.walked:
                 _to_far_end(home, s)
             s.yaw, s.walked = _square(s.yaw + math.pi), False
-        side = door_side(home, ws)
-        counted = "one" in ws and bool(set(ws) & home.family("ordinals"))  # "the second one"
-        ordinal = home.d.door_ordinal(text)
+        side = p.side
+        ordinal = p.ordinal - 1 if p.counted == "door" and p.ordinal else 0
         # a door the route takes: with a verb, a way through, a side or a count ("the
         # door in it" only describes a wall)
-        taken = is_motion(home, text) or set(ws) & home.family("path_prepositions")
-        behind = bool(set(ws) & home.family("behind_words"))
-        if (set(ws) & doors or counted) and (taken or side or ordinal > 0 or behind):
-            door, how = pick_door(home, s, side, ordinal, behind)
+        taken = p.motion or p.path
+        if (p.door or p.counts_one) and (taken or side or ordinal > 0 or p.behind):
+            door, how = pick_door(home, s, side, ordinal, p.behind)
             if door is not None:
                 _go_through(home, s, door, f"{how} ({door.id}): '{c.text}'")
                 continue
         nxt = ordered[k + 1] if k + 1 < len(ordered) else None
-        going_in = nxt is not None and (nxt.type == "ORMTP" or entering(home, words(reading(nxt))))
+        going_in = nxt is not None and (nxt.type == "ORMTP" or home.phrase(nxt).entering)
         # a turn ("take a right", "on your left, go in"); a bare "on your right" is a place.
         # Before any door, a turn after walking along is the turn in at the next door on
         # that side; inside a room, only a turn right before going in is.
-        if side and (is_motion(home, text) or going_in):
+        if side and (p.motion or going_in):
             turn_in = going_in or (s.walked and not s.through)
             door, how = pick_door(home, s, side, 0, False) if turn_in else (None, "")
             if door is not None:
@@ -161,6 +155,6 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
             s.yaw = _square(s.yaw + (math.pi / 2 if side == "left" else -math.pi / 2))
             s.walked = False
             continue
-        if set(ws) & forward and not s.through:
+        if p.forward and not s.through:
             s.walked = True
     return (s.room, s.why) if s.through else ("", "")

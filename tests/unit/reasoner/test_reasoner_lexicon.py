@@ -12,7 +12,8 @@ from services.parser.tokens import clean, mark_mentions, tokenize
 from services.parser.vocabulary import Names
 from services.reasoner.translator import Translation, Translator, preorder
 from shared.grounding import matches
-from shared.lexicon import home_names, load_lexicon
+from shared.home_names import home_names
+from shared.lexicon import load_lexicon
 from shared.schema import Status
 from shared.world import load_world
 
@@ -135,13 +136,13 @@ def test_turn_verbs_are_a_move_and_a_turn(verb):
 @pytest.mark.parametrize("verb", sorted(LEX.family("other_motion_verbs")))
 def test_other_motion_verbs_open_a_move_but_take_no_step(verb):
     assert verb in V.MOTION_VERBS
-    assert verb not in T.d.move_verbs | T.d.turn_verbs
+    assert verb not in T.reader.move_verbs | T.reader.turn_verbs
 
 
 @pytest.mark.parametrize("word", sorted(LEX.directions))
 def test_direction_words_are_directions_in_both(word):
     assert word.split("-")[0] in V.DIRECTION_WORDS, word  # "left-hand": left, -, hand
-    assert T.d.direction(f"on the {word}") == LEX.directions[word]
+    assert T.reader.read(f"on the {word}").directions[:1] == [LEX.directions[word]]
 
 
 @pytest.mark.parametrize("filler", sorted(LEX.family("fillers")))

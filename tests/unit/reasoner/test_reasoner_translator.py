@@ -158,7 +158,13 @@ def test_in_the_corner_is_any_corner_of_the_room():
     ],
 )
 def test_counted_and_short_distances(phrase, metres):
-    assert T.d.distance(phrase)[0] == pytest.approx(metres)
+    assert _step(phrase)[0] == pytest.approx(metres)
+
+
+def _step(phrase: str) -> tuple[float, str]:
+    """(metres, until) of a step's typed phrase; -1 when the words give no length."""
+    p = T.reader.read(phrase, "IRMRP")
+    return (-1.0 if p.distance_m is None else p.distance_m), p.until
 
 
 def test_a_negated_phrase_states_no_constraint():
@@ -225,7 +231,7 @@ def test_it_is_the_furniture_named_before(text, relation):
     ],
 )
 def test_vague_and_room_scale_distances(phrase, metres, until):
-    assert T.d.distance(phrase) == (pytest.approx(metres), until)
+    assert _step(phrase) == (pytest.approx(metres), until)
 
 
 @pytest.mark.parametrize(

@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 from shared.errors import LexiconError
-from shared.lexicon import DEFAULT_LEXICON, home_names, load_lexicon
+from shared.home_names import home_names
+from shared.lexicon import DEFAULT_LEXICON, load_lexicon
 from shared.world import DEFAULT_WORLD, load_world
 
 LEX = load_lexicon()

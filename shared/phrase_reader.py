@@ -1,0 +1,294 @@
+"""A chunk's words read once, by the one lexicon, into its typed phrase
+(:class:`shared.schema.Phrase`).
+
+``PhraseReader(world).read("behind the settee", "FURRP")`` is, in a home whose couch the
+world file names [couch, sofa], ``Phrase(head_kind="furniture", head="couch",
+relation="back", ...)``. The parser reads every chunk it emits with it (the chunk's
+``phrase``); the reasoner reads those fields and calls it only for words it has no typed
+phrase of (a gold chunk, or words it rewrote). Every word family and phrase table is the
+lexicon's (``shared/data/lexicon.yaml``); the home's names are ``shared.home_names``.
+"""
+
+from __future__ import annotations
+
+import re
+
+from shared.home_names import home_names
+from shared.lexicon import Lexicon, Name, contains, load_lexicon, words
+from shared.schema import Phrase
+from shared.world import World
+
+NameTable = tuple[tuple[Name, str], ...]
+PARTS = ("head", "foot", "far_end", "near_end")  # relations naming a part of the item
+SIDES = ("left", "right")
+PROJECTIVE = ("left", "right", "front", "back")
+# what a chunk of each type is about
+HEAD_KINDS = {
+    "ORMTP": "room",
+    "FURTP": "furniture",
+    "FURRP": "furniture",
+    "OBTP": "object",
+    "OBRP": "object",
+}
+_COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
+
+
+def _longest_first(table: dict[Name, str]) -> NameTable:
+    return tuple(sorted(table.items(), key=lambda x: -len(x[0])))
+
+
+def find_spans(ws: list[str], table: NameTable) -> list[tuple[int, int, str]]:
+    """(start, end, canonical name) of every name of ``table`` in ``ws``, longest match."""
+    found, i = [], 0
+    while i < len(ws):
+        for name, canon in table:
+            if tuple(ws[i : i + len(name)]) == name:
+                found.append((i, i + len(name), canon))
+                i += len(name) - 1
+                break
+        i += 1
+    return found
+
+
+class PhraseReader:
+    """The lexicon's readings of words in one home (its names, families and phrase tables)."""
+
+    def __init__(self, world: World, lexicon: Lexicon | None = None) -> None:
+        self.lex = lex = lexicon or load_lexicon()
+        names = home_names(world, lex)
+        self.room_names = _longest_first(dict(names.rooms))
+        self.furniture_names = _longest_first(dict(names.furniture))
+        self.object_names = _longest_first(dict(names.objects))
+        self.missing_rooms = names.missing_rooms
+        fam = lex.family
+        self.turn_verbs, self.move_verbs = fam("turn_verbs"), fam("travel_verbs")
+        self.sides, self.doors = fam("sides"), fam("doors")
+
+    # --- names ---------------------------------------------------------------------------
+
+    def rooms_in(self, text: str) -> list[str]:
+        return [c for _, _, c in find_spans(words(text), self.room_names)]
+
+    def furniture_in(self, text: str) -> list[str]:
+        return [c for _, _, c in find_spans(words(text), self.furniture_names)]
+
+    def objects_in(self, text: str) -> list[str]:
+        return [c for _, _, c in find_spans(words(text), self.object_names)]
+
+    def missing_room(self, text: str) -> str:
+        """A kind of room the words name that this home does not have ("the kitchen"), or ""."""
+        ws = words(text)
+        return next((n for n in self.missing_rooms if contains(ws, n.split()) >= 0), "")
+
+    # --- whole phrases -------------------------------------------------------------------
+
+    def relation(self, ws: list[str]) -> tuple[str, Name] | None:
+        """(family, matched words) of the earliest, longest furniture relation; a named part
+        of the item wins over a plain "next to" ("next to the head of the bed": head)."""
+        best = None
+        for phrase, family in self.lex.furniture_relations:
+            i = contains(ws, phrase)
+            if i >= 0 and (best is None or (family not in PARTS, i) < best[0]):
+                best = ((family not in PARTS, i), family, phrase)
+        return (best[1], best[2]) if best else None
+
+    def stated_frame(self, text: str) -> str:
+        """The frame the words state for furniture relations ("" if none, or if both)."""
+        ws = words(text)
+        for phrase, _ in self.lex.region_phrases:  # "across from the door" is a place
+            i = contains(ws, phrase)
+            while i >= 0:
+                ws = ws[:i] + ["|"] + ws[i + len(phrase) :]
+                i = contains(ws, phrase)
+        found = {frame for phrase, frame in self.lex.frame_cues if contains(ws, phrase) >= 0}
+        return found.pop() if len(found) == 1 else ""
+
+    def _directions(self, ws: list[str]) -> list[str]:
+        out: list[str] = []
+        for w in ws:
+            d = self.lex.directions.get(w)
+            if d and d not in out:
+                out.append(d)
+        return out
+
+    def _region(self, ws: list[str], directions: list[str]) -> tuple[str, list[str], bool]:
+        """(reference, directions, whole region phrase) of a room region: "halfway to the end
+        wall" is the middle, not the wall; "right of the middle" the side alone."""
+        reference = next(
+            (ref for ref, cue in self.lex.region_references if not cue or cue & set(ws)), "ROBOT"
+        )
+        whole = next((d for p, d in self.lex.region_phrases if contains(ws, p) >= 0), "")
+        found = directions
+        if reference in ("ROOM", "WALL"):
+            undirected = self.lex.undirected_regions or {}
+            found = [whole] if whole else directions
+            found = found or [d for w in ws if (d := undirected.get(w))][:1]
+        if "halfway" in ws and reference == "WALL":
+            reference = "ROOM"
+            found = ["middle"] + [x for x in found if x in SIDES]
+        sides = [x for x in found if x in PROJECTIVE]
+        if "middle" in found and sides and contains(ws, ("of", "the")) >= 0:
+            found = sides  # "left of the middle", "to the right of center"
+        return reference, found, bool(whole)
+
+    def _ordinal(self, ws: list[str], furniture: dict[int, str]) -> tuple[int | None, str]:
+        """(place, what it counts): a door ("past the first door": the one after it), "one",
+        or an item; the first ordinal counting a door wins."""
+        passing, item = self.lex.family("passing_a_door"), (None, "")
+        for i, w in enumerate(ws):
+            place = self.lex.ordinal_places.get(w, 0)
+            if place <= 0:
+                continue
+            nxt = ws[i + 1 : i + 3]
+            if set(nxt) & self.doors:
+                passed = any(p in passing for p in ws[max(0, i - 3) : i])
+                return place + (1 if passed else 0), "door"
+            if item[0] is None:
+                at = [furniture[j] for j in (i + 1, i + 2) if j in furniture]
+                counted = "one" if "one" in nxt else at[0] if at else ""
+                item = (place, counted) if counted else item
+        return item
+
+    def _distance(self, text: str, ws: list[str]) -> tuple[float | None, str, bool]:
+        """(metres or None, until, counted) of a step ("about three meters", "2 m", "a few
+        steps", "to the wall")."""
+        counted = self._counted(text)
+        if counted > 0:
+            return counted, "", True
+        best: tuple[int, int, float, str] | None = None  # the earliest, then longest, cue
+        for phrase, metres, until in self.lex.distances:
+            i = contains(ws, phrase)
+            if i >= 0 and (best is None or (i, -len(phrase)) < best[:2]):
+                best = (i, -len(phrase), metres, until)
+        if best is None:
+            return None, "", False
+        return (best[2] if best[2] > 0 else None), best[3], False
+
+    def _counted(self, text: str) -> float:
+        """Metres of a counted distance, or -1."""
+        lex = self.lex
+        toks = _COUNT_TOKEN.findall(text.lower())
+        for i, unit in enumerate(toks):
+            if unit not in lex.distance_units or i == 0:
+                continue
+            count = toks[i - 2] if toks[i - 1] == "of" and i >= 2 else toks[i - 1]
+            n = lex.numbers.get(count)
+            if count in lex.family("articles") and lex.distance_units[unit] < 1.0:
+                continue  # "a step", "a foot": a short move of the phrase table, not counted
+            if n is None and count in lex.vague_counts and lex.distance_units[unit] >= 0.9:
+                n = lex.vague_counts[count]  # "a few meters"; "a few steps" is in the table
+            if n is None:
+                try:
+                    n = float(count)
+                except ValueError:
+                    continue
+            return n * lex.distance_units[unit]
+        return -1.0
+
+    # --- the typed phrase ----------------------------------------------------------------
+
+    def read(self, text: str, chunk_type: str = "") -> Phrase:
+        """The typed phrase of ``text`` (a chunk's words) in this home; ``chunk_type`` says
+        what the chunk is about (a room for ORMTP, furniture for FURTP and FURRP, ...)."""
+        ws = words(text)
+        rooms = find_spans(ws, self.room_names)
+        furniture = find_spans(ws, self.furniture_names)
+        objects = find_spans(ws, self.object_names)
+        inside = {j for s, e, _ in (*rooms, *furniture, *objects) for j in range(s, e)}
+        named = {
+            "room": [c for *_, c in rooms],
+            "furniture": [c for *_, c in furniture],
+            "object": [c for *_, c in objects],
+        }
+        kind = HEAD_KINDS.get(chunk_type, "")
+        if not named.get(kind):
+            kind = next((k for k in ("furniture", "room", "object") if named[k]), "")
+        rel = self.relation(ws)
+        own = set(rel[1]) if rel else set()
+        negations = self.lex.family("negation_stems")
+        directions = self._directions(ws)
+        reference, region, whole = self._region(ws, directions)
+        ordinal, counted = self._ordinal(ws, {s: c for s, _, c in furniture})
+        metres, until, is_counted = self._distance(text, ws)
+        modifiers = self.lex.family("modifiers")
+        return Phrase(
+            head_kind=kind,
+            head=named[kind][0] if kind else "",
+            rooms=named["room"],
+            furniture=named["furniture"],
+            objects=named["object"],
+            modifiers=[w for j, w in enumerate(ws) if w in modifiers and j not in inside],
+            directions=directions,
+            side=self._side(ws),
+            region=region,
+            reference=reference,
+            relation=rel[0] if rel else "",
+            ordinal=ordinal,
+            counted=counted,
+            distance_m=metres,
+            counted_distance=is_counted,
+            until=until,
+            frame=self.stated_frame(text),
+            negated=bool(set(ws) & negations),
+            relation_negated=any(w in negations and w not in own for w in ws),
+            room_place=whole,
+            **self._roles(ws, directions, ordinal - 1 if counted == "door" and ordinal else 0),
+        )
+
+    def _side(self, ws: list[str]) -> str:
+        """The side a phrase gives a door: the left/right word nearest a door word ("take a
+        right through the door", "until there's a door on your right"), else its first."""
+        sides = [(i, w) for i, w in enumerate(ws) if w in self.sides]
+        doors = [i for i, w in enumerate(ws) if w in self.doors]
+        if not sides or not doors:
+            return sides[0][1] if sides else ""
+        return min(sides, key=lambda s: min(abs(s[0] - d) for d in doors))[1]
+
+    def _roles(self, ws: list[str], directions: list[str], door_place: int) -> dict[str, bool]:
+        """The roles of the words in a route or a description (the ``Phrase`` flags)."""
+        fam, wset = self.lex.family, set(ws)
+        first = ws[0] if ws else ""
+        sided = bool(self.sides & wset)
+        counts_one = "one" in wset and bool(wset & fam("ordinals"))
+        moving = self.move_verbs | fam("entering_only")
+        keep = "keep" in wset and "your" in wset and sided and "going" not in wset
+        # "you'll see the bed"; "the sofa's": a copula's subject
+        seen = bool(wset & fam("introducing_verbs")) or (
+            bool(ws) and ws[-1] in fam("subject_verbs")
+        )
+        after_room = set(ws[ws.index("room") :]) if "room" in wset else set()
+        return {
+            "motion": any(w in self.turn_verbs | self.move_verbs for w in ws[:3]),
+            "turn": directions[:1] in (["left"], ["right"])
+            and (first in self.turn_verbs or "turn" in wset),
+            "toward": bool(wset & fam("toward_words")),
+            "entering": bool(wset & fam("into_words")) and all(w in moving for w in ws),
+            "way_in": bool(wset & self.doors or counts_one)
+            and (sided or door_place > 0 or bool(wset & fam("door_picks"))),
+            "door": bool(wset & self.doors),
+            "door_count": bool(wset & (self.doors | fam("door_counts"))),
+            "counts_one": counts_one,
+            "passing": bool(wset & (fam("passing") | fam("passing_verbs") | fam("leaving_words"))),
+            "through": "through" in wset,
+            "path": bool(wset & fam("path_prepositions")),
+            "forward": bool(wset & fam("forward_words")),
+            "behind": bool(wset & fam("behind_words")),
+            "turn_around": any(contains(ws, t) >= 0 for t in self.lex.phrase_family("turn_around")),
+            "ends_move": first in fam("until_words"),
+            "keeping": bool(wset & fam("keeping_words")) or keep,
+            "bare_side": len(ws) <= 4 and sided and not wset - fam("bare_side_words"),
+            "introduces": bool(ws) and (first == "there" or seen),
+            "names_room": bool(fam("room_holding") & after_room),
+            "named_part": _names_part(ws, fam("named_sides")),
+            "from_item": first == "from",
+            "seat": first in fam("seat_prepositions"),
+        }
+
+
+def _names_part(ws: list[str], named: frozenset[str]) -> bool:
+    """ "at the back of the couch", "along the front of the dresser": a named side of the
+    item, its own whatever the viewpoint (not "in back of", "in front of": projective)."""
+    for i in range(len(ws) - 2):
+        if ws[i] == "the" and ws[i + 1] in named and ws[i + 2] == "of":
+            return i == 0 or ws[i - 1] != "in"
+    return False
