@@ -57,6 +57,9 @@ def _convert(value: Any, tp: Any, key: str, path: str) -> Any:
         options = typing.get_args(tp)
         if value is None and type(None) in options:
             return None
+        real = [opt for opt in options if opt is not type(None)]
+        if len(real) == 1:  # an optional field: its own error names the nested field
+            return _convert(value, real[0], key, path)
         errors = []
         for opt in options:
             if opt is type(None):

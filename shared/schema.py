@@ -75,30 +75,20 @@ class TrialStart(Message):
 
 @dataclass(frozen=True, kw_only=True)
 class Phrase:
-    """A chunk's words read once by the shared lexicon (``shared/phrase_reader.py``): what
-    it is about and every spatial reading the reasoner needs, normalised to the lexicon's
-    families and the home's names. No field holds a word as said.
+    """A chunk's words read once by the shared lexicon in the trial's home
+    (``shared/phrase_reader.py``), normalised to the lexicon's families and the home's names.
 
-    Names: ``head`` is the home's name of what the chunk is about (``head_kind`` "room": a
-    room id; "furniture": the name the world file gives the items; "object": the object's
-    name; "" and "" when it names none); ``rooms``, ``furniture`` and ``objects`` every one
-    it names, in order. ``modifiers``: words telling one item of a kind from another ("small",
-    "round"), outside any name.
-
-    Directions (the lexicon's ``directions``: left right front back middle): ``directions``
-    every one named, in order; ``side`` the left or right a door is on (nearest a door
-    word, else the first); ``region`` and ``reference`` the room region the words name
-    ("the back right corner": back, right; ROOM, WALL or ROBOT); ``relation`` the furniture
-    relation family ("behind": back; "next to": side; "between"; "foot"; "" when none).
-
-    Counts and lengths: ``ordinal`` the place counted ("the second door": 2, "past the first
-    door": 2, the one after it; "the first table": 1; None when none is said) and
-    ``counted`` what it counts ("door", "one", a furniture name, or ""); ``distance_m`` a
-    step's length in metres (counted: ``counted_distance``; or a phrase's, "a few steps":
-    1.0; None when the words give none) and ``until`` where a step ends ("middle", "wall").
-
-    The rest are roles of the words in a route or a description, each named for the
-    lexicon family or phrase table it reads.
+    ``head``: the home's name of what the chunk is about (``head_kind`` room: a room id;
+    furniture: a name the world file gives the items; object); ``rooms``, ``furniture``,
+    ``objects``: every one named, in order; ``modifiers``: words telling items of a kind
+    apart ("small", "round"), outside any name. ``directions``: every direction named (left
+    right front back middle); ``side``: the left or right of a door (nearest a door word);
+    ``region`` and ``reference`` (ROOM, WALL, ROBOT): the room region named; ``relation``:
+    the furniture relation family ("behind": back, "next to": side; "" when none).
+    ``ordinal``: the place counted, 1 = first ("past the first door": 2; None when none is
+    said) and ``counted`` what ("door", "one", a furniture name); ``distance_m``: a step's
+    metres ("a few steps": 1.0; None when none is given), ``until`` where it ends (middle,
+    wall). The flags are the roles of the words in a route or a description.
     """
 
     head_kind: str = ""

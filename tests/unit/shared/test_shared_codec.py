@@ -16,6 +16,7 @@ from shared.schema import (
     Instruction,
     Odometry,
     Percepts,
+    Phrase,
     SensorSnapshot,
     VelocityCommand,
 )
@@ -126,6 +127,54 @@ def test_nested_field_path_in_error():
     with pytest.raises(DecodeError) as err:
         decode(msgpack.packb(bad), ChunkTree, "k")
     assert err.value.field == "chunks[0].start"
+
+
+def _typed_tree() -> ChunkTree:
+    door = Phrase(
+        head_kind="room",
+        head="bedroom",
+        rooms=["bedroom"],
+        directions=["right"],
+        side="right",
+        ordinal=2,
+        counted="door",
+        motion=True,
+        door=True,
+        way_in=True,
+    )
+    step = Phrase(distance_m=1.0, until="", motion=True, forward=True, modifiers=["small"])
+    chunks = [
+        Chunk(type="ORMRP", text="second door on the right", start=0, end=24, phrase=door),
+        Chunk(type="IRMRP", text="a few steps", start=26, end=37, norm="a few steps", phrase=step),
+        Chunk(type="FURTP", text="on the table", start=38, end=50),  # no typed phrase
+    ]
+    return ChunkTree(robot="r", trial="t", text="x", world="w", chunks=chunks)
+
+
+def test_typed_phrases_round_trip():
+    tree = _typed_tree()
+    back = decode(encode(tree), ChunkTree, "k")
+    assert back == tree
+    assert back.chunks[0].phrase.ordinal == 2 and back.chunks[1].phrase.distance_m == 1.0
+    assert back.chunks[1].phrase.ordinal is None and back.chunks[2].phrase is None
+    assert ChunkTree.SCHEMA == "fetch.ChunkTree/3"
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "reason"),
+    [
+        ("ordinal", "second", "expected an integer"),
+        ("distance_m", "far", "expected a number"),
+        ("directions", "right", "expected a list"),
+    ],
+)
+def test_a_malformed_typed_phrase_names_its_field(field, value, reason):
+    bad = to_dict(_typed_tree())
+    bad["chunks"][0]["phrase"][field] = value
+    with pytest.raises(DecodeError) as err:
+        decode(msgpack.packb(bad), ChunkTree, "k")
+    assert err.value.field == f"chunks[0].phrase.{field}"
+    assert reason in err.value.reason
 
 
 def test_instruction_accepts_plain_text_and_msgpack():

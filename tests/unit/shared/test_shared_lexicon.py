@@ -26,6 +26,13 @@ def test_the_data_file_loads_with_every_family_the_services_read():
     # YAML 1.1 would read these as booleans; here they are words
     assert {"on", "off"} <= LEX.family("phrase_starters")
     assert load_lexicon() is LEX  # cached
+    # the phrase dictionary is the lexicon's too, longest phrase first
+    assert (("behind",), "back") in LEX.furniture_relations
+    lengths = [len(p) for p, _ in LEX.furniture_relations]
+    assert lengths == sorted(lengths, reverse=True)
+    assert (("a", "few", "steps"), 1.0, "") in LEX.distances
+    assert LEX.undirected_regions["doorway"] == "front"  # "@doors"
+    assert {"small", "round"} <= LEX.family("modifiers")
 
 
 def test_a_missing_family_is_a_lexicon_error():
@@ -64,6 +71,14 @@ def _broken(tmp_path: Path, old: str, new: str) -> Path:
         ("numbers: {a: 1.0,", "numbers: {a: lots,", "numbers: a: must be a number"),
         ("ordinal_places: {first: 1,", "ordinal_places: {", "no place for first"),
         ("directions:\n  left:", "directions:\n  left: [[", "not YAML"),
+        ('"just inside", "just in"], metres: 1.0}', '"just in"], metres: far}', "entry 1: needs"),
+        ("{reference: WALL, words:", "{refers: WALL, words:", "region_references: entry 1"),
+        (
+            "undirected_regions: {side: side,",
+            'undirected_regions: {"@nope": x, side: side,',
+            "no family '@nope'",
+        ),
+        ("frame_cues:\n  relative: [", "frame_cues:\n  relative: 3\n  x: [", "frame_cues: rel"),
     ],
 )
 def test_a_broken_file_is_refused_naming_what_is_wrong(tmp_path, old, new, message):
