@@ -30,6 +30,7 @@ HEAD_KINDS = {
     "OBTP": "object",
     "OBRP": "object",
 }
+CACHE_SIZE = 4096  # phrases kept per home (a phrase is read once however often it is asked)
 _COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
 
 
@@ -63,6 +64,7 @@ class PhraseReader:
         fam = lex.family
         self.turn_verbs, self.move_verbs = fam("turn_verbs"), fam("travel_verbs")
         self.sides, self.doors = fam("sides"), fam("doors")
+        self._read: dict[tuple[str, str], Phrase] = {}  # (words, chunk type) -> its phrase
 
     # --- names ---------------------------------------------------------------------------
 
@@ -190,6 +192,14 @@ class PhraseReader:
     def read(self, text: str, chunk_type: str = "") -> Phrase:
         """The typed phrase of ``text`` (a chunk's words) in this home; ``chunk_type`` says
         what the chunk is about (a room for ORMTP, furniture for FURTP and FURRP, ...)."""
+        got = self._read.get((text, chunk_type))
+        if got is None:
+            if len(self._read) > CACHE_SIZE:
+                self._read.clear()
+            got = self._read[(text, chunk_type)] = self._typed(text, chunk_type)
+        return got
+
+    def _typed(self, text: str, chunk_type: str) -> Phrase:
         ws = words(text)
         rooms = find_spans(ws, self.room_names)
         furniture = find_spans(ws, self.furniture_names)
