@@ -2,7 +2,14 @@
 one passed on the way or left, nor the start room, nor one walked through on the way to
 another), else the room the route's doors lead into, walked from the start
 (:mod:`services.reasoner.walker`), else the one room holding every furniture item it
-names, else the room the robot is in."""
+names, else the room the robot is in.
+
+A room that cannot hold what the object is said to be on is not the goal ("through the
+kitchen door, then the door at the far end, that's the spare room; it's on the desk" when
+the kitchen has no desk): each of those steps keeps to the rooms that have the target
+furniture, when one of them does, before taking a room without it. The room the robot is
+in, named, is the goal when no other room named has the target.
+"""
 
 from __future__ import annotations
 
@@ -12,7 +19,7 @@ from dataclasses import replace
 from services.reasoner.home import Home
 from services.reasoner.walker import walk_route
 from shared.geometry import wrap_angle
-from shared.schema import Chunk
+from shared.schema import Chunk, Phrase
 
 
 def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = False) -> str:
@@ -33,8 +40,14 @@ def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = F
     return next(rm for rm in doors[ordinal][1].between if start is None or rm != start.id)
 
 
-def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]:
-    """(room id, why) of the description's chunks, or ("", "") when none can be derived."""
+def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") -> tuple[str, str]:
+    """(room id, why) of the description's chunks, or ("", "") when none can be derived;
+    ``target`` names the furniture the object is on ("" when the description names none)."""
+    holding = home.rooms_holding(target) if target else None
+
+    def fits(room: str) -> bool:
+        return holding is None or room in holding
+
     named_rooms = [(room, c) for c in seq if c.type == "ORMTP" for room in home.phrase(c).rooms]
     # the room the robot starts in is the way ("down the hall"), not the goal; nor is a
     # room passed on the way ("go past the family room door", "walk by the bedroom")
@@ -46,9 +59,20 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]
     # "go through the kitchen into the dining room": a room walked through is the way
     ways = {id(c) for _, c in goals[:-1] if home.phrase(c).through}
     goals = [(room, c) for room, c in goals if id(c) not in ways] or goals
-    for room, c in goals or named_rooms:
+    for room, c in [g for g in goals if fits(g[0])]:
         return room, f"named in '{c.text}'"
     walked = walk_route(home, seq)
+    if walked[0] and fits(walked[0]):
+        return walked
+    start = home.start.id if home.start is not None else ""
+    for room, c in named_rooms:  # "it's in the kitchen" said in the kitchen
+        if room == start and fits(room):
+            return room, f"named in '{c.text}' (the room the robot is in)"
+    if holding is not None and len(holding) == 1 and (goals or named_rooms or walked[0]):
+        room = next(iter(holding))  # the rooms said cannot hold it: the one room that can
+        return room, f"the only room with a {target}"
+    for room, c in goals or named_rooms:
+        return room, f"named in '{c.text}'"
     if walked[0]:
         return walked
     named = [n for c in seq if c.type in ("FURTP", "FURRP") for n in home.phrase(c).furniture]
@@ -59,13 +83,22 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "") -> tuple[str, str]
     if candidates and len(candidates) == 1:
         return next(iter(candidates)), f"the only room with {', '.join(named)}"
     # nothing says another room: the object is where the robot is ("it's right in front
-    # of you"), unless the description names a kind of room this home lacks
-    says_what = any(c.type in ("OBTP", "FURTP") for c in seq)
+    # of you", "just go forward a couple of steps"), unless the description names a kind
+    # of room this home lacks
     lacks = missing_room(home, text or " ".join(c.norm or c.text for c in seq))
-    fits = candidates is None or (home.start is not None and home.start.id in candidates)
-    if home.start is not None and says_what and not lacks and fits:
+    here = candidates is None or (home.start is not None and home.start.id in candidates)
+    says = any(_says_where(home.phrase(c)) for c in seq)
+    if home.start is not None and says and not lacks and here:
         return home.start.id, "the room the robot is in (the description names no other)"
     return "", ""
+
+
+def _says_where(p: Phrase) -> bool:
+    """The phrase tells something of a place: an item, a side, a region, a relation, a
+    move or a distance (not words the lexicon cannot read)."""
+    return bool(p.objects or p.furniture or p.directions or p.region or p.relation or p.motion) or (
+        p.distance_m is not None
+    )
 
 
 def inside(home: Home, c: Chunk, room: str) -> Chunk:

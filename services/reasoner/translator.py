@@ -98,13 +98,17 @@ class Translator:
         motions = [c for c in seq if c.type in routes.MOTION_CHUNKS and home.phrase(c).motion]
         kind = "dynamic" if motions else "static"
         obj = next((home.phrase(c).objects[:1] for c in seq if c.type == "OBTP"), [""])
-        target = next(
-            (home.phrase(c).furniture[:1] for c in seq if c.type == "FURTP"), [DEFAULT_TARGET]
-        )
+        # what the object is on: not an item passed on the way ("go past the island, the
+        # pills are on the cupboard")
+        held = [c for c in seq if c.type == "FURTP" and home.phrase(c).furniture]
+        held = [c for c in held if not home.phrase(c).passing] or held
+        target = home.phrase(held[0]).furniture[:1] if held else [DEFAULT_TARGET]
         obj_name, target_name = (obj or [""])[0], (target or [DEFAULT_TARGET])[0]
 
         seq = discourse.resolve_pronouns(seq, target_name, home)
-        room, why = rooms.choose_room(home, seq, text)
+        room, why = rooms.choose_room(
+            home, seq, text, target_name if target_name != DEFAULT_TARGET else ""
+        )
         guidance = routes.walk_guidance(home, seq)
         guidance.update(routes.turns_in(home, seq))
         placed = [rooms.inside(home, c, room) for c in seq if id(c) not in guidance]

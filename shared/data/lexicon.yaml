@@ -63,8 +63,8 @@ rooms:
   study: [study, office, home office]
   kitchen: [kitchen, kitchenette]
   dining room: [dining room, dining area]
-  bedroom: [bedroom, master bedroom, main bedroom, bed room, guest bedroom]
-  guest room: [guest room, spare room, box room]
+  bedroom: [bedroom, master bedroom, main bedroom, bed room]
+  guest room: [guest room, spare room, box room, guest bedroom, spare bedroom, second bedroom]
   hallway: [hallway, hall, corridor, landing, passage, entryway, entrance hall, foyer]
   bathroom: [bathroom, toilet, loo, washroom, restroom, wc]
   garage: [garage]
@@ -73,7 +73,7 @@ rooms:
   attic: [attic]
   laundry room: [laundry room, utility room, laundry]
   porch: [porch, veranda]
-  conservatory: [conservatory, sunroom]
+  conservatory: [conservatory, sunroom, sun room]
 
 # --- closed-class word families ---------------------------------------------------------
 words:

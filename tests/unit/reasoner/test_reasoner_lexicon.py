@@ -69,8 +69,12 @@ def test_room_words_read_alike(word):
     found = T.rooms_in(f"the {word}")
     room = HOME.rooms.get(tuple(word.split()))
     if room is None:
-        assert found == [] and (parsed is None or parsed[0] != "room"), word
         assert word in HOME.missing_rooms
+        head = HOME.rooms.get(tuple(word.split()[-1:]))
+        if head is None or head == START:
+            assert found == [] and (parsed is None or parsed[0] != "room"), word
+        else:  # "the spare bedroom" in a home with one bedroom: both read its head noun
+            assert parsed == ("room", head) and found == [head], word
     elif room == START:
         assert parsed is None and found == [START], word  # the start room is the way
     else:
