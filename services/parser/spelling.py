@@ -51,6 +51,15 @@ class Spelling:
             for key in tab
             if len(key) == 2
         }
+        two_word = {key for tab in (names.rooms, names.furniture, names.objects) for key in tab}
+        # a name's word heard or typed as two ("bed side table", "work top"): the two words
+        # it splits into, both words the rules know, to the word itself
+        self.split_apart = {
+            (w[:k], w[k:]): w
+            for w in name_words
+            for k in range(3, len(w) - 2)
+            if w[:k] in self.known and w[k:] in self.known and (w[:k], w[k:]) not in two_word
+        }
         self.last_name_words = {  # "mug", "case": the word a name ends with
             key[-1] for tab in (names.objects,) for key in tab if len(key[-1]) >= 3
         }

@@ -77,7 +77,20 @@ def _respell(toks: list[Tok], lex: Spelling) -> list[Tok]:
             continue
         t.norm = lex.correct(t.norm)
         out.append(t)
-    return _in_context(out)
+    return _in_context(_joined(out, lex))
+
+
+def _joined(toks: list[Tok], lex: Spelling) -> list[Tok]:
+    """A name's word said as two ("the bed side table", "the work top") is that word."""
+    out: list[Tok] = []
+    for t in toks:
+        prev = out[-1] if out else None
+        word = lex.split_apart.get((prev.norm, t.norm)) if prev and not t.punct else None
+        if word is not None and prev is not None and not prev.punct:
+            out[-1] = Tok(norm=word, start=prev.start, end=t.end)
+            continue
+        out.append(t)
+    return out
 
 
 def _in_context(toks: list[Tok]) -> list[Tok]:

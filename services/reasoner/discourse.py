@@ -16,7 +16,14 @@ from shared.lexicon import Lexicon, load_lexicon
 from shared.phrase_reader import PROJECTIVE
 from shared.schema import Chunk, Phrase, RdtNode
 
-__all__ = ["PROJECTIVE", "imagined_viewer", "reading", "resolve_pronouns", "seen_from"]
+__all__ = [
+    "PROJECTIVE",
+    "imagined_viewer",
+    "reading",
+    "resolve_pronouns",
+    "seen_from",
+    "support_anaphor",
+]
 
 # "of it", "behind it", "next to it": "it" as the ground of a relation; "its left side"
 PRONOUN = re.compile(r"\b(?<!')it\b(?!')(?!\s*'s)")
@@ -56,6 +63,31 @@ def resolve_pronouns(seq: list[Chunk], target: str, home: Home) -> list[Chunk]:
             if n != target:
                 last = n
     return [resolved.get(id(c), c) for c in seq]
+
+
+def support_anaphor(seq: list[Chunk], text: str, home: Home) -> str:
+    """ "the sideboard's against the far wall; the mug's on that": the object's phrase ends
+    in a support preposition and the words after it are a pronoun ("that", "it", "there",
+    "top of it"), not an item: the object is on the item named last before it (not one
+    passed on the way). "" when the description does not say so."""
+    lex = home.lex
+    supports, pronouns = lex.family("support_prepositions"), lex.family("anaphors")
+    pronouns = pronouns | lex.family("anaphoric_places")
+    for c in seq:
+        words = reading(c).lower().split()
+        if c.type != "OBTP" or not words or words[-1] not in supports or not text:
+            continue
+        after = [w for w in re.findall(r"[a-z']+", text[c.end :].lower())[:4]]
+        after = [w for w in after if w not in supports and w != "of"]  # "on top of it"
+        if not after or after[0] not in pronouns:
+            return ""
+        last = ""
+        for d in sorted(seq, key=lambda d: d.start):
+            p = home.phrase(d)
+            if d.start < c.start and p.furniture and not p.passing:
+                last = p.furniture[-1]
+        return last
+    return ""
 
 
 def imagined_viewer(

@@ -103,6 +103,8 @@ class Translator:
         held = [c for c in seq if c.type == "FURTP" and home.phrase(c).furniture]
         held = [c for c in held if not home.phrase(c).passing] or held
         target = home.phrase(held[0]).furniture[:1] if held else [DEFAULT_TARGET]
+        if said_on := discourse.support_anaphor(seq, text, home):
+            target = [said_on]
         obj_name, target_name = (obj or [""])[0], (target or [DEFAULT_TARGET])[0]
 
         seq = discourse.resolve_pronouns(seq, target_name, home)

@@ -1,0 +1,68 @@
+"""The goal room holds what the object is on; the object's support is not an item passed
+on the way, and "on that" is the item named last; a name's word said as two is one word;
+a description that says where, naming no room, means the robot's room."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from services.parser.chunker import chunk_text
+from services.parser.vocabulary import Names
+from services.reasoner.translator import Translation, Translator
+from shared.schema import Status
+from shared.world import load_world
+
+HOMES = Path(__file__).resolve().parents[3] / "scenarios" / "homes"
+FLAT = load_world(HOMES / "flat_hallway.yaml")  # starts in the hallway
+
+
+def translate(text: str, world=FLAT) -> Translation:
+    r = chunk_text(text, Names.from_world(world))
+    assert r.ok, r.message
+    return Translator(world).translate(r.chunks, text)
+
+
+@pytest.mark.parametrize(
+    ("text", "room", "target"),
+    [
+        # the kitchen is on the way: it has no sideboard, the dining room has
+        (
+            "go into the kitchen and through the wide opening to the dining room, "
+            "the wallet is on the sideboard",
+            "dining_room",
+            "sideboard",
+        ),
+        # a room said only as a landmark of the support cannot hold it
+        ("my mug is on the kitchen island, the end closest to the dining room", "kitchen", ""),
+        # the island is passed on the way: the counter holds the mug
+        ("go into the kitchen, walk past the island, the mug is on the counter", "kitchen", "counter"),
+    ],
+)
+def test_the_goal_room_holds_the_support(text, room, target):
+    t = translate(text)
+    assert t.status == Status.RUNNING, t.message
+    assert t.room == room
+    if target:
+        assert t.target == target
+
+
+def test_on_that_is_the_item_named_last():
+    t = translate(
+        "go in the dining room, the table is in the middle and the sideboard is by the wall, "
+        "the wallet is on that"
+    )
+    assert (t.room, t.target) == ("dining_room", "sideboard")
+    t = translate("go in the dining room, the wallet is on the sideboard")
+    assert t.target == "sideboard"
+
+
+def test_a_name_said_as_two_words_is_one():
+    t = translate("the mug is on the work top in the kitchen")
+    assert (t.room, t.target) == ("kitchen", "counter")  # the worktop is the counter
+
+
+def test_a_place_said_without_a_room_is_where_the_robot_is():
+    t = translate("it's just a few steps ahead of you, on your right")
+    assert t.status == Status.RUNNING and t.room == "hallway"
