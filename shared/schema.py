@@ -46,7 +46,7 @@ class Pose:
 class Instruction(Message):
     """A spatial description to execute. Plain UTF-8 text on the key is accepted as well."""
 
-    SCHEMA: ClassVar[str] = "fetch.Instruction/1"
+    SCHEMA: ClassVar[str] = "fetch.Instruction/2"
     MAX_BYTES: ClassVar[int] = 16 * KIB
     MAX_TEXT_CHARS: ClassVar[int] = 2000
 
@@ -56,6 +56,9 @@ class Instruction(Message):
     world: str = ""
     scenario: str = ""
     mode: str = "paper"  # "paper" (object withheld) or "verified" (object confirmed)
+    # what to fetch when the request names it apart from the description ("fetch my wallet:
+    # it's on the little table"); "" = the object the description names, if any
+    object: str = ""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -64,13 +67,14 @@ class TrialStart(Message):
     robot for this trial, in the home and scenario it names (always both: no service keeps a
     default of its own)."""
 
-    SCHEMA: ClassVar[str] = "fetch.TrialStart/2"
+    SCHEMA: ClassVar[str] = "fetch.TrialStart/3"
     MAX_BYTES: ClassVar[int] = 16 * KIB
 
     text: str
     world: str
     scenario: str
     mode: str = "paper"
+    object: str = ""  # the object the request names (``Instruction.object``), or ""
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -11,7 +11,9 @@ six services, as ``deploy/graph.yaml`` lists them), runs the trials, and stops t
   mode, OUT/<mode>/ gets trials.jsonl (one flushed line per trial), report.md and
   report.csv (the paper's Tables III-VII beside ours, and SPL) and PNG plots.
 ``--mode both`` runs the paper mode (object withheld: the corpus's ``withheld`` text when
-it has one) and then the verified mode (object named and confirmed by perception).
+it has one) and then the verified mode (object named and confirmed by perception: the
+request names the scenario's object, or a record's ``object``, as a user asks "fetch my
+wallet" whether or not the description names it).
 ``--robots N`` runs N robots at once (the robot id namespaces the keys).
 """
 
@@ -73,7 +75,7 @@ def load_corpus(path: Path, mode: str, worlds: Worlds) -> list[TrialRequest]:
         except (ValueError, KeyError, TypeError) as exc:
             raise CorpusError(f"{path}:{n}: bad record ({type(exc).__name__}: {exc})") from None
         try:
-            worlds.get(world_id).scenario(scenario)
+            asked = worlds.get(world_id).scenario(scenario).target.object
         except (UnknownId, WorldFileError) as exc:
             raise CorpusError(f"{path}:{n}: {exc}") from None
         if rid in seen:
@@ -87,6 +89,9 @@ def load_corpus(path: Path, mode: str, worlds: Worlds) -> list[TrialRequest]:
                 text=text,
                 mode=mode,
                 world=world_id,
+                # verified mode: the user asks for the object ("fetch my wallet"), whether or
+                # not the description names it; paper mode withholds it
+                object=str(rec.get("object") or asked) if mode == "verified" else "",
                 instruction=str(rec.get("instruction", "")),
                 landmark=str(rec.get("landmark", "")),
                 frame_ambiguous=bool(
@@ -233,6 +238,11 @@ def main(argv: list[str] | None = None) -> int:
                         scenario=args.scenario,
                         text=args.text or DEFAULT_TEXT,
                         mode=mode,
+                        object=(
+                            world.scenario(args.scenario).target.object
+                            if mode == "verified"
+                            else ""
+                        ),
                     )
                 ]
             for i, r in enumerate(reqs):

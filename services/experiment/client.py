@@ -109,6 +109,7 @@ class MeshClient:
                     world=world,
                     scenario=req.scenario,
                     mode=req.mode,
+                    object=req.object,
                 )
             )
         )

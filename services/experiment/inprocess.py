@@ -83,6 +83,7 @@ class InMemoryMesh:
             world=world,
             scenario=req.scenario,
             mode=req.mode,
+            object=req.object,
         )
         self.bus.publish(robot, keys.INSTRUCTION, ins)
         self.bus.run()

@@ -41,6 +41,7 @@ class TrialRequest:
     landmark: str = ""
     frame_ambiguous: bool = False
     trial: str = ""  # the bus trial id (unique per run); defaults to ``id``
+    object: str = ""  # what the request asks for apart from the description ("" = none)
 
     @property
     def trial_id(self) -> str:

@@ -85,6 +85,7 @@ class ParserNode(Node):
                     world=world_id,
                     scenario=scenario,
                     mode=ins.mode,
+                    object=ins.object[: Instruction.MAX_TEXT_CHARS],
                 ),
             ),
             (

@@ -92,10 +92,14 @@ class Memory:
 class FetchBehaviour(Route, Search, Approach, Motions):
     """Feed ``step(percepts)`` once per tick; it returns a command until ``outcome`` is set."""
 
-    def __init__(self, world: World, chain: RdtChain, mode: str, ground_fn: GroundFn) -> None:
-        # verified mode confirms the named object; with none named it cannot, as in paper mode
+    def __init__(
+        self, world: World, chain: RdtChain, mode: str, ground_fn: GroundFn, requested: str = ""
+    ) -> None:
+        # verified mode confirms the object the description (or else the request) names;
+        # with none named it cannot, as in paper mode
         self.world, self.chain = world, chain
-        self.mode = mode if chain.object else "paper"
+        self.object = chain.object or requested
+        self.mode = mode if self.object else "paper"
         self.ground_fn = ground_fn
         self.r = world.robot
         self.v_max, self.w_max = self.r.max_linear_speed_mps, self.r.max_angular_speed_radps
@@ -230,17 +234,16 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 item = self.memory.furniture[fid]
                 yield from self._look_again(item, lambda fid=fid: self._object_on(fid))
             if self._object_on(fid):
-                if chain.object not in self.memory.in_view:  # seen on the way: turn to it
-                    o = self.memory.objects[chain.object]
+                if self.object not in self.memory.in_view:  # seen on the way: turn to it
+                    o = self.memory.objects[self.object]
                     yield from self._face(math.atan2(o.y_m - self.pose[1], o.x_m - self.pose[0]))
                 return Outcome(
-                    Status.ARRIVED, f"{chain.object} confirmed on {fid}; {why}", room.id, fid
+                    Status.ARRIVED, f"{self.object} confirmed on {fid}; {why}", room.id, fid
                 )
 
     def _not_found(self, g: Grounding | None, room: Room, target: str, tried: set[str]) -> Outcome:
-        chain = self.chain
         if g is None or not tried:
-            what = f"the {chain.object}" if chain.object else f"a {target}"
+            what = f"the {self.object}" if self.object else f"a {target}"
             seen = f" (tried {', '.join(sorted(tried))})" if tried else ""
             return Outcome(
                 Status.NO_TARGET_FOUND,
@@ -250,7 +253,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             )
         return Outcome(
             Status.NO_TARGET_FOUND,
-            f"the {chain.object} was on none of {', '.join(sorted(tried))}",
+            f"the {self.object} was on none of {', '.join(sorted(tried))}",
             room.id,
         )
 
@@ -281,7 +284,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
 
     def _holder_of_object(self, room: Room) -> str | None:
         """The perceived furniture under the named object, once the object has been seen."""
-        o = self.memory.objects.get(self.chain.object) if self.chain.object else None
+        o = self.memory.objects.get(self.object) if self.object else None
         if o is None:
             return None
         for f in self.memory.furniture.values():
@@ -290,5 +293,5 @@ class FetchBehaviour(Route, Search, Approach, Motions):
         return None
 
     def _object_on(self, fid: str) -> bool:
-        o = self.memory.objects.get(self.chain.object)
+        o = self.memory.objects.get(self.object)
         return o is not None and box_of(self.memory.furniture[fid]).contains(o.x_m, o.y_m, 0.05)

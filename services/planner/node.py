@@ -45,6 +45,7 @@ class RobotTrial:
     ended: bool = False
     last_view: tuple = ()
     local_grounding: bool = False
+    requested: str = ""  # the object the request names apart from the description
 
 
 class PlannerNode(Node):
@@ -70,7 +71,7 @@ class PlannerNode(Node):
                 )
             ]
         self.robots[robot] = RobotTrial(
-            trial=msg.trial, mode=msg.mode, world=world, world_id=msg.world
+            trial=msg.trial, mode=msg.mode, world=world, world_id=msg.world, requested=msg.object
         )
         early = {k: m for k, m in self.early.pop(robot, {}).items() if m.trial == msg.trial}
         out: list[Out] = []
@@ -88,7 +89,9 @@ class PlannerNode(Node):
         if rt is None or rt.trial != chain.trial:
             self._keep_early("rdt", chain)
             return []
-        rt.behaviour = FetchBehaviour(rt.world, chain, rt.mode, self._grounder(rt, chain.robot))
+        rt.behaviour = FetchBehaviour(
+            rt.world, chain, rt.mode, self._grounder(rt, chain.robot), rt.requested
+        )
         if rt.pending is not None:
             pending, rt.pending = rt.pending, None
             return self.on_percepts(pending)

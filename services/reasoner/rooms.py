@@ -1,6 +1,7 @@
 """Which room a description means (paper section III.D, step 2): the room it names (not
 one passed on the way or left, nor the start room, nor one walked through on the way to
-another), else the room the route's doors lead into, walked from the start
+another, nor one that only tells where in another room: "the end nearest the hall"), else
+the room the route's doors lead into, walked from the start
 (:mod:`services.reasoner.walker`), else the one room holding every furniture item it
 names, else the room the robot is in.
 
@@ -8,7 +9,8 @@ A room that cannot hold what the object is said to be on is not the goal ("throu
 kitchen door, then the door at the far end, that's the spare room; it's on the desk" when
 the kitchen has no desk): each of those steps keeps to the rooms that have the target
 furniture, when one of them does, before taking a room without it. The room the robot is
-in, named, is the goal when no other room named has the target.
+in, named, is the goal when no other room named has the target; when no room is said to
+hold it, the one room that has such an item is.
 """
 
 from __future__ import annotations
@@ -50,11 +52,14 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
 
     named_rooms = [(room, c) for c in seq if c.type == "ORMTP" for room in home.phrase(c).rooms]
     # the room the robot starts in is the way ("down the hall"), not the goal; nor is a
-    # room passed on the way ("go past the family room door", "walk by the bedroom")
+    # room passed on the way ("go past the family room door", "walk by the bedroom"), nor
+    # one a place is told by ("the end nearest the hall", "near the kitchen door")
     goals = [
         (room, c)
         for room, c in named_rooms
-        if (home.start is None or room != home.start.id) and not home.phrase(c).passing
+        if (home.start is None or room != home.start.id)
+        and not home.phrase(c).passing
+        and not home.phrase(c).relation
     ]
     # "go through the kitchen into the dining room": a room walked through is the way
     ways = {id(c) for _, c in goals[:-1] if home.phrase(c).through}
@@ -68,8 +73,11 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     for room, c in named_rooms:  # "it's in the kitchen" said in the kitchen
         if room == start and fits(room):
             return room, f"named in '{c.text}' (the room the robot is in)"
-    if holding is not None and len(holding) == 1 and (goals or named_rooms or walked[0]):
-        room = next(iter(holding))  # the rooms said cannot hold it: the one room that can
+    said = [g for g in goals if not (home.phrase(g[1]).door or home.phrase(g[1]).toward)]
+    if holding is not None and len(holding) == 1 and not said:
+        # no room is said to hold it (a room's door or a way toward one is not): the one
+        # room that can
+        room = next(iter(holding))
         return room, f"the only room with a {target}"
     for room, c in goals or named_rooms:
         return room, f"named in '{c.text}'"

@@ -37,7 +37,11 @@ def translate(text: str, world=FLAT) -> Translation:
         # a room said only as a landmark of the support cannot hold it
         ("my mug is on the kitchen island, the end closest to the dining room", "kitchen", ""),
         # the island is passed on the way: the counter holds the mug
-        ("go into the kitchen, walk past the island, the mug is on the counter", "kitchen", "counter"),
+        (
+            "go into the kitchen, walk past the island, the mug is on the counter",
+            "kitchen",
+            "counter",
+        ),
     ],
 )
 def test_the_goal_room_holds_the_support(text, room, target):
