@@ -134,11 +134,14 @@ def run_local(
     mode: str = "paper",
     trial: str = "t",
     max_sim_s: float = 300.0,
+    asked: str = "",
 ) -> LocalTrial:
-    """One trial in ``world`` on a fresh in-memory mesh (tests and benchmarks)."""
+    """One trial in ``world`` on a fresh in-memory mesh (tests and benchmarks); ``asked``:
+    the object the request names apart from the description."""
     mesh = InMemoryMesh(Worlds.of(world), max_sim_s=max_sim_s)
+    req = TrialRequest(id=trial, scenario=scenario, text=text, mode=mode, object=asked)
     try:
-        rec = mesh.run(TrialRequest(id=trial, scenario=scenario, text=text, mode=mode))
+        rec = mesh.run(req)
         return LocalTrial(record=rec, odometry=sorted(mesh.last.odom, key=lambda o: o.tick))
     finally:
         mesh.close()

@@ -50,7 +50,13 @@ class Approach:
             self._set(behaviour="face", detail=f"turning the viewing cone on {f.id}")
             yield from self._face(view.aim(*self.pose[:2]))
             return True
+        version = self.map_version
         ok = yield from self._visit(view, spots, f.id)
+        if ok and self.map_version != version:  # furniture seen on the way may hide the top
+            spots = view.spots(self.grid.reachable_from(self.pose[:2]))
+            here = view.spot_at(*self.pose[:2])
+            if spots and here.shows < GOOD_SHARE * max(s.shows for s in spots):
+                ok = yield from self._visit(view, spots, f.id)
         return ok
 
     def _visit(

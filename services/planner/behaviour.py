@@ -95,10 +95,12 @@ class FetchBehaviour(Route, Search, Approach, Motions):
     def __init__(
         self, world: World, chain: RdtChain, mode: str, ground_fn: GroundFn, requested: str = ""
     ) -> None:
-        # verified mode confirms the object the description (or else the request) names;
-        # with none named it cannot, as in paper mode
+        # verified mode confirms the object the request (or else the description) names:
+        # the request says what the user wants, the description may name other things
+        # ("past the table with the fruit bowl on it"); with none named it cannot, as in
+        # paper mode
         self.world, self.chain = world, chain
-        self.object = chain.object or requested
+        self.object = requested or chain.object
         self.mode = mode if self.object else "paper"
         self.ground_fn = ground_fn
         self.r = world.robot
@@ -124,6 +126,8 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 self.grid.add_box(f.id, box_of(f))
                 if self.coverage is not None:
                     self.coverage.add_furniture(box_of(f), f.height_m)
+                if self.top_view is not None:
+                    self.top_view.add_box(box_of(f), f.height_m)
                 self.map_version += 1
         for o in p.objects:
             self.memory.objects[o.name] = o

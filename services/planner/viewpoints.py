@@ -59,9 +59,10 @@ class TopView:
         walls: list[tuple[Point, Point]],
         boxes: list[tuple[Box, float]],
     ) -> None:
-        self.top = top
-        others = [(b, h) for b, h in boxes if b != top]
-        self.sight = Sight(sensor, walls, others, MARGIN_RAD, MARGIN_M)
+        self.top, self.sensor, self.walls = top, sensor, walls
+        self.others = [(b, h) for b, h in boxes if b != top]
+        self.sight = Sight(sensor, walls, self.others, MARGIN_RAD, MARGIN_M)
+        self.poses: list[tuple[float, float, float]] = []
         self.reach_m = min(sensor.max_range_m, sensor.small_object_recognition_range_m)
         cx, cy = top.center
         self.points = top_samples(
@@ -74,7 +75,19 @@ class TopView:
         return self.sight.in_view(self.points, self.reach_m, x, y, yaw)
 
     def observe(self, x: float, y: float, yaw: float) -> None:
+        self.poses.append((x, y, yaw))
         self.seen |= self.shown(x, y, yaw)
+
+    def add_box(self, box: Box, height_m: float) -> None:
+        """Furniture perceived since: it may hide part of the top, so what was seen is
+        judged again from every pose looked from."""
+        if box == self.top:
+            return
+        self.others.append((box, height_m))
+        self.sight = Sight(self.sensor, self.walls, self.others, MARGIN_RAD, MARGIN_M)
+        self.seen[:] = False
+        for pose in self.poses:
+            self.seen |= self.shown(*pose)
 
     @property
     def unseen_share(self) -> float:

@@ -22,7 +22,7 @@ __all__ = [
     "reading",
     "resolve_pronouns",
     "seen_from",
-    "support_anaphor",
+    "said_support",
 ]
 
 # "of it", "behind it", "next to it": "it" as the ground of a relation; "its left side"
@@ -65,28 +65,38 @@ def resolve_pronouns(seq: list[Chunk], target: str, home: Home) -> list[Chunk]:
     return [resolved.get(id(c), c) for c in seq]
 
 
-def support_anaphor(seq: list[Chunk], text: str, home: Home) -> str:
-    """ "the sideboard's against the far wall; the mug's on that": the object's phrase ends
-    in a support preposition and the words after it are a pronoun ("that", "it", "there",
-    "top of it"), not an item: the object is on the item named last before it (not one
-    passed on the way). "" when the description does not say so."""
+def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
+    """The item the object is said to be on, when its phrase ends in a support preposition
+    ("the keys are on"): the furniture phrase right after it ("... the worktop"), or, when
+    the words after it are a pronoun ("the mug's on that", "on top of it"), the item named
+    last before it (not one passed on the way). "" when the description does not say so."""
     lex = home.lex
-    supports, pronouns = lex.family("support_prepositions"), lex.family("anaphors")
-    pronouns = pronouns | lex.family("anaphoric_places")
-    for c in seq:
-        words = reading(c).lower().split()
-        if c.type != "OBTP" or not words or words[-1] not in supports or not text:
-            continue
-        after = [w for w in re.findall(r"[a-z']+", text[c.end :].lower())[:4]]
-        after = [w for w in after if w not in supports and w != "of"]  # "on top of it"
-        if not after or after[0] not in pronouns:
-            return ""
+    supports = lex.family("support_prepositions")
+    pronouns = lex.family("anaphors") | lex.family("anaphoric_places")
+    words = reading(obj).lower().split()
+    if not words or words[-1] not in supports or not text:
+        return ""
+    after = re.findall(r"[a-z']+", text[obj.end :].lower())[:4]
+    after = [w for w in after if w not in supports and w != "of"]  # "on top of it"
+    if after and after[0] in pronouns:
         last = ""
         for d in sorted(seq, key=lambda d: d.start):
             p = home.phrase(d)
-            if d.start < c.start and p.furniture and not p.passing:
+            if d.start < obj.start and p.furniture and not p.passing:
                 last = p.furniture[-1]
         return last
+    nxt = min((d for d in seq if d.start >= obj.end), key=lambda d: d.start, default=None)
+    if (
+        nxt is not None
+        and not text[obj.end : nxt.start].strip(" ,")
+        and nxt.type
+        in (
+            "FURTP",
+            "FURRP",
+        )
+    ):
+        names = home.phrase(nxt).furniture
+        return names[0] if names and not home.phrase(nxt).passing else ""
     return ""
 
 

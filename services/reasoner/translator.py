@@ -61,6 +61,20 @@ class Translation:
         )
 
 
+def _fetched(seq: list[Chunk], text: str, home: Home) -> list[Chunk]:
+    """The object phrases, those that name the object to fetch first (target phrases,
+    then reference phrases): an object named right after "with" ("the table with the
+    fruit bowl on it") tells an item apart."""
+    apart = home.lex.family("telling_apart")
+    objects = [c for c in seq if c.type == "OBTP"] + [c for c in seq if c.type == "OBRP"]
+
+    def telling(c: Chunk) -> bool:
+        before = text[: c.start].lower().split()[-1:] if text else []
+        return bool(before) and before[0].strip(",.;") in apart
+
+    return [c for c in objects if not telling(c)] + [c for c in objects if telling(c)]
+
+
 def preorder(chunks: list[Chunk]) -> list[Chunk]:
     out: list[Chunk] = []
     for c in chunks:
@@ -97,13 +111,14 @@ class Translator:
         sources = [f"{c.type}: {c.text}" for c in seq]
         motions = [c for c in seq if c.type in routes.MOTION_CHUNKS and home.phrase(c).motion]
         kind = "dynamic" if motions else "static"
-        obj = next((home.phrase(c).objects[:1] for c in seq if c.type == "OBTP"), [""])
+        fetched = _fetched(seq, text, home)
+        obj = next((home.phrase(c).objects[:1] for c in fetched), [""])
         # what the object is on: not an item passed on the way ("go past the island, the
         # pills are on the cupboard")
         held = [c for c in seq if c.type == "FURTP" and home.phrase(c).furniture]
         held = [c for c in held if not home.phrase(c).passing] or held
         target = home.phrase(held[0]).furniture[:1] if held else [DEFAULT_TARGET]
-        if said_on := discourse.support_anaphor(seq, text, home):
+        if fetched and (said_on := discourse.said_support(fetched[0], seq, text, home)):
             target = [said_on]
         obj_name, target_name = (obj or [""])[0], (target or [DEFAULT_TARGET])[0]
 

@@ -238,6 +238,9 @@ words:
               new, antique, main, other]
   # "the room with the tv": the furniture tells the room
   room_holding: [with, has, having]
+  # "the little table with the fruit bowl on it": an object named after one of these tells
+  # an item apart; it is not the object to fetch
+  telling_apart: [with, without]
   # Words that cannot stand between a determiner and a furniture name that restates it.
   not_adjective_extra: [one, ones, closer, nearer, further, farther]
   # A reference to an item by its sides: "at the back of the couch" is its own back.
