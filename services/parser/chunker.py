@@ -129,8 +129,12 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 turned = turned or is_turn
             elif _relation_to_pronoun(words):
                 p.kind = "FURRP"  # "next to it", "behind that": the reasoner resolves "it"
-            elif entered and _by_the_door(words):
-                p.kind = "IRMRP"  # "on the table by the door": the room's near side
+            elif _by_the_door(words) and (
+                entered or (labelled and labelled[-1].kind in ("FURTP", "FURRP"))
+            ):
+                # "on the table by the door", "the bedside table nearest the door, in the
+                # bedroom": the room's near side
+                p.kind = "IRMRP"
             elif p.has_direction():
                 after_room = bool(labelled) and labelled[-1].kind == "ORMTP" and not arrived
                 if after_room and (p.path or not any(w in V.ROOM_REGION_WORDS for w in words)):

@@ -181,6 +181,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             math.radians(self.r.sensor.horizontal_fov_deg),
             self.r.sensor.furniture_recognition_range_m,
             self.r.sensor.height_m,
+            inside=room.contains,
         )
         for f in self.memory.furniture.values():
             self.coverage.add_furniture(box_of(f), f.height_m)

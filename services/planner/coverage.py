@@ -31,7 +31,10 @@ class Coverage:
         cell_m: float = 0.25,
         probe_height_m: float = 0.6,
         min_item_half_m: float = 0.2,
+        inside=None,
     ) -> None:
+        """``inside(x, y)``: whether a point is in the room (an L-shaped room's bounds hold
+        other space: nothing there to look for)."""
         self.room, self.fov, self.range = room, fov_rad, range_m
         self.h_sensor, self.h_probe = sensor_height_m, probe_height_m
         xs = np.arange(room.xmin + cell_m / 2, room.xmax, cell_m)
@@ -41,6 +44,9 @@ class Coverage:
         self.walls = np.array([[p[0], p[1], q[0], q[1]] for p, q in walls], float)
         # no table's centre can be this close to a wall: nothing to look for there
         self.seen = self._wall_distance(self.pts) < min_item_half_m
+        if inside is not None:
+            self.seen |= ~np.array([inside(px, py) for px, py in self.pts], bool)
+        self.inside = inside
         self.min_item_half_m = min_item_half_m
         self.boxes: list[tuple[Box, float]] = []
 
@@ -158,6 +164,8 @@ class Coverage:
         for gx in np.arange(r.xmin + 0.4, r.xmax - 0.3, step_m):
             for gy in np.arange(r.ymin + 0.4, r.ymax - 0.3, step_m):
                 if not free(gx, gy) or math.hypot(gx - x, gy - y) < min_away_m:
+                    continue
+                if self.inside is not None and not self.inside(gx, gy):
                     continue
                 d = np.hypot(pts[:, 0] - gx, pts[:, 1] - gy)
                 near = (d <= self.range * 0.9) & (d >= 0.6)

@@ -98,6 +98,7 @@ words:
                     by, between, across, against, under, underneath, beneath, past, through,
                     toward, towards, around, along, beyond, opposite, facing, halfway, close,
                     nearby, over, up, down, from, off, all, above, below, via, out,
+                    nearest, closest, nearer, closer,
                     # viewer-relative adverbs open a phrase too: "you'll see it straight ahead"
                     straight, ahead, directly]
   # Starters that are adverbs, not prepositions: a copula before them keeps its phrase
@@ -111,7 +112,7 @@ words:
   # Words that make a furniture phrase a relation ("at the foot of"), not a support ("at").
   relation_words: [front, behind, back, next, beside, near, left, right, side, foot, head,
                    end, between, across, by, close, against, under, past, opposite, corner,
-                   far, edge, middle]
+                   far, edge, middle, nearest, closest, nearer, closer]
   support_prepositions: [on, upon, onto, atop, at, top]
   on_words: [on, upon, onto, atop]
   taken_from: ["off", from]  # "grab the vase off it"
@@ -263,7 +264,7 @@ words:
   way_nouns: [door, hall, hallway]  # "down the hall" + "the mug is ...": a complete phrase
   u_turn_words: [turn]  # "u turn": "u" is no shorthand of "you" here
   # a place in the room by its door: "by the door", "near the doorway", "at the entrance"
-  near_door_words: [by, near, beside, next, close, at]
+  near_door_words: [by, near, beside, next, close, at, nearest, closest, nearer, closer]
   # "like a", "like an": "like" is no filler before an article
   articles: [a, an]
   # Real words one edit from a spatial word, which are not misspellings of it, and common

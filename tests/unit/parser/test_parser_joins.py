@@ -80,9 +80,9 @@ def test_join_appositives_joins_a_restated_furniture_name():
     ps = joins.join_appositives(phrases_of("on the table, the round table"))
     assert texts(ps) == ["on the table the round table"]
     assert [m[0] for m in ps[0].mentions] == ["furniture", "furniture"]
-    # a relation after the comma is no restatement
+    # a relation after the comma is no restatement (a comparative opens its own phrase)
     ps = joins.join_appositives(phrases_of("on the table, the one closer to the desk"))
-    assert texts(ps) == ["on the table", "the one closer to the desk"]
+    assert texts(ps) == ["on the table", "the one", "closer to the desk"]
     # nor is a name without the comma
     ps = joins.join_appositives(phrases_of("on the table the round table"))
     assert texts(ps) == ["on the table", "the round table"]

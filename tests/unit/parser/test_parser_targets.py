@@ -193,7 +193,7 @@ def test_a_furniture_name_restated_after_a_comma_joins_the_phrase_before():
     ]
     assert targets("the mug is on the table, the round table") == ["the table, the round table"]
     # a relation after a comma is no restatement
-    assert ("FURRP", "the one closer to the desk") in chunks(
+    assert ("FURRP", "closer to the desk") in chunks(
         "the cup's on the nightstand by the bed, the one closer to the desk"
     )
 
