@@ -37,26 +37,30 @@ class Approach:
         self.top_view = view  # every tick's pose marks what it shows (``step``)
         return view
 
-    def _approach(self, f: FurniturePercept) -> Generator[Command, None, bool]:
-        """Go to the cheapest good spot to see the top from, and face it. False when no
-        spot shows any of it, or none can be reached."""
+    def _approach(self, f: FurniturePercept, until=None) -> Generator[Command, None, bool]:
+        """Go to the cheapest good spot to see the top from, and face it, or stop as soon
+        as ``until()`` (verified mode: the object is in view on it). False when no spot
+        shows any of it, or none can be reached."""
         view = self._top_view(f)
         spots = view.spots(self.grid.reachable_from(self.pose[:2]))
         if not spots:
             return False
         best = max(s.shows for s in spots)
+        if until is not None and until():
+            return True
         backed = yield from self._back_off(view, GOOD_SHARE * best)
         if backed:
             self._set(behaviour="face", detail=f"turning the viewing cone on {f.id}")
-            yield from self._face(view.aim(*self.pose[:2]))
+            yield from self._face(view.aim(*self.pose[:2]), until=until)
             return True
         version = self.map_version
-        ok = yield from self._visit(view, spots, f.id)
-        if ok and self.map_version != version:  # furniture seen on the way may hide the top
+        ok = yield from self._visit(view, spots, f.id, until=until)
+        done = until is not None and until()
+        if ok and not done and self.map_version != version:  # seen on the way: may hide it
             spots = view.spots(self.grid.reachable_from(self.pose[:2]))
             here = view.spot_at(*self.pose[:2])
             if spots and here.shows < GOOD_SHARE * max(s.shows for s in spots):
-                ok = yield from self._visit(view, spots, f.id)
+                ok = yield from self._visit(view, spots, f.id, until=until)
         return ok
 
     def _visit(

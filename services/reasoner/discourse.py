@@ -79,12 +79,7 @@ def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
     after = re.findall(r"[a-z']+", text[obj.end :].lower())[:4]
     after = [w for w in after if w not in supports and w != "of"]  # "on top of it"
     if after and after[0] in pronouns:
-        last = ""
-        for d in sorted(seq, key=lambda d: d.start):
-            p = home.phrase(d)
-            if d.start < obj.start and p.furniture and not p.passing:
-                last = p.furniture[-1]
-        return last
+        return _antecedent(obj, seq, text, home)
     nxt = min((d for d in seq if d.start >= obj.end), key=lambda d: d.start, default=None)
     if (
         nxt is not None
@@ -98,6 +93,30 @@ def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
         names = home.phrase(nxt).furniture
         return names[0] if names and not home.phrase(nxt).passing else ""
     return ""
+
+
+def _antecedent(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
+    """The item "it"/"that" stands for in "the keys are on top of it": of the items named
+    before, one that can hold things (not one passed on the way, nor one that only tells
+    another apart: "the one with the chair in front of it"), the last one described ("the
+    chest of drawers is on your left") or else the last one named."""
+    lex = home.lex
+    apart, subjects = lex.family("telling_apart"), lex.family("subject_verbs")
+    named: list[tuple[str, bool]] = []
+    for d in sorted(seq, key=lambda d: d.start):
+        p = home.phrase(d)
+        if d.start >= obj.start or not p.furniture or p.passing:
+            continue
+        before = text[: d.start].lower().split()[-1:]
+        if before and before[0].strip(",.;") in apart:
+            continue
+        words = reading(d).lower().split()
+        described = p.introduces or (bool(words) and words[-1] in subjects)
+        for n in p.furniture:
+            if home.holds_things(n):
+                named.append((n, described))
+    told = [n for n, described in named if described]
+    return (told or [n for n, _ in named] or [""])[-1]
 
 
 def imagined_viewer(

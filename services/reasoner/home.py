@@ -46,6 +46,15 @@ class Home:
     def objects_in(self, text: str) -> list[str]:
         return self.reader.objects_in(text)
 
+    def holds_things(self, furniture_name: str) -> bool:
+        """Whether an item of this home answering to the name has a top (a chair has none)."""
+        name = furniture_name.lower()
+        return any(
+            f.has_top
+            for f in self.world.furniture
+            if name in {n.lower() for n in (*f.names, f.category)}
+        )
+
     def rooms_holding(self, furniture_name: str) -> set[str]:
         return {
             f.room

@@ -341,6 +341,7 @@ confusions:
   - {word: thorough, meant: through, after: ["@determiners"]}
   - {word: threw, meant: through, after: ["@determiners"]}
   - {word: form, meant: from, after: ["@determiners"]}  # "across form the couch"
+  - {word: draws, meant: drawers, before: [of]}  # "the chest of draws"
   - {word: font, meant: front, before: [in, the], after: [of]}  # "in font of the sofa"
   - {word: write, meant: right, before: ["@side_before"]}  # "turn write", "on your write"
   - {word: rite, meant: right, before: ["@side_before"]}

@@ -65,7 +65,8 @@ def test_the_robot_steps_back_rather_than_turning_around():
     # the route ends close to the mug's nightstand, facing it: one step back shows its top
     text = "Take the door on the left. Go straight, then take a left and you'll find the mug"
     text += " on the table next to the bed."
-    trial = run_local(WORLD, "mug", text, "verified")
+    # paper mode: the top must come into view (verified mode stops once the mug is in view)
+    trial = run_local(WORLD, "mug", text, "paper")
     assert trial.success and trial.target_furniture == "nightstand_north"
     backwards = [o for o in trial.odometry if o.v_mps < -0.1]
     assert backwards, "no step back"
