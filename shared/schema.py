@@ -173,7 +173,8 @@ class ChunkTree(Message):
 class RdtNode:
     """One Reference-Direction-Target node (paper Table II).
 
-    ``reference`` is NONE, ROOM, WALL, ROBOT or FURNITURE; ``reference_object`` names the
+    ``reference`` is NONE, ROOM, WALL, ROBOT, FURNITURE or SIZE (``direction`` small, large,
+    long or narrow: the target's footprint among those of its kind); ``reference_object`` names the
     furniture (or the second one for ``between``); ``target`` is the furniture searched
     for ("table" when the description names none); ``distance_m`` a dynamic step length
     when the words give one (negative: until the next cue or an obstacle).

@@ -28,6 +28,7 @@ from services.reasoner.relations import (
     robot_degree,
     room_degree,
 )
+from services.reasoner.sizes import size_degree
 from shared.geometry import Box
 from shared.grounding import FRAMES, Candidate, Grounding, matches
 from shared.schema import FurniturePercept, Pose, RdtNode
@@ -68,6 +69,9 @@ def ground(
                     view = current or entry
                     deg = robot_degree(c, node.direction, view)
                     why = f"{node.direction} of the robot" + ("" if current else " at the entry")
+                elif node.reference == "SIZE":
+                    deg = size_degree(c, node.direction, cands)
+                    why = f"the {node.direction} one"
                 elif node.reference in ("ROOM", "WALL"):
                     deg = room_degree(c, node, entry, room, node.reference == "WALL")
                     why = f"{node.direction} of the room" + (

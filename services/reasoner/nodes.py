@@ -35,6 +35,20 @@ def furniture_node(home: Home, c: Chunk, target: str) -> RdtNode | None:
     )
 
 
+SIZES = ("small", "large", "long", "narrow")
+
+
+def size_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
+    """ "the little table", "the long narrow table": one SIZE node per size or shape word of
+    the target phrase (the lexicon's ``size_*`` families)."""
+    words = home.phrase(c).modifiers
+    return [
+        RdtNode(reference="SIZE", direction=size, target=target, phrase=c.text, chunk_type=c.type)
+        for size in SIZES
+        if any(w in home.lex.family(f"size_{size}") for w in words)
+    ]
+
+
 def region_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
     """One node per direction a region phrase names ("the back right corner": two); a
     phrase that only states the viewpoint ("as you look in from the door") is no region."""

@@ -118,8 +118,9 @@ class Translator:
         held = [c for c in seq if c.type == "FURTP" and home.phrase(c).furniture]
         held = [c for c in held if not home.phrase(c).passing] or held
         target = home.phrase(held[0]).furniture[:1] if held else [DEFAULT_TARGET]
+        sized = nodes.size_nodes(home, held[0], (target or [DEFAULT_TARGET])[0]) if held else []
         if fetched and (said_on := discourse.said_support(fetched[0], seq, text, home)):
-            target = [said_on]
+            target, sized = [said_on], []
         obj_name, target_name = (obj or [""])[0], (target or [DEFAULT_TARGET])[0]
 
         seq = discourse.resolve_pronouns(seq, target_name, home)
@@ -132,6 +133,7 @@ class Translator:
         build = nodes.dynamic_nodes if kind == "dynamic" else nodes.static_nodes
         typed = {c.text: home.phrase(c) for c in placed}
         found = discourse.seen_from(build(home, placed, target_name), typed)
+        found += [replace(n, target=target_name) for n in sized]
         found, imagined = discourse.imagined_viewer(found, text, home.furniture_in, typed, home.lex)
         frame = self.reader.stated_frame(text or " ".join(c.norm or c.text for c in seq))
         if frame:

@@ -232,6 +232,12 @@ words:
   # Words that tell one item of a kind from another by how it looks: size, shape, colour,
   # material, age ("the small round table", "the big white dresser"). A chunk's typed phrase
   # lists them (its `modifiers`); a word inside a name ("low table", "easy chair") is none.
+  # Size and shape modifiers tell an item by its footprint among those of its kind ("the
+  # little table": the smallest; "the long narrow table": the most elongated).
+  size_small: [small, smaller, smallest, little, tiny]
+  size_large: [big, bigger, biggest, large, larger, largest, huge]
+  size_long: [long, longer, longest]
+  size_narrow: [narrow, narrower, skinny, thin, slim]
   modifiers: [big, bigger, biggest, small, smaller, smallest, little, large, larger, tiny,
               huge, long, longer, short, tall, taller, low, high, wide, narrow, skinny,
               round, square, rectangular, oval, wooden, wood, glass, metal, plastic, marble,

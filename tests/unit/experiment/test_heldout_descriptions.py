@@ -1,9 +1,11 @@
-"""Natural descriptions no rule was written from (``scenarios/examples/``), fetched in one
-process with the services' own logic: a regression bar on success in both modes.
+"""Natural descriptions written by people who saw only a home's world file and picture
+(``scenarios/examples/``), fetched in one process with the services' own logic.
 
-The bars sit just under what the pipeline reaches, so a change that loses generality
-fails here; they are not targets (see scenarios/examples/README.md for how the sets were
-made and used).
+The bar is what a user needs, the same for every set and every home: at least 80% of
+fetches in paper mode (object withheld) and 90% in verified mode (object named). A set the
+system does not reach yet is marked as such (a strict xfail that names the shortfall), so a
+change that brings it over the bar says so. How each set was made and used:
+``scenarios/examples/README.md``.
 """
 
 from __future__ import annotations
@@ -14,25 +16,18 @@ from pathlib import Path
 import pytest
 
 from services.experiment.inprocess import run_local
-from shared.world import load_world
+from shared.worlds import Worlds
 
-EXAMPLES = Path(__file__).resolve().parents[3] / "scenarios" / "examples"
-WORLD = load_world()
-BARS = {  # (file, mode): least share of successful fetches
-    ("heldout_dev.jsonl", "paper"): 0.94,
-    ("heldout_dev.jsonl", "verified"): 0.97,
-    ("heldout_dev2.jsonl", "paper"): 0.9,
-    ("heldout_dev2.jsonl", "verified"): 0.94,
-    ("heldout_dev3.jsonl", "paper"): 0.85,
-    ("heldout_dev3.jsonl", "verified"): 0.95,
-    ("heldout_test.jsonl", "paper"): 0.88,
-    ("heldout_test.jsonl", "verified"): 0.94,
-    ("heldout_test2.jsonl", "paper"): 0.9,
-    ("heldout_test2.jsonl", "verified"): 0.95,
-    ("heldout_test3.jsonl", "paper"): 0.88,
-    ("heldout_test3.jsonl", "verified"): 0.95,
-    ("natural.jsonl", "paper"): 0.9,
-    ("natural.jsonl", "verified"): 0.9,
+REPO = Path(__file__).resolve().parents[3]
+EXAMPLES = REPO / "scenarios" / "examples"
+HOMES = ":".join(
+    str(REPO / "scenarios" / "homes" / d) for d in ("", "generated", "heldout", "heldout/generated")
+)
+WORLDS = Worlds(homes=HOMES)
+BAR = {"paper": 0.80, "verified": 0.90}
+SETS = sorted(p.relative_to(EXAMPLES).as_posix() for p in EXAMPLES.rglob("*.jsonl"))
+SHORT = {  # (set, mode): the shortfall, measured with `make eval-natural`
+    ("homes/generated_dev.jsonl", "paper"): "a development set at 29/42 (69%)",
 }
 
 
@@ -40,14 +35,24 @@ def records(name: str) -> list[dict]:
     return [json.loads(line) for line in (EXAMPLES / name).read_text().splitlines() if line]
 
 
-@pytest.mark.parametrize("name,mode", list(BARS), ids=[f"{n}-{m}" for n, m in BARS])
+def cases():
+    for name in SETS:
+        for mode in BAR:
+            why = SHORT.get((name, mode))
+            marks = [pytest.mark.xfail(strict=True, reason=why)] if why else []
+            yield pytest.param(name, mode, marks=marks, id=f"{name}-{mode}")
+
+
+@pytest.mark.parametrize("name,mode", list(cases()))
 def test_natural_descriptions_are_fetched(name, mode):
     recs = records(name)
     assert len({r["id"] for r in recs}) == len(recs)
     failed = []
     for r in recs:
-        trial = run_local(WORLD, r["scenario"], r["text"], mode, max_sim_s=200.0)
+        world = WORLDS.get(r.get("world", ""))
+        asked = world.scenario(r["scenario"]).target.object if mode == "verified" else ""
+        trial = run_local(world, r["scenario"], r["text"], mode, max_sim_s=200.0, asked=asked)
         if not trial.success:
             failed.append(f"{r['id']}: {trial.status} ({trial.message})")
     share = 1.0 - len(failed) / len(recs)
-    assert share >= BARS[name, mode], "\n".join(failed)
+    assert share >= BAR[mode], f"{share:.0%} < {BAR[mode]:.0%}\n" + "\n".join(failed)

@@ -78,3 +78,24 @@ def test_every_object_is_seen_from_several_reachable_places(path: Path):
         assert places >= MIN_VIEWING_PLACES, (
             f"{path.stem}: the {p.object} on {p.on} is seen from {places} reachable places"
         )
+
+
+GENERATED = sorted((HELDOUT / "generated").glob("*.yaml"))
+
+
+def test_the_heldout_generated_homes_are_the_generators_seed_2(tmp_path):
+    """Drawn with a seed the development homes do not use, and drawn again the same."""
+    from scenarios.homes.generate import main
+
+    assert len(GENERATED) == 6
+    assert main(["--seed", "2", "--count", "6", "--out", str(tmp_path)]) == 0
+    for p in GENERATED:
+        assert (tmp_path / p.name).read_text() == p.read_text(), p.name
+        assert p.with_suffix(".png").is_file(), f"{p.name} has no picture"
+    development = {p.stem for p in (ROOT / "scenarios" / "homes" / "generated").glob("*.yaml")}
+    assert not development & {p.stem for p in GENERATED}
+
+
+@pytest.mark.parametrize("path", GENERATED, ids=lambda p: p.stem)
+def test_heldout_generated_home_is_sane(path: Path):
+    assert problems(load_world(path)) == []
