@@ -82,13 +82,16 @@ eval-parser: $(STAMP)
 eval-reasoner: $(STAMP)
 	$(PY) -m services.experiment.grounding_eval
 
-# Whole fetches on the natural descriptions of scenarios/examples/ (in one process).
-NATURAL ?= $(wildcard scenarios/examples/*.jsonl)
+# Whole fetches on the natural descriptions of scenarios/examples/ and examples/homes/ (in
+# one process), in the paper's home and every home a record names.
+NATURAL ?= $(wildcard scenarios/examples/*.jsonl scenarios/examples/homes/*.jsonl)
+EVERY_HOME = scenarios/homes:scenarios/homes/generated:scenarios/homes/heldout:scenarios/homes/heldout/generated
 eval-natural: $(STAMP)
 	@for f in $(NATURAL); do \
 	  echo "== $$f"; \
-	  $(PY) -m services.experiment --corpus $$f --mode both --in-process --no-progress \
-	    --out results/natural/$$(basename $$f .jsonl) | grep succeeded || exit 1; \
+	  $(PY) -m services.experiment --corpus $$f --homes $(EVERY_HOME) --mode both \
+	    --in-process --no-progress --out results/natural/$$(basename $$f .jsonl) \
+	    | grep succeeded || exit 1; \
 	done
 
 # Whole fetches in the hand-written and generated homes, on the in-memory bus and through the
