@@ -5,8 +5,9 @@ planning on the known structure map; (2) follow the description: a dynamic one m
 (turn; go forward until the next cue or an obstacle), a static one by looking around until
 the chain grounds in what was seen; (3) approach the chosen furniture at a spot from which
 its top can be seen, and turn the viewing cone on it. In verified mode the named object
-must then be in view; when it is not, the robot tries the next candidate (the other
-reference frame's choice first, then the other table-like items of the room).
+must then be in view: the robot stops as soon as it is, looks again from other spots at
+what of the top is still unseen, and when the object is not there tries the next candidate
+(the other reference frame's choice first, then every other top of the room).
 
 Lower tier: spin, move forward, move to a goal, look out (active search), approach, face.
 The robot learns furniture and objects only from percepts and remembers them; it plans on
