@@ -74,34 +74,46 @@ class Sight:
     ) -> np.ndarray:
         """(N,) bool: which of ``points`` (N, 3) are seen from pose (x, y, yaw); ``owner[n]``
         is the index (in ``boxes``) of the footprint point n lies on, or -1."""
+        return self.in_view_from(points, reach, np.array([[x, y, yaw]], dtype=float), owner)[0]
+
+    def in_view_from(
+        self,
+        points: np.ndarray,
+        reach: np.ndarray | float,
+        poses: np.ndarray,
+        owner: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """(P, N) bool: which of ``points`` (N, 3) each of ``poses`` (P rows of x, y, yaw)
+        sees; the same rule as :meth:`in_view`, for many poses at once."""
         h = self.height
-        d = points - np.array([x, y, h])
-        horiz = np.hypot(d[:, 0], d[:, 1])
-        bearing = wrap(np.arctan2(d[:, 1], d[:, 0]) - yaw)
-        elevation = np.arctan2(d[:, 2], horiz)
-        dist = np.sqrt(horiz * horiz + d[:, 2] * d[:, 2])
+        origin = np.column_stack([poses[:, 0], poses[:, 1], np.full(len(poses), h)])
+        d = points[None, :, :] - origin[:, None, :]  # (P, N, 3)
+        horiz = np.hypot(d[..., 0], d[..., 1])
+        bearing = wrap(np.arctan2(d[..., 1], d[..., 0]) - poses[:, 2:3])
+        elevation = np.arctan2(d[..., 2], horiz)
+        dist = np.sqrt(horiz * horiz + d[..., 2] * d[..., 2])
         ok = (
             (np.abs(bearing) <= self.half_hfov + _ANGLE_EPS)
             & (np.abs(elevation) <= self.half_vfov + _ANGLE_EPS)
             & (dist >= self.min_range)
             & (dist <= np.asarray(reach) - self.margin_m)
         )
-        idx = np.flatnonzero(ok)
-        if idx.size:
-            q = points[idx]
-            hidden = self.wall_blocked(x, y, q[:, :2])
+        pi, ni = np.nonzero(ok)
+        if pi.size:
+            at, q = poses[pi, :2], points[ni]
+            hidden = self.wall_blocked(at, q[:, :2])
             keep = ~hidden
-            own = np.full(len(q), -1) if owner is None else owner[idx]
-            hidden[keep] = self.box_blocked(x, y, q[keep], own[keep])
-            ok[idx[hidden]] = False
+            own = np.full(len(q), -1) if owner is None else owner[ni]
+            hidden[keep] = self.box_blocked(at[keep], q[keep], own[keep])
+            ok[pi[hidden], ni[hidden]] = False
         return ok
 
-    def wall_blocked(self, x: float, y: float, q: np.ndarray) -> np.ndarray:
-        """(M,) bool: segment (x, y) -> q[m] shares a point with some wall (closed segments)."""
+    def wall_blocked(self, at: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """(M,) bool: segment at[m] -> q[m] shares a point with some wall (closed segments)."""
         if len(self.wall_a) == 0 or len(q) == 0:
             return np.zeros(len(q), bool)
         a, b = self.wall_a[None, :, :], self.wall_b[None, :, :]  # (1, W, 2)
-        p = np.array([x, y])[None, None, :]
+        p = at[:, None, :]  # (M, 1, 2)
         qq = q[:, None, :]  # (M, 1, 2)
 
         def orient(o: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -109,7 +121,7 @@ class Sight:
                 v[..., 0] - o[..., 0]
             )
 
-        d1, d2 = orient(a, b, p), orient(a, b, qq)  # (1, W), (M, W)
+        d1, d2 = orient(a, b, p), orient(a, b, qq)  # (M, W), (M, W)
         d3, d4 = orient(p, qq, a), orient(p, qq, b)  # (M, W)
         cross = (d1 * d2 <= 0) & (d3 * d4 <= 0)
         # Not collinear: the sign tests decide. Collinear (all four zero): the extents must meet.
@@ -121,21 +133,23 @@ class Sight:
             cross &= ~collinear | overlap
         return cross.any(axis=1)
 
-    def box_blocked(self, x: float, y: float, q: np.ndarray, owner: np.ndarray) -> np.ndarray:
-        """(M,) bool: the sight line to q[m] passes through some footprint below its height."""
+    def box_blocked(self, at: np.ndarray, q: np.ndarray, owner: np.ndarray) -> np.ndarray:
+        """(M,) bool: the sight line at[m] -> q[m] passes through some footprint below its
+        height."""
         if len(self.box_lo) == 0 or len(q) == 0:
             return np.zeros(len(q), bool)
         h = self.height
         t0 = np.zeros((len(q), len(self.box_lo)))
         t1 = np.ones_like(t0)
-        for axis, origin in ((0, x), (1, y)):
-            dv = (q[:, axis] - origin)[:, None]  # (M, 1)
+        for axis in (0, 1):
+            origin = at[:, axis : axis + 1]  # (M, 1)
+            dv = q[:, axis : axis + 1] - origin  # (M, 1)
             lo, hi = self.box_lo[None, :, axis], self.box_hi[None, :, axis]  # (1, F)
             flat = np.abs(dv) < _PARALLEL_EPS
             safe = np.where(flat, 1.0, dv)
             ta, tb = (lo - origin) / safe, (hi - origin) / safe
             t_enter, t_leave = np.minimum(ta, tb), np.maximum(ta, tb)
-            inside = (lo <= origin) & (origin <= hi)  # (1, F): for segments parallel to the slab
+            inside = (lo <= origin) & (origin <= hi)  # (M, F): for segments parallel to the slab
             t_enter = np.where(flat, np.where(inside, -np.inf, np.inf), t_enter)
             t_leave = np.where(flat, np.where(inside, np.inf, -np.inf), t_leave)
             t0, t1 = np.maximum(t0, t_enter), np.minimum(t1, t_leave)

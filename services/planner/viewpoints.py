@@ -35,6 +35,8 @@ RING_STEP_M = 0.10
 """... every this far from its edge."""
 NEAREST_M = 0.30
 """The nearest candidate to a top's edge (closer, the robot cannot stand in front of it)."""
+BATCH = 64
+"""Candidate spots judged at once (bounds the arrays of one evaluation)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -86,8 +88,10 @@ class TopView:
         self.others.append((box, height_m))
         self.sight = Sight(self.sensor, self.walls, self.others, MARGIN_RAD, MARGIN_M)
         self.seen[:] = False
-        for pose in self.poses:
-            self.seen |= self.shown(*pose)
+        poses = np.array(self.poses, float).reshape(-1, 3)
+        for i in range(0, len(poses), BATCH):
+            batch = poses[i : i + BATCH]
+            self.seen |= self.sight.in_view_from(self.points, self.reach_m, batch).any(axis=0)
 
     @property
     def unseen_share(self) -> float:
@@ -113,20 +117,26 @@ class TopView:
         self, free: Callable[[float, float], bool] = lambda x, y: True, fresh: bool = False
     ) -> list[Spot]:
         """Free places around the top that show some of it (with ``fresh``: some of it not
-        seen yet)."""
+        seen yet), judged :data:`BATCH` places at a time."""
         cx, cy = self.top.center
-        out = []
+        places = []
         for k in range(DIRECTIONS):
             a = 2 * math.pi * k / DIRECTIONS
             ux, uy = math.cos(a), math.sin(a)
             edge = _exit_distance(self.top, ux, uy)
             for extra in np.arange(NEAREST_M, self.reach_m + 1e-9, RING_STEP_M):
                 x, y = cx + ux * (edge + extra), cy + uy * (edge + extra)
-                if not free(x, y):
-                    continue
-                s = self.spot_at(x, y, fresh)
-                if s.shows:
-                    out.append(s)
+                if free(x, y):
+                    places.append((x, y, self.aim(x, y, fresh)))
+        out = []
+        for i in range(0, len(places), BATCH):
+            batch = places[i : i + BATCH]
+            shown = self.sight.in_view_from(self.points, self.reach_m, np.array(batch, float))
+            if fresh:
+                shown &= ~self.seen[None, :]
+            for (x, y, yaw), n in zip(batch, np.count_nonzero(shown, axis=1), strict=True):
+                if n:
+                    out.append(Spot(x_m=x, y_m=y, yaw_rad=yaw, shows=int(n)))
         return out
 
 
