@@ -9,12 +9,10 @@ import sys
 from pathlib import Path
 
 import cv2
-import numpy as np
 import pytest
 
-from services.perception.visibility import Scene
-from shared.occupancy import world_grid
 from shared.world import load_world
+from tests.home_checks import poorly_seen
 
 ROOT = Path(__file__).resolve().parents[3]
 FLAT = ROOT / "scenarios" / "homes" / "flat_hallway.yaml"
@@ -66,48 +64,9 @@ def test_homes_have_doors_in_both_wall_orientations_and_rooms_with_several_doors
     assert len(lflat.room("great_room").polygon_m) == 6  # L-shaped
 
 
-def _reachable(grid, start) -> np.ndarray:
-    """Cells of ``grid`` a robot at ``start`` can drive to (4-connected flood fill)."""
-    free = (~grid.blocked).astype(np.uint8)
-    mask = np.zeros((grid.h + 2, grid.w + 2), np.uint8)
-    r, c = grid.cell(*start)
-    assert free[r, c], "the start is blocked"
-    cv2.floodFill(free, mask, (c, r), 2)
-    return free == 2
-
-
-# an object must be seen from at least this many places of a 0.2 m grid (0.2 m^2), not from
-# one lucky spot
-MIN_VIEWING_PLACES = 5
-
-
 @pytest.mark.parametrize("path", HOMES, ids=lambda p: p.stem)
 def test_every_object_is_seen_from_places_the_robot_reaches(path: Path):
-    world = load_world(path)
-    r = world.robot
-    grid = world_grid(world, inflation_m=0.35, furniture=True)  # as the planner keeps
-    reach = _reachable(grid, (r.start_x_m, r.start_y_m))
-    scenes = {s.id: Scene(world, s.id) for s in world.scenarios}
-    placed = [(s.id, s.target) for s in world.scenarios]
-    placed += [(world.scenarios[0].id, p) for p in world.distractors]
-    for sid, p in placed:
-        ox, oy, _ = world.object_position(p)
-        room = world.room(world.furniture_by_id(p.on).room)
-        b = room.bounds
-        places = 0
-        for x in np.arange(b.xmin + 0.15, b.xmax, 0.2):
-            for y in np.arange(b.ymin + 0.15, b.ymax, 0.2):
-                if not (room.contains(x, y) and reach[grid.cell(x, y)]):
-                    continue
-                if not 0.8 <= math.hypot(ox - x, oy - y) <= 2.4:
-                    continue
-                _, objects = scenes[sid].perceive(x, y, math.atan2(oy - y, ox - x))
-                places += any(o.name == p.object for o in objects)
-            if places >= MIN_VIEWING_PLACES:
-                break
-        assert places >= MIN_VIEWING_PLACES, (
-            f"{path.stem}: the {p.object} on {p.on} is seen from {places} reachable places"
-        )
+    assert poorly_seen(load_world(path)) == []
 
 
 def run_picture(*args: str) -> subprocess.CompletedProcess:
