@@ -78,6 +78,7 @@ class OccupancyGrid:
         self.blocked = self.clearance < self.inflation_m
         comfort = np.clip((self.comfort_m - self.clearance) / self.comfort_m, 0.0, 1.0)
         self.extra_cost = (2.0 * comfort**2).astype(np.float32)
+        self._labels: np.ndarray | None = None  # connected free space, labelled when asked
 
     def clearance_at(self, x: float, y: float) -> float:
         return float(self.clearance[self.cell(x, y)])
@@ -91,9 +92,10 @@ class OccupancyGrid:
         s = self.nearest_free(self.cell(*start))
         if s is None:
             return lambda x, y: False
-        # 4-connected, as A* cuts no blocked corner
-        _, labels = cv2.connectedComponents((~self.blocked).astype(np.uint8), connectivity=4)
-        mine = labels == labels[s]
+        if self._labels is None:  # 4-connected, as A* cuts no blocked corner
+            free = (~self.blocked).astype(np.uint8)
+            self._labels = cv2.connectedComponents(free, connectivity=4)[1]
+        mine = self._labels == self._labels[s]
         return lambda x, y: bool(mine[self.cell(x, y)])
 
     # --- planning ----------------------------------------------------------------------

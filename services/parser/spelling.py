@@ -57,6 +57,7 @@ class Spelling:
         self.split_apart = {
             (w[:k], w[k:]): w
             for w in name_words
+            if w.isalpha()
             for k in range(3, len(w) - 2)
             if w[:k] in self.known and w[k:] in self.known and (w[:k], w[k:]) not in two_word
         }

@@ -83,13 +83,12 @@ def _respell(toks: list[Tok], lex: Spelling) -> list[Tok]:
 def _joined(toks: list[Tok], lex: Spelling) -> list[Tok]:
     """A name's word said as two ("the bed side table", "the work top") is that word."""
     out: list[Tok] = []
-    for t in toks:
-        prev = out[-1] if out else None
-        word = lex.split_apart.get((prev.norm, t.norm)) if prev and not t.punct else None
-        if word is not None and prev is not None and not prev.punct:
-            out[-1] = Tok(norm=word, start=prev.start, end=t.end)
-            continue
-        out.append(t)
+    for t in toks:  # the two words are letters only: a mark between them keeps them apart
+        word = lex.split_apart.get((out[-1].norm, t.norm)) if out else None
+        if word is None:
+            out.append(t)
+        else:
+            out[-1] = Tok(norm=word, start=out[-1].start, end=t.end)
     return out
 
 

@@ -101,14 +101,13 @@ def _antecedent(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
     another apart: "the one with the chair in front of it"), the last one described ("the
     chest of drawers is on your left") or else the last one named."""
     lex = home.lex
-    apart, subjects = lex.family("telling_apart"), lex.family("subject_verbs")
+    subjects = lex.family("subject_verbs")
     named: list[tuple[str, bool]] = []
     for d in sorted(seq, key=lambda d: d.start):
         p = home.phrase(d)
         if d.start >= obj.start or not p.furniture or p.passing:
             continue
-        before = text[: d.start].lower().split()[-1:]
-        if before and before[0].strip(",.;") in apart:
+        if home.tells_apart(d, text):
             continue
         words = reading(d).lower().split()
         described = p.introduces or (bool(words) and words[-1] in subjects)

@@ -13,7 +13,7 @@ from __future__ import annotations
 from shared.lexicon import Lexicon
 from shared.phrase_reader import PhraseReader
 from shared.schema import Chunk, Phrase
-from shared.world import Room, World
+from shared.world import Furniture, Room, World
 
 
 def reading(c: Chunk) -> str:
@@ -46,18 +46,23 @@ class Home:
     def objects_in(self, text: str) -> list[str]:
         return self.reader.objects_in(text)
 
-    def holds_things(self, furniture_name: str) -> bool:
-        """Whether an item of this home answering to the name has a top (a chair has none)."""
-        name = furniture_name.lower()
-        return any(
-            f.has_top
-            for f in self.world.furniture
-            if name in {n.lower() for n in (*f.names, f.category)}
-        )
-
-    def rooms_holding(self, furniture_name: str) -> set[str]:
-        return {
-            f.room
+    def items_named(self, furniture_name: str) -> list[Furniture]:
+        """The home's items answering to a furniture name (one of their names or their kind)."""
+        return [
+            f
             for f in self.world.furniture
             if furniture_name in {n.lower() for n in (*f.names, f.category)}
-        }
+        ]
+
+    def holds_things(self, furniture_name: str) -> bool:
+        """Whether an item of this home answering to the name has a top (a chair has none)."""
+        return any(f.has_top for f in self.items_named(furniture_name.lower()))
+
+    def rooms_holding(self, furniture_name: str) -> set[str]:
+        return {f.room for f in self.items_named(furniture_name)}
+
+    def tells_apart(self, c: Chunk, text: str) -> bool:
+        """The chunk comes right after "with" ("the table with the fruit bowl on it", "the
+        one with the chair in front of it"): what it names tells another item apart."""
+        before = text[: c.start].lower().split()[-1:] if text else []
+        return bool(before) and before[0].strip(",.;") in self.lex.family("telling_apart")

@@ -65,14 +65,9 @@ def _fetched(seq: list[Chunk], text: str, home: Home) -> list[Chunk]:
     """The object phrases, those that name the object to fetch first (target phrases,
     then reference phrases): an object named right after "with" ("the table with the
     fruit bowl on it") tells an item apart."""
-    apart = home.lex.family("telling_apart")
     objects = [c for c in seq if c.type == "OBTP"] + [c for c in seq if c.type == "OBRP"]
-
-    def telling(c: Chunk) -> bool:
-        before = text[: c.start].lower().split()[-1:] if text else []
-        return bool(before) and before[0].strip(",.;") in apart
-
-    return [c for c in objects if not telling(c)] + [c for c in objects if telling(c)]
+    telling = {id(c) for c in objects if home.tells_apart(c, text)}
+    return [c for c in objects if id(c) not in telling] + [c for c in objects if id(c) in telling]
 
 
 def preorder(chunks: list[Chunk]) -> list[Chunk]:

@@ -19,6 +19,12 @@ def _chunk(kind: str, text: str, start: int, phrase: Phrase | None = None, norm:
     return Chunk(type=kind, text=text, start=start, end=start + len(text), norm=norm, phrase=phrase)
 
 
+def _on_the_table() -> Chunk:
+    return _chunk(
+        "FURTP", "on the table", 0, Phrase(head_kind="furniture", head="table", furniture=["table"])
+    )
+
+
 def _living_room(phrase: bool) -> Chunk:
     p = Phrase(head_kind="room", head="living_room", rooms=["living_room"]) if phrase else None
     return _chunk("ORMTP", "in the living room", 40, p)
@@ -28,12 +34,7 @@ def test_a_relation_is_read_from_the_phrase_not_the_words():
     # the words say "behind"; the typed phrase says in front of the armchair: the phrase wins
     typed = Phrase(head_kind="furniture", head="armchair", furniture=["armchair"], relation="front")
     chunks = [
-        _chunk(
-            "FURTP",
-            "on the table",
-            0,
-            Phrase(head_kind="furniture", head="table", furniture=["table"]),
-        ),
+        _on_the_table(),
         _chunk("FURRP", "behind the couch", 13, typed),
         _living_room(True),
     ]
@@ -52,12 +53,7 @@ def test_words_the_parser_could_not_read_are_grounded_by_their_phrase():
     # misspelled beyond any reading, with no norm: only the typed phrase names the couch
     typed = Phrase(head_kind="furniture", head="couch", furniture=["couch"], relation="back")
     chunks = [
-        _chunk(
-            "FURTP",
-            "on the table",
-            0,
-            Phrase(head_kind="furniture", head="table", furniture=["table"]),
-        ),
+        _on_the_table(),
         _chunk("FURRP", "bhnd teh cooch", 13, typed),
         _living_room(True),
     ]
