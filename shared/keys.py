@@ -79,6 +79,14 @@ def alive_all() -> str:
     return f"{ROOT}/{ALIVE}/*"
 
 
+def namespace(name: str) -> str:
+    """A Zenoh namespace (a prefix every key of a session gets on the wire, e.g. ``replay``:
+    ``fetch/r/odom`` travels as ``replay/fetch/r/odom``); lower snake case chunks."""
+    for part in name.split("/"):
+        _check_chunk(part, "namespace")
+    return name
+
+
 def parse(key_expr: str) -> tuple[str, str]:
     """Split ``fetch/<robot>/<stream>`` into (robot, stream); ValueError otherwise."""
     parts = str(key_expr).split("/")

@@ -24,7 +24,7 @@ from collections.abc import Callable
 import zenoh
 
 from shared import keys
-from shared.bus import open_client, router_endpoint
+from shared.bus import describe_links, open_client
 from shared.codec import decode, encode
 from shared.errors import DecodeError, QueryError
 from shared.graph import ALL, Graph, NodeSpec, load_graph
@@ -44,6 +44,7 @@ class Runtime:
         config_file: str | None = None,
         graph: Graph | None = None,
         name: str | None = None,
+        namespace: str | None = None,
     ) -> None:
         graph = graph or load_graph()
         self.nodes: list[tuple[NodeSpec, Node]] = []
@@ -54,6 +55,7 @@ class Runtime:
             self.nodes.append((spec, node))
         self.name = name or self.nodes[0][0].id
         self._router, self._config_file = router, config_file
+        self._namespace = namespace  # every key under this prefix on the wire (shared.bus)
         self._inbox: queue.Queue = queue.Queue()
         self._publishers: dict[str, zenoh.Publisher] = {}
         self._stop = threading.Event()
@@ -128,7 +130,7 @@ class Runtime:
         if threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGTERM, signal.SIGINT):
                 signal.signal(sig, lambda *_: self.stop())
-        self.session = open_client(self._router, self._config_file)
+        self.session = open_client(self._router, self._config_file, self._namespace)
         declared: list = []
         timers = [
             [period, time.monotonic() + period, fn, spec, node]
@@ -148,9 +150,10 @@ class Runtime:
                     declared.append(self.session.declare_queryable(keys.key(keys.ANY, stream), cb))
                 declared.append(self.session.liveliness().declare_token(keys.alive(spec.id)))
             self.log.info(
-                "%s up, router %s",
+                "%s up%s, connected %s",
                 ", ".join(s.id for s, _ in self.nodes),
-                router_endpoint(self._router),
+                f" in namespace {self._namespace}" if self._namespace else "",
+                describe_links(self.session),
             )
             while not self._stop.is_set():
                 wait = self._run_timers(timers) if timers else 0.5

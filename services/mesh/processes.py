@@ -24,10 +24,33 @@ class ProcessSpec:
     command: tuple[str, ...]
 
 
-def mesh_processes(graph: Graph, **values: str) -> tuple[ProcessSpec, list[ProcessSpec]]:
-    """(router, launched nodes) of the graph file, placeholders filled from ``values``."""
-    router = ProcessSpec(name="router", command=tuple(graph.router_command(**values)))
-    nodes = [ProcessSpec(name=n.id, command=tuple(n.command(**values))) for n in graph.launched]
+def with_config_file(command: list[str], flag: str, config_file: str) -> list[str]:
+    """``command`` with its ``flag VALUE`` pairs dropped and ``--zenoh-config FILE`` added:
+    the file's endpoints then hold, not the one endpoint of the graph's arguments."""
+    out, skip = [], False
+    for arg in command:
+        if skip or arg == flag:
+            skip = not skip
+            continue
+        out.append(arg)
+    return [*out, "--zenoh-config", str(Path(config_file).resolve())]
+
+
+def mesh_processes(
+    graph: Graph, zenoh_config: str = "", router_config: str = "", **values: str
+) -> tuple[ProcessSpec, list[ProcessSpec]]:
+    """(router, launched nodes) of the graph file, placeholders filled from ``values``;
+    ``zenoh_config`` (services) and ``router_config`` (the router) replace the endpoint."""
+    command = graph.router_command(**values)
+    if router_config:
+        command = with_config_file(command, "--listen", router_config)
+    router = ProcessSpec(name="router", command=tuple(command))
+    nodes = []
+    for n in graph.launched:
+        command = n.command(**values)
+        if zenoh_config:
+            command = with_config_file(command, "--router", zenoh_config)
+        nodes.append(ProcessSpec(name=n.id, command=tuple(command)))
     return router, nodes
 
 
@@ -44,6 +67,8 @@ class Launcher:
         scenario: str = "",
         graph: Graph | None = None,
         with_router: bool = True,
+        zenoh_config: str = "",
+        router_config: str = "",
     ) -> None:
         self.run_dir = Path(run_dir)
         self.values = {
@@ -53,7 +78,10 @@ class Launcher:
             "homes": str(homes or ""),
             "scenario": scenario,
         }
-        self.router, self.services = mesh_processes(graph or load_graph(), **self.values)
+        self.configs = {"zenoh_config": zenoh_config, "router_config": router_config}
+        self.router, self.services = mesh_processes(
+            graph or load_graph(), **self.configs, **self.values
+        )
         self.with_router = with_router
         self.procs: dict[str, subprocess.Popen] = {}
 
@@ -88,6 +116,7 @@ class Launcher:
                     "world": self.values["world"],
                     "homes": self.values["homes"],
                     "scenario": self.values["scenario"],
+                    **self.configs,
                     "pids": {name: p.pid for name, p in self.procs.items()},
                 },
                 indent=1,

@@ -189,7 +189,8 @@ def recording(tmp_path: Path) -> tuple[Path, list[tuple[str, bytes]]]:
 def run_replay(router: str, path: Path, tmp_path: Path, *extra: str) -> int:
     """Run replay to its end (``--speed 0``); its exit code."""
     proc = start_process(
-        ["-m", "services.recorder.replay", str(path), "--speed", "0", "--router", router, *extra],
+        ["-m", "services.recorder.replay", str(path), "--speed", "0", "--router", router]
+        + ["--namespace", "", *extra],  # the live keys: the collector listens there
         tmp_path / "replay.log",
     )
     try:
