@@ -12,8 +12,16 @@ WORLD ?= scenarios/two_room_home.yaml
 HOMES ?= scenarios/homes:scenarios/homes/generated
 TEXT ?= the fork is in the living room on the right on the table to the right side behind the couch
 SPEED ?= 1.0
+# Several hosts (docs/hosts.md): SERVICES="router parser reasoner" starts a subset;
+# ZENOH_CONFIG is the services' client file, ROUTER_CONFIG the router's (all its endpoints).
+SERVICES ?=
+ZENOH_CONFIG ?=
+ROUTER_CONFIG ?=
+NAMESPACE ?= replay
+REPLAY_OUT ?= results/replays
 export FETCH_ROUTER := $(ROUTER)
-ZENOH_CLI := $(VENV)/bin/zenoh --mode client --cfg 'connect/endpoints:["$(ROUTER)"]' --cfg 'scouting/multicast/enabled:false'
+BUS = $(if $(ZENOH_CONFIG),--zenoh-config $(ZENOH_CONFIG),--router $(ROUTER))
+ZENOH_CLI := $(VENV)/bin/zenoh --mode client $(if $(ZENOH_CONFIG),--config $(ZENOH_CONFIG),--cfg 'connect/endpoints:["$(ROUTER)"]') --cfg 'scouting/multicast/enabled:false'
 
 
 .PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
@@ -41,13 +49,15 @@ format: $(STAMP)
 # The mesh runs trials in any home of WORLD and HOMES; a plain-text instruction (the zenoh CLI)
 # runs SCENARIO of WORLD.
 up: $(STAMP)
-	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO)
+	$(PY) -m services.mesh up $(BUS) $(if $(SERVICES),--only "$(SERVICES)") \
+	  $(if $(ROUTER_CONFIG),--router-config $(ROUTER_CONFIG)) \
+	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO)
 
 down: $(STAMP)
 	$(PY) -m services.mesh down
 
 status: $(STAMP)
-	$(PY) -m services.mesh status --router $(ROUTER)
+	$(PY) -m services.mesh status $(BUS)
 
 logs: $(STAMP)
 	$(PY) -m services.mesh logs
@@ -56,10 +66,12 @@ logs: $(STAMP)
 fetch: $(STAMP)
 	$(ZENOH_CLI) put -k fetch/$(ROBOT)/instruction -v "$(TEXT)"
 
-# Publish a recording's raw samples again, in their original order.
+# Publish a recording's raw samples again, in their original order, into the Zenoh namespace
+# NAMESPACE (live services do not hear it), recorded again into REPLAY_OUT (docs/replay.md).
 replay: $(STAMP)
 	@test -n "$(FILE)" || (echo "usage: make replay FILE=recording.rrd [SPEED=1.0]" && false)
-	$(PY) -m services.recorder.replay "$(FILE)" --speed $(SPEED) --router $(ROUTER)
+	$(PY) -m services.recorder.replay "$(FILE)" --speed $(SPEED) $(BUS) \
+	  --namespace "$(NAMESPACE)" --record $(REPLAY_OUT) --world $(WORLD) --homes $(HOMES)
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
 ROBOTS ?= 1

@@ -1,11 +1,13 @@
-"""Replay's pure parts: stream selection and pacing (no bus, no wall clock)."""
+"""Replay's pure parts: stream selection, pacing, its recorder (no bus, no wall clock)."""
 
 from __future__ import annotations
+
+import argparse
 
 import pytest
 
 from services.recorder.raw_samples import RawSample
-from services.recorder.replay import replay, select_streams
+from services.recorder.replay import recorder_command, replay, select_streams, trial_records
 from shared import keys
 
 ODOM = keys.key("r1", keys.ODOM)
@@ -90,3 +92,31 @@ def test_select_streams():
     assert [s.seq for s in select_streams(samples, ["odom"])] == [0]
     assert [s.seq for s in select_streams(samples, ["error", "trial"])] == [1, 2]
     assert [s.seq for s in select_streams(samples, ["trial/start"])] == [2]
+
+
+def test_trial_records_counts_the_files_a_recorder_closes():
+    record = keys.key("r1", keys.TRIAL_RECORD)
+    samples = [sample(0, 0, ODOM), sample(1, 0, record), sample(2, 0, record, size=99)]
+    assert trial_records(samples) == 1  # a cut record is not replayed
+
+
+def test_the_replays_recorder_hears_the_namespace_on_the_same_bus(tmp_path):
+    args = argparse.Namespace(
+        record=tmp_path,
+        world="w.yaml",
+        homes="h",
+        router="tcp/127.0.0.1:17690",
+        zenoh_config=None,
+        log_level="INFO",
+    )
+    command = recorder_command(args, "replay")
+    assert command[1:3] == ["-m", "services.recorder"]
+    pairs = dict(zip(command[3::2], command[4::2], strict=True))
+    assert pairs == {
+        "--namespace": "replay",
+        "--out-dir": str(tmp_path),
+        "--world": "w.yaml",
+        "--homes": "h",
+        "--router": "tcp/127.0.0.1:17690",
+        "--log-level": "INFO",
+    }
