@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import signal
 import subprocess
 import sys
@@ -41,6 +42,7 @@ log = logging.getLogger("fetch.replay")
 
 LINGER_S = 0.3  # let the last samples leave before the session closes
 DEFAULT_NAMESPACE = "replay"
+REPO = Path(__file__).resolve().parents[2]
 RECORDER_START_S = 30.0  # for the replay's recorder to declare itself
 RECORDER_FILES_S = 30.0  # for it to close the file of every replayed trial
 
@@ -70,14 +72,21 @@ def trial_records(samples: Iterable[RawSample]) -> int:
 
 
 def recorder_command(args: argparse.Namespace, namespace: str) -> list[str]:
-    """The replay's own recorder: the same bus, the namespace, the record folder."""
+    """The replay's own recorder: the same bus, the namespace, the record folder (paths
+    made absolute: it runs from the project's folder)."""
+    homes = os.pathsep.join(_absolute(h) for h in str(args.homes or "").split(os.pathsep) if h)
     command = [sys.executable, "-m", "services.recorder", "--namespace", namespace]
-    command += ["--out-dir", str(args.record), "--world", args.world, "--homes", args.homes]
+    command += ["--out-dir", _absolute(args.record), "--world", _absolute(args.world)]
+    command += ["--homes", homes]
     if args.router:
         command += ["--router", args.router]
     if args.zenoh_config:
-        command += ["--zenoh-config", args.zenoh_config]
+        command += ["--zenoh-config", _absolute(args.zenoh_config)]
     return [*command, "--log-level", args.log_level]
+
+
+def _absolute(path: str | Path) -> str:
+    return str(Path(path).resolve())
 
 
 def replay(
@@ -120,7 +129,11 @@ class ReplayRecorder:
         self.log_path = out_dir / "recorder.log"
         with open(self.log_path, "ab") as log_file:
             self.proc = subprocess.Popen(
-                command, stdout=log_file, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL
+                command,
+                cwd=REPO,
+                stdout=log_file,
+                stderr=subprocess.STDOUT,
+                stdin=subprocess.DEVNULL,
             )
 
     def _on_saved(self, sample: zenoh.Sample) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 import pytest
 
@@ -115,8 +116,8 @@ def test_the_replays_recorder_hears_the_namespace_on_the_same_bus(tmp_path):
     assert pairs == {
         "--namespace": "replay",
         "--out-dir": str(tmp_path),
-        "--world": "w.yaml",
-        "--homes": "h",
+        "--world": str(Path("w.yaml").resolve()),  # the recorder runs from the project's folder
+        "--homes": str(Path("h").resolve()),
         "--router": "tcp/127.0.0.1:17690",
         "--log-level": "INFO",
     }
