@@ -12,11 +12,24 @@ WORLD ?= scenarios/two_room_home.yaml
 HOMES ?= scenarios/homes:scenarios/homes/generated
 TEXT ?= the fork is in the living room on the right on the table to the right side behind the couch
 SPEED ?= 1.0
+# SECURE=1: the secure profile (docs/security.md): TLS on loopback, a user and password per
+# service and person, the access-control list of deploy/graph.yaml. `make certs` makes it.
+SECURE ?=
+SECURE_DIR ?= .run/secure
+CLI_USER ?= cli
+CLI_USERS ?= $(CLI_USER)
+ifeq ($(SECURE),1)
+ROUTER := tls/127.0.0.1:$(PORT)
+UP_SECURE := --secure $(SECURE_DIR)
+STATUS_SECURE := --zenoh-config $(SECURE_DIR)/clients/runner.json5
+ZENOH_CLI_CONFIG := --config $(SECURE_DIR)/clients/$(CLI_USER).json5
+UP_NEEDS := certs
+endif
 export FETCH_ROUTER := $(ROUTER)
-ZENOH_CLI := $(VENV)/bin/zenoh --mode client --cfg 'connect/endpoints:["$(ROUTER)"]' --cfg 'scouting/multicast/enabled:false'
+ZENOH_CLI := $(VENV)/bin/zenoh --mode client $(ZENOH_CLI_CONFIG) --cfg 'connect/endpoints:["$(ROUTER)"]' --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
+.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs
 
 setup: $(STAMP)
 
@@ -40,14 +53,19 @@ format: $(STAMP)
 # --- the service mesh (router + six services), in the background ---------------------
 # The mesh runs trials in any home of WORLD and HOMES; a plain-text instruction (the zenoh CLI)
 # runs SCENARIO of WORLD.
-up: $(STAMP)
-	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO)
+up: $(STAMP) $(UP_NEEDS)
+	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(UP_SECURE)
 
 down: $(STAMP)
 	$(PY) -m services.mesh down
 
 status: $(STAMP)
-	$(PY) -m services.mesh status --router $(ROUTER)
+	$(PY) -m services.mesh status --router $(ROUTER) $(STATUS_SECURE)
+
+# Development certificates, passwords and client files of the secure profile (kept when
+# they exist; CLI_USERS="ann bob" names the people who may send instructions).
+certs: $(STAMP)
+	$(PY) -m shared.secure create $(SECURE_DIR) --port $(PORT) $(foreach u,$(CLI_USERS),--cli-user $(u))
 
 logs: $(STAMP)
 	$(PY) -m services.mesh logs
@@ -104,3 +122,4 @@ eval-homes: $(STAMP)
 # The README's key table and docs/protocol.md, from deploy/graph.yaml.
 docs: $(STAMP)
 	$(PY) -m shared.graph_docs
+	$(PY) -m shared.secure deploy

@@ -22,6 +22,8 @@
     ├── GroundingRefused            the reasoner answered a grounding query with a refusal
     │                               (a home or room it does not know)
     ├── CorpusError (ValueError)    a broken line of a description (JSONL) file
+    ├── SecureProfileError          a secure profile folder that is missing a file, holds an
+    │   (ValueError)                expired certificate or is asked for a bad user name
     └── HomeGenerationError         the home generator drew no sane home in its allowed
         (RuntimeError)              number of draws
 
@@ -122,6 +124,10 @@ class GroundingRefused(FetchError):
 
 class CorpusError(FetchError, ValueError):
     """A broken line of a JSONL description file; the message names the file and line."""
+
+
+class SecureProfileError(FetchError, ValueError):
+    """The secure profile (``make certs``) is incomplete, expired, or given a bad user name."""
 
 
 class HomeGenerationError(FetchError, RuntimeError):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import socket
 import subprocess
 import sys
@@ -21,9 +22,18 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def start_process(args: list[str], log_path: Path) -> subprocess.Popen:
+def start_process(
+    args: list[str], log_path: Path, env: dict[str, str] | None = None
+) -> subprocess.Popen:
+    """A Python process of the project (``env``: variables added to this one's)."""
     log = open(log_path, "wb")  # noqa: SIM115 - closed with the process
-    return subprocess.Popen([sys.executable, *args], cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
+    return subprocess.Popen(
+        [sys.executable, *args],
+        cwd=REPO,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        env={**os.environ, **env} if env else None,
+    )
 
 
 def stop_process(proc: subprocess.Popen, timeout: float = 10.0) -> int:

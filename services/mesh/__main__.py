@@ -6,15 +6,18 @@ import argparse
 import json
 import sys
 import time
+from pathlib import Path
 
 from services.mesh.processes import DEFAULT_RUN_DIR, Launcher, stop_pids
 from shared.bus import open_client, router_endpoint
+from shared.errors import SecureProfileError
 from shared.graph import load_graph
+from shared.secure import SecureProfile, tls_endpoint
 from shared.world import DEFAULT_WORLD
 
 
-def alive_services(router: str) -> set[str]:
-    session = open_client(router=router)
+def alive_services(router: str, config_file: str | None = None) -> set[str]:
+    session = open_client(router=router, config_file=config_file)
     try:
         return {
             str(r.ok.key_expr).rsplit("/", 1)[-1]
@@ -25,18 +28,31 @@ def alive_services(router: str) -> set[str]:
         session.close()
 
 
-def wait_alive(router: str, expected: list[str], timeout_s: float = 30.0) -> set[str]:
+def wait_alive(
+    router: str, expected: list[str], timeout_s: float = 30.0, config_file: str | None = None
+) -> set[str]:
     deadline = time.monotonic() + timeout_s
     alive: set[str] = set()
     while time.monotonic() < deadline:
         try:
-            alive = alive_services(router)
+            alive = alive_services(router, config_file)
         except Exception:  # router not up yet
             alive = set()
         if set(expected) <= alive:
             break
         time.sleep(0.2)
     return alive
+
+
+def secure_mesh(
+    profile: SecureProfile, port: int, names: list[str]
+) -> tuple[str, dict[str, dict[str, str]], str]:
+    """(TLS endpoint, each process's environment, the launcher's own client file) of a
+    secure mesh; the launcher asks who is alive as the runner."""
+    profile.check()
+    endpoint = tls_endpoint(port)
+    env = profile.process_env(endpoint, ["router", *names])
+    return endpoint, env, str(profile.client_file("runner"))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -49,9 +65,16 @@ def main(argv: list[str] | None = None) -> int:
     up.add_argument(
         "--scenario", default="", help="scenario of a plain-text instruction (the zenoh CLI)"
     )
+    up.add_argument(
+        "--secure",
+        type=Path,
+        default=None,
+        help="a secure profile folder (make certs): TLS, a user per service, the graph's ACL",
+    )
     sub.add_parser("down", help="stop what 'up' started")
     st = sub.add_parser("status", help="which services are alive (liveliness tokens)")
     st.add_argument("--router", default=None)
+    st.add_argument("--zenoh-config", default=None, help="client configuration (secure mesh)")
     lg = sub.add_parser("logs", help="print the last lines of every service log")
     lg.add_argument("-n", type=int, default=20)
     args = parser.parse_args(argv)
@@ -62,12 +85,18 @@ def main(argv: list[str] | None = None) -> int:
         if pid_file.exists():
             print(f"mesh already up ({pid_file}); run 'make down' first", file=sys.stderr)
             return 1
-        endpoint = f"tcp/127.0.0.1:{args.port}"
+        endpoint, env, config = f"tcp/127.0.0.1:{args.port}", None, None
+        if args.secure:
+            try:
+                endpoint, env, config = secure_mesh(SecureProfile(args.secure), args.port, expected)
+            except SecureProfileError as exc:
+                print(f"error: {exc}", file=sys.stderr)
+                return 2
         launcher = Launcher(
-            endpoint, world=args.world, homes=args.homes or None, scenario=args.scenario
+            endpoint, world=args.world, homes=args.homes or None, scenario=args.scenario, env=env
         )
         launcher.start()
-        alive = wait_alive(endpoint, expected)
+        alive = wait_alive(endpoint, expected, config_file=config)
         missing = sorted(set(expected) - alive)
         print(
             f"mesh up on {endpoint}: alive {sorted(alive)}"
@@ -89,9 +118,10 @@ def main(argv: list[str] | None = None) -> int:
             json.loads(pid_file.read_text())["router"] if pid_file.exists() else router_endpoint()
         )
         try:
-            alive = alive_services(router)
+            alive = alive_services(router, args.zenoh_config)
         except Exception as exc:
-            print(f"router {router} unreachable: {exc}")
+            hint = " (a secure mesh: make status SECURE=1)" if router.startswith("tls/") else ""
+            print(f"router {router} unreachable{hint}: {exc}")
             return 1
         for name in expected:
             print(f"{name:12s} {'alive' if name in alive else 'MISSING'}")

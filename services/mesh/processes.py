@@ -44,8 +44,12 @@ class Launcher:
         scenario: str = "",
         graph: Graph | None = None,
         with_router: bool = True,
+        env: dict[str, dict[str, str]] | None = None,
     ) -> None:
         self.run_dir = Path(run_dir)
+        # per process name, variables added to its environment (the secure profile gives
+        # each process its own $FETCH_ZENOH_CONFIG: see shared.secure)
+        self.env = env or {}
         self.values = {
             "router": router_endpoint,
             "recordings": str(recordings or self.run_dir / "recordings"),
@@ -78,6 +82,7 @@ class Launcher:
                     stderr=subprocess.STDOUT,
                     stdin=subprocess.DEVNULL,
                     start_new_session=True,
+                    env={**os.environ, **self.env[spec.name]} if spec.name in self.env else None,
                 )
             if spec.name == "router":
                 time.sleep(0.3)  # let it bind before the clients connect
