@@ -128,7 +128,13 @@ class Runtime:
         if threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGTERM, signal.SIGINT):
                 signal.signal(sig, lambda *_: self.stop())
-        self.session = open_client(self._router, self._config_file)
+        try:
+            self.session = open_client(self._router, self._config_file)
+        except zenoh.ZError as exc:  # no router there, or it refused this node's credentials
+            raise SystemExit(
+                f"{self.name}: no session on {router_endpoint(self._router)}: {exc} (is the "
+                "router up, and, on a secure mesh, are this node's credentials right?)"
+            ) from None
         declared: list = []
         timers = [
             [period, time.monotonic() + period, fn, spec, node]

@@ -7,6 +7,7 @@ import json
 import stat
 
 import pytest
+import zenoh
 from cryptography import x509
 
 from shared import keys
@@ -144,6 +145,7 @@ def test_router_configuration_is_tls_on_loopback_with_the_dictionary(tmp_path):
 def test_deploy_secure_files_are_generated_from_the_graph():
     for path, text in deploy_files().items():
         assert path.read_text() == text + "\n", f"{path} is stale: run 'make docs'"
+        zenoh.Config.from_file(str(path))  # valid for Zenoh as they are
     body = next(iter(deploy_files().values())).split("\n{", 1)[1]
     conf = json.loads("{" + body)
     assert conf == router_config(
