@@ -21,6 +21,7 @@ CLI_USERS ?= $(CLI_USER)
 ifeq ($(SECURE),1)
 ROUTER := tls/127.0.0.1:$(PORT)
 UP_SECURE := --secure $(SECURE_DIR)
+EXP_SECURE := --secure $(SECURE_DIR)
 STATUS_SECURE := --zenoh-config $(SECURE_DIR)/clients/runner.json5
 ZENOH_CLI_CONFIG := --config $(SECURE_DIR)/clients/$(CLI_USER).json5
 UP_NEEDS := certs
@@ -81,12 +82,12 @@ replay: $(STAMP)
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
 ROBOTS ?= 1
-experiment: $(STAMP)
-	$(PY) -m services.experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment
+experiment: $(STAMP) $(UP_NEEDS)
+	$(PY) -m services.experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment $(EXP_SECURE)
 
 # One fetch trial through the mesh: outcome, recording, record appended to results/demo.
-demo: $(STAMP)
-	$(PY) -m services.experiment --text "$(TEXT)" --scenario $(SCENARIO) --world $(WORLD) --out results/demo
+demo: $(STAMP) $(UP_NEEDS)
+	$(PY) -m services.experiment --text "$(TEXT)" --scenario $(SCENARIO) --world $(WORLD) --out results/demo $(EXP_SECURE)
 
 bench: $(STAMP)
 	$(PY) -m bench

@@ -11,7 +11,8 @@ A profile is a folder (``.run/secure`` by default, git-ignored) made by ``make c
 
 Users are the graph's nodes (``shared.access``) and the named command-line users. Making
 a profile again keeps what exists (passwords, certificates) and adds what is missing, so a
-new command-line user can be added to a running deployment's dictionary.
+new command-line user can be added to a deployment's dictionary (the router reads it when it
+starts).
 ``python -m shared.secure create DIR [--cli-user NAME ...]`` makes one; ``deploy`` writes
 the reference configurations of ``deploy/secure/``.
 """

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import queue
 import socket
 import sys
@@ -35,12 +36,14 @@ from services.experiment.client import MeshClient
 from services.experiment.inprocess import InMemoryMesh
 from services.experiment.shortest import shortest_to_view_m
 from services.experiment.watch import TrialRequest
-from services.mesh.__main__ import wait_alive
+from services.mesh.__main__ import secure_mesh, wait_alive
 from services.mesh.processes import Launcher
-from shared.bus import open_client
+from shared.bus import ENV_ZENOH_CONFIG, open_client
 from shared.codec import to_dict
-from shared.errors import CorpusError, UnknownId, WorldFileError
+from shared.errors import CorpusError, SecureProfileError, UnknownId, WorldFileError
+from shared.graph import load_graph
 from shared.schema import TrialRecord
+from shared.secure import SecureProfile
 from shared.world import DEFAULT_WORLD
 from shared.worlds import Worlds
 
@@ -54,6 +57,15 @@ def free_endpoint() -> str:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return f"tcp/127.0.0.1:{s.getsockname()[1]}"
+
+
+def secure_endpoint(profile_dir: Path, port: int) -> tuple[str, dict[str, dict[str, str]]]:
+    """(TLS endpoint, each process's environment) of a secure mesh on ``port``; this
+    process's own sessions then log in as the runner (``$FETCH_ZENOH_CONFIG``)."""
+    names = [n.id for n in load_graph().launched]
+    endpoint, env, config = secure_mesh(SecureProfile(profile_dir), port, names)
+    os.environ[ENV_ZENOH_CONFIG] = config
+    return endpoint, env
 
 
 def load_corpus(path: Path, mode: str, worlds: Worlds) -> list[TrialRequest]:
@@ -212,6 +224,12 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="run the mesh's nodes in this process on the in-memory bus, without Zenoh",
     )
+    p.add_argument(
+        "--secure",
+        type=Path,
+        default=None,
+        help="start the mesh with this secure profile (make certs; docs/security.md)",
+    )
     args = p.parse_args(argv)
     if args.robots < 1:
         p.error("--robots must be at least 1")
@@ -255,13 +273,20 @@ def main(argv: list[str] | None = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     launcher, router = None, args.router
     if router is None and not args.in_process:
-        router = free_endpoint()
+        router, env = free_endpoint(), None
+        if args.secure:
+            try:
+                router, env = secure_endpoint(args.secure, int(router.rsplit(":", 1)[1]))
+            except SecureProfileError as exc:
+                print(f"error: {exc}", file=sys.stderr)
+                return 2
         launcher = Launcher(
             router,
             run_dir=args.out / "mesh",
             recordings=(args.out / "recordings").resolve(),
             world=args.world,
             homes=args.homes or None,
+            env=env,
         )
         launcher.start()
         expected = launcher.expected()

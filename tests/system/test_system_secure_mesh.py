@@ -8,8 +8,12 @@ the recording holds none of them. The same forgeries sent as a user the graph do
 
 from __future__ import annotations
 
+import json
+import subprocess
+import sys
 import threading
 import time
+from pathlib import Path
 
 import pytest
 
@@ -32,7 +36,7 @@ from shared.schema import (
     VelocityCommand,
 )
 from shared.secure import SecureProfile
-from tests.busutil import free_port
+from tests.busutil import REPO, free_port
 from tests.secureutil import open_as
 
 FIG1 = "the fork is in the living room on the right on the table to the right side behind the couch"
@@ -182,3 +186,33 @@ def test_the_same_forgery_from_a_user_the_graph_allows_does_change_the_outcome(s
 def test_a_secure_mesh_refuses_to_start_without_its_profile(tmp_path):
     with pytest.raises(SecureProfileError, match="make certs"):
         secure_mesh(SecureProfile(tmp_path / "none"), free_port(), ["parser"])
+
+
+def experiment(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "services.experiment", *args],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        timeout=180,
+    )
+
+
+def test_the_experiment_runner_starts_its_own_secure_mesh(tmp_path):
+    profile = SecureProfile(tmp_path / "profile")
+    profile.create()
+    out = tmp_path / "out"
+    done = experiment("--secure", str(profile.root), "--text", FIG1, "--mode", "verified",
+                      "--out", str(out))  # fmt: skip
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "mesh up on tls/127.0.0.1:" in done.stdout
+    (line,) = (out / "trials.jsonl").read_text().splitlines()
+    rec = json.loads(line)
+    assert rec["success"] and rec["mode"] == "verified" and Path(rec["recording"]).exists()
+
+
+def test_the_experiment_runner_names_a_missing_profile_in_one_line(tmp_path):
+    done = experiment("--secure", str(tmp_path / "none"), "--text", FIG1, "--out", str(tmp_path))
+    assert done.returncode == 2
+    assert done.stderr.startswith("error: secure profile") and "make certs" in done.stderr
+    assert "Traceback" not in done.stderr and len(done.stderr.strip().splitlines()) == 1
