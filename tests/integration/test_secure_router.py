@@ -98,7 +98,12 @@ def test_every_user_publishes_exactly_what_the_graph_declares(secure_router):
     sessions = []
     try:
         heard = Heard(observer, "fetch/**")
-        expected, sentinels = set(), set()
+        # the router routes to the observer from the moment one probe of the runner arrives
+        runner = open_as(profile, endpoint, "runner")
+        sessions.append(runner)
+        probe = keys.key("acl", keys.INSTRUCTION)
+        assert wait_for(lambda: runner.put(probe, b"probe") or b"probe" in heard.payloads(), 10)
+        expected, sentinels = {b"probe"}, set()
         for node_id, names in users.items():
             spec = graph.node(node_id)
             for user in names:

@@ -145,6 +145,7 @@ class Forger:
             time.sleep(0.02)
 
     def __enter__(self) -> Forger:
+        time.sleep(0.3)  # let the router learn of the observer's subscription
         self._thread.start()
         return self
 
