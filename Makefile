@@ -19,12 +19,26 @@ ZENOH_CONFIG ?=
 ROUTER_CONFIG ?=
 NAMESPACE ?= replay
 REPLAY_OUT ?= results/replays
+# SECURE=1: the secure profile (docs/security.md): TLS on loopback, a user and password per
+# service and person, the access-control list of deploy/graph.yaml. `make certs` makes it.
+SECURE ?=
+SECURE_DIR ?= .run/secure
+CLI_USER ?= cli
+CLI_USERS ?= $(CLI_USER)
+ifeq ($(SECURE),1)
+ROUTER := tls/127.0.0.1:$(PORT)
+UP_SECURE := --secure $(SECURE_DIR)
+EXP_SECURE := --secure $(SECURE_DIR)
+STATUS_SECURE := --zenoh-config $(SECURE_DIR)/clients/runner.json5
+ZENOH_CLI_CONFIG := --config $(SECURE_DIR)/clients/$(CLI_USER).json5
+UP_NEEDS := certs
+endif
 export FETCH_ROUTER := $(ROUTER)
 BUS = $(if $(ZENOH_CONFIG),--zenoh-config $(ZENOH_CONFIG),--router $(ROUTER))
-ZENOH_CLI := $(VENV)/bin/zenoh --mode client $(if $(ZENOH_CONFIG),--config $(ZENOH_CONFIG),--cfg 'connect/endpoints:["$(ROUTER)"]') --cfg 'scouting/multicast/enabled:false'
+ZENOH_CLI := $(VENV)/bin/zenoh --mode client $(if $(ZENOH_CONFIG),--config $(ZENOH_CONFIG),$(ZENOH_CLI_CONFIG) --cfg 'connect/endpoints:["$(ROUTER)"]') --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
+.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs
 
 setup: $(STAMP)
 
@@ -48,16 +62,21 @@ format: $(STAMP)
 # --- the service mesh (router + six services), in the background ---------------------
 # The mesh runs trials in any home of WORLD and HOMES; a plain-text instruction (the zenoh CLI)
 # runs SCENARIO of WORLD.
-up: $(STAMP)
-	$(PY) -m services.mesh up $(BUS) $(if $(SERVICES),--only "$(SERVICES)") \
+up: $(STAMP) $(UP_NEEDS)
+	$(PY) -m services.mesh up $(BUS) --port $(PORT) $(if $(SERVICES),--only "$(SERVICES)") \
 	  $(if $(ROUTER_CONFIG),--router-config $(ROUTER_CONFIG)) \
-	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO)
+	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(UP_SECURE)
 
 down: $(STAMP)
 	$(PY) -m services.mesh down
 
 status: $(STAMP)
-	$(PY) -m services.mesh status $(BUS)
+	$(PY) -m services.mesh status $(BUS) $(STATUS_SECURE)
+
+# Development certificates, passwords and client files of the secure profile (kept when
+# they exist; CLI_USERS="ann bob" names the people who may send instructions).
+certs: $(STAMP)
+	$(PY) -m shared.secure create $(SECURE_DIR) --port $(PORT) $(foreach u,$(CLI_USERS),--cli-user $(u))
 
 logs: $(STAMP)
 	$(PY) -m services.mesh logs
@@ -75,12 +94,12 @@ replay: $(STAMP)
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
 ROBOTS ?= 1
-experiment: $(STAMP)
-	$(PY) -m services.experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment
+experiment: $(STAMP) $(UP_NEEDS)
+	$(PY) -m services.experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment $(EXP_SECURE)
 
 # One fetch trial through the mesh: outcome, recording, record appended to results/demo.
-demo: $(STAMP)
-	$(PY) -m services.experiment --text "$(TEXT)" --scenario $(SCENARIO) --world $(WORLD) --out results/demo
+demo: $(STAMP) $(UP_NEEDS)
+	$(PY) -m services.experiment --text "$(TEXT)" --scenario $(SCENARIO) --world $(WORLD) --out results/demo $(EXP_SECURE)
 
 bench: $(STAMP)
 	$(PY) -m bench
@@ -116,3 +135,4 @@ eval-homes: $(STAMP)
 # The README's key table and docs/protocol.md, from deploy/graph.yaml.
 docs: $(STAMP)
 	$(PY) -m shared.graph_docs
+	$(PY) -m shared.secure deploy

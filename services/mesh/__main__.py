@@ -17,7 +17,9 @@ from pathlib import Path
 
 from services.mesh.processes import DEFAULT_RUN_DIR, Launcher, stop_pids
 from shared.bus import client_config, config_endpoints, make_config, open_client, router_endpoint
+from shared.errors import SecureProfileError
 from shared.graph import load_graph
+from shared.secure import SecureProfile, tls_endpoint
 from shared.world import DEFAULT_WORLD
 
 
@@ -80,6 +82,17 @@ def endpoints_of(router: str, zenoh_config: str, router_config: str) -> tuple[st
     return ", ".join(served), ", ".join(config_endpoints(used, "connect"))
 
 
+def secure_mesh(
+    profile: SecureProfile, port: int, names: list[str]
+) -> tuple[str, dict[str, dict[str, str]], str]:
+    """(TLS endpoint, each process's environment, the launcher's own client file) of a
+    secure mesh; the launcher asks who is alive as the runner."""
+    profile.check()
+    endpoint = tls_endpoint(port)
+    env = profile.process_env(endpoint, ["router", *names])
+    return endpoint, env, str(profile.client_file("runner"))
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m services.mesh", description=__doc__)
     parser.add_argument(
@@ -96,6 +109,12 @@ def main(argv: list[str] | None = None) -> int:
     up.add_argument("--homes", default="", help="a folder of more homes a trial may name")
     up.add_argument(
         "--scenario", default="", help="scenario of a plain-text instruction (the zenoh CLI)"
+    )
+    up.add_argument(
+        "--secure",
+        type=Path,
+        default=None,
+        help="a secure profile folder (make certs): TLS, a user per service, the graph's ACL",
     )
     sub.add_parser("down", help="stop what 'up' started")
     st = sub.add_parser("status", help="which services are alive (liveliness tokens)")
@@ -121,6 +140,14 @@ def main(argv: list[str] | None = None) -> int:
         except ValueError as exc:  # a bad --only, a missing or broken configuration file
             print(f"error: {exc}", file=sys.stderr)
             return 2
+        env, config = None, args.zenoh_config or None
+        if args.secure:
+            try:
+                endpoint, env, config = secure_mesh(SecureProfile(args.secure), args.port, services)
+            except SecureProfileError as exc:
+                print(f"error: {exc}", file=sys.stderr)
+                return 2
+            served = used = endpoint
         launcher = Launcher(
             endpoint,
             run_dir=run_dir,
@@ -130,10 +157,12 @@ def main(argv: list[str] | None = None) -> int:
             with_router=with_router,
             zenoh_config=args.zenoh_config,
             router_config=args.router_config,
+            env=env,
         )
         launcher.start(services)
-        config = args.zenoh_config or None
-        alive = wait_alive(None if config else endpoint, services, config_file=config)
+        alive = wait_alive(
+            None if config and not args.secure else endpoint, services, config_file=config
+        )
         missing = sorted(set(services) - alive)
         print(
             (f"router listening on {served}; " if with_router else "")
@@ -158,7 +187,12 @@ def main(argv: list[str] | None = None) -> int:
         try:
             alive = alive_services(router, config)
         except Exception as exc:
-            print(f"router {router} unreachable: {exc}")
+            hint = (
+                " (a secure mesh: make status SECURE=1)"
+                if (router or "").startswith("tls/")
+                else ""
+            )
+            print(f"router {router} unreachable{hint}: {exc}")
             return 1
         for name in expected:
             print(f"{name:12s} {'alive' if name in alive else 'MISSING'}")
