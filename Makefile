@@ -13,10 +13,16 @@ HOMES ?= scenarios/homes:scenarios/homes/generated
 TEXT ?= the fork is in the living room on the right on the table to the right side behind the couch
 SPEED ?= 1.0
 export FETCH_ROUTER := $(ROUTER)
+ROS2_KEYS ?= ros2dds
+ROS2_NAMESPACE ?=
+ROS2_ROBOT ?= $(ROBOT)
+up ros2: export FETCH_ROS2_KEY_FORM = $(ROS2_KEYS)
+up ros2: export FETCH_ROS2_NAMESPACE = $(ROS2_NAMESPACE)
+up ros2: export FETCH_ROS2_ROBOT = $(ROS2_ROBOT)
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client --cfg 'connect/endpoints:["$(ROUTER)"]' --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
+.PHONY: setup test lint format up down status logs fetch replay ros2 rosbag demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
 
 setup: $(STAMP)
 
@@ -40,8 +46,10 @@ format: $(STAMP)
 # --- the service mesh (router + six services), in the background ---------------------
 # The mesh runs trials in any home of WORLD and HOMES; a plain-text instruction (the zenoh CLI)
 # runs SCENARIO of WORLD.
+# ROS2=1 also starts the ROS 2 bridge (docs/ros2.md): ROS2_KEYS=ros2dds|rmw_zenoh,
+# ROS2_NAMESPACE=<ns>, ROS_DOMAIN_ID=<id>, ROS2_ROBOT=<robot id>.
 up: $(STAMP)
-	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO)
+	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(if $(ROS2),--with ros2)
 
 down: $(STAMP)
 	$(PY) -m services.mesh down
@@ -60,6 +68,16 @@ fetch: $(STAMP)
 replay: $(STAMP)
 	@test -n "$(FILE)" || (echo "usage: make replay FILE=recording.rrd [SPEED=1.0]" && false)
 	$(PY) -m services.recorder.replay "$(FILE)" --speed $(SPEED) --router $(ROUTER)
+
+# The ROS 2 bridge in the foreground, beside a mesh that is up (same variables as make up).
+ros2: $(STAMP)
+	$(PY) -m services.ros2 --router $(ROUTER)
+
+# A recording as a ROS 2 bag (/cmd_vel, /odom, /instruction); STORAGE=mcap for one .mcap file.
+STORAGE ?= sqlite3
+rosbag: $(STAMP)
+	@test -n "$(FILE)" -a -n "$(OUT)" || (echo "usage: make rosbag FILE=recording.rrd OUT=<new dir> [STORAGE=sqlite3|mcap]" && false)
+	$(PY) -m services.ros2.bag "$(FILE)" "$(OUT)" --storage $(STORAGE)
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
 ROBOTS ?= 1

@@ -99,6 +99,28 @@ nodes:
     outputs:
       recording: RecordingSaved
 
+  - id: ros2
+    about: "the ROS 2 bridge: Twist on cmd_vel drives the robot, its odom goes out as Odometry (CDR)"
+    module: services.ros2
+    node: services.ros2.node:Ros2BridgeNode
+    launch: false  # optional: make up ROS2=1, or make ros2 beside a running mesh (docs/ros2.md)
+    args: ["--router", "{router}"]
+    inputs:
+      trial/start: TrialStart
+      odom: Odometry
+      trial/end: TrialEnd
+    outputs:
+      cmd_vel: VelocityCommand
+    # ROS 2 topics: keys outside fetch/ in zenoh-bridge-ros2dds's form (the topic name,
+    # `cmd_vel`, under the bridge's namespace if any) or rmw_zenoh's
+    # (`<domain>/cmd_vel/geometry_msgs::msg::dds_::Twist_/RIHS01_<hash>`), CDR payloads
+    ros2:
+      inputs:
+        cmd_vel: geometry_msgs/msg/Twist
+      outputs:
+        odom: nav_msgs/msg/Odometry
+        instruction: std_msgs/msg/String
+
   - id: runner
     about: the experiment runner and `fetch` (a client, not launched by the mesh)
     module: services.experiment

@@ -17,7 +17,8 @@
     ├── GraphFileError (ValueError) deploy/graph.yaml is broken
     ├── UndeclaredKey (ValueError)  a node published or subscribed to a stream the graph file
     │                               does not declare for it
-    ├── DecodeError (ValueError)    a payload that is not a valid message for its key
+    ├── DecodeError (ValueError)    a payload that is not a valid message for its key (msgpack,
+    │                               or ROS 2 CDR on a ROS 2 topic)
     ├── QueryError (RuntimeError)   a bus query that got no valid reply in time
     ├── GroundingRefused            the reasoner answered a grounding query with a refusal
     │                               (a home or room it does not know)
@@ -103,7 +104,8 @@ class UndeclaredKey(FetchError, ValueError):
 
 class DecodeError(FetchError, ValueError):
     """A payload that is not msgpack, has the wrong schema, a missing field, a wrong type or
-    a value out of bounds; the message names the key and the field."""
+    a value out of bounds (or, on a ROS 2 topic, is not CDR of its ROS 2 type); the message
+    names the key and the field."""
 
     def __init__(self, key: str, field: str, reason: str) -> None:
         self.key, self.field, self.reason = key, field, reason

@@ -8,8 +8,9 @@ the in-memory bus, the mesh launcher and the docs all read this one file.
 from __future__ import annotations
 
 import importlib
+import re
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -38,6 +39,10 @@ class NodeSpec:
     outputs: dict[str, str]
     queryables: dict[str, tuple[str, str]]  # stream -> (request, reply) type names
     queries: dict[str, tuple[str, str]]
+    # ROS 2 topics (keys outside ``fetch/``, CDR payloads): topic -> ROS 2 message type; the
+    # node names their key expressions (``Node.ros2_keys()``: they depend on its options)
+    ros2_inputs: dict[str, str] = field(default_factory=dict)
+    ros2_outputs: dict[str, str] = field(default_factory=dict)
 
     @property
     def error_stream(self) -> str:
@@ -54,6 +59,13 @@ class NodeSpec:
             raise UndeclaredKey(
                 f"node {self.id!r} may not publish {stream!r}: its outputs in the graph file "
                 f"are {sorted(self.outputs)} (and {self.error_stream})"
+            )
+
+    def check_ros2_output(self, topic: str) -> None:
+        if topic not in self.ros2_outputs:
+            raise UndeclaredKey(
+                f"node {self.id!r} may not publish ROS 2 topic {topic!r}: its ROS 2 outputs in "
+                f"the graph file are {sorted(self.ros2_outputs)}"
             )
 
     def check_query(self, stream: str) -> None:
@@ -103,6 +115,27 @@ class Graph:
         return [n.id for n in self.nodes if stream in n.inputs or ALL in n.inputs]
 
 
+_ROS_TYPE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*/msg/[A-Z][A-Za-z0-9]*$")
+
+
+def _ros2_topics(file: Path, where: str, value: Any) -> dict[str, str]:
+    """``{topic: package/msg/Type}`` of a node's ``ros2: inputs/outputs`` section."""
+    if value is None:
+        return {}
+    if not isinstance(value, dict):
+        _fail(file, where, f"expected a mapping of ROS 2 topic to message type, got {value!r}")
+    out = {}
+    for topic, typ in value.items():
+        try:
+            keys.ros_name(str(topic))
+        except ValueError as exc:
+            _fail(file, f"{where}.{topic}", str(exc))
+        if not isinstance(typ, str) or not _ROS_TYPE.match(typ):
+            _fail(file, f"{where}.{topic}", f"expected a ROS 2 message type, got {typ!r}")
+        out[str(topic)] = typ
+    return out
+
+
 def _fail(file: Path, where: str, reason: str):
     raise GraphFileError(f"{file}: {where}: {reason}")
 
@@ -145,6 +178,9 @@ def load_graph(path: Path = DEFAULT_GRAPH) -> Graph:
         if nid in seen:
             _fail(path, where, f"duplicate node id {nid!r}")
         seen.add(nid)
+        ros2 = item.get("ros2") or {}
+        if not isinstance(ros2, dict):
+            _fail(path, f"{where}.ros2", "expected a mapping with 'inputs' and 'outputs'")
         spec = NodeSpec(
             id=nid,
             about=str(item.get("about", "")),
@@ -156,6 +192,8 @@ def load_graph(path: Path = DEFAULT_GRAPH) -> Graph:
             outputs=_streams(path, f"{where}.outputs", item.get("outputs"), False),
             queryables=_streams(path, f"{where}.queryables", item.get("queryables"), True),
             queries=_streams(path, f"{where}.queries", item.get("queries"), True),
+            ros2_inputs=_ros2_topics(path, f"{where}.ros2.inputs", ros2.get("inputs")),
+            ros2_outputs=_ros2_topics(path, f"{where}.ros2.outputs", ros2.get("outputs")),
         )
         if spec.launch and not (spec.module and spec.node):
             _fail(path, where, "a launched node needs 'module' and 'node'")

@@ -56,6 +56,14 @@ def key_table(graph: Graph) -> str:
         rows.append(
             f"| {key} | {_fields(sorted(types)[0])} | {', '.join(pubs)} | {', '.join(subs)} |"
         )
+    for n in graph.nodes:
+        for topic, typ in [*n.ros2_inputs.items(), *n.ros2_outputs.items()]:
+            mine, other = (n.id, "ROS 2") if topic in n.ros2_outputs else ("ROS 2", n.id)
+            rmw = f"<domain>/[<namespace>/]{topic}/{keys.dds_type_name(typ)}/RIHS01_…"
+            rows.append(
+                f"| `[<namespace>/]{topic}`, or rmw_zenoh's `{rmw}` | ROS 2 CDR `{typ}` "
+                f"(docs/ros2.md) | {mine} | {other} |"
+            )
     rows.append(
         f"| `{keys.ROOT}/<robot>/{keys.ERROR}/<node>` | {_fields('ErrorEvent')} | every node | "
         f"{', '.join(n.id for n in graph.nodes if ALL in n.inputs)}, you |"
@@ -70,7 +78,9 @@ def node_table(graph: Graph) -> str:
     rows = ["| node | what it does | inputs | outputs | process |", "|---|---|---|---|---|"]
     for n in graph.nodes:
         ins = [f"`{s}`" for s in n.inputs] + [f"`{s}` (answers)" for s in n.queryables]
+        ins += [f"`{t}` (ROS 2)" for t in n.ros2_inputs]
         outs = [f"`{s}`" for s in n.outputs] + [f"`{s}` (asks)" for s in n.queries]
+        outs += [f"`{t}` (ROS 2)" for t in n.ros2_outputs]
         proc = f"`python -m {n.module}`" + ("" if n.launch else " (a client)")
         rows.append(f"| {n.id} | {n.about} | {', '.join(ins)} | {', '.join(outs)} | {proc} |")
     return "\n".join(rows)

@@ -85,3 +85,67 @@ def parse(key_expr: str) -> tuple[str, str]:
     if len(parts) < 3 or parts[0] != ROOT:
         raise ValueError(f"not a fetch key: {key_expr!r}")
     return parts[1], "/".join(parts[2:])
+
+
+# --- ROS 2 topics (outside ``fetch/``; docs/ros2.md) ------------------------------------------
+# Two ROS 2 <-> Zenoh bridges, two key forms for one ROS 2 topic:
+#   * zenoh-bridge-ros2dds: the fully qualified topic name without its leading '/',
+#     the bridge's namespace first (``/cmd_vel`` -> ``cmd_vel``, or ``bot1/cmd_vel``);
+#   * rmw_zenoh: ``<domain id>/<fully qualified name>/<DDS type name>/<type hash>``
+#     (``0/cmd_vel/geometry_msgs::msg::dds_::Twist_/RIHS01_<64 hex>``).
+ROS2DDS = "ros2dds"
+RMW_ZENOH = "rmw_zenoh"
+ROS_KEY_FORMS = (ROS2DDS, RMW_ZENOH)
+
+_ROS_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+_ROS_TYPE = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)/msg/([A-Z][A-Za-z0-9]*)$")
+_TYPE_HASH = re.compile(r"^RIHS01_[0-9a-f]{64}$")
+
+
+def ros_name(topic: str, namespace: str = "") -> str:
+    """The fully qualified ROS 2 name of ``topic`` in ``namespace`` (``/ns/cmd_vel``);
+    ValueError for a name ROS 2 would refuse."""
+    parts = [p for p in f"{namespace}/{topic}".split("/") if p]
+    bad = [p for p in parts if not _ROS_NAME.match(p)]
+    if not parts or bad or "//" in topic.strip("/"):
+        raise ValueError(
+            f"ROS 2 name {namespace!r} + {topic!r}: every part must be a letter then "
+            "letters, digits or '_'"
+        )
+    return "/" + "/".join(parts)
+
+
+def dds_type_name(ros_type: str) -> str:
+    """``geometry_msgs/msg/Twist`` -> ``geometry_msgs::msg::dds_::Twist_`` (rmw_zenoh's
+    type part, the name ROS 2's DDS type support gives the type)."""
+    m = _ROS_TYPE.match(ros_type)
+    if not m:
+        raise ValueError(f"not a ROS 2 message type: {ros_type!r} (package/msg/Name)")
+    return f"{m.group(1)}::msg::dds_::{m.group(2)}_"
+
+
+def ros2dds_key(topic: str, namespace: str = "") -> str:
+    """zenoh-bridge-ros2dds's key of ``topic``: its fully qualified name without the '/'."""
+    return ros_name(topic, namespace)[1:]
+
+
+def rmw_zenoh_key(
+    topic: str, ros_type: str, type_hash: str, domain: int = 0, namespace: str = ""
+) -> str:
+    """rmw_zenoh's key of ``topic``: ``<domain>/<name>/<DDS type name>/<type hash>``."""
+    if not (isinstance(domain, int) and 0 <= domain <= 232):
+        raise ValueError(f"ROS 2 domain id must be 0..232, got {domain!r}")
+    if not _TYPE_HASH.match(type_hash):
+        raise ValueError(f"not a RIHS01 type hash: {type_hash!r}")
+    return f"{domain}/{ros_name(topic, namespace)[1:]}/{dds_type_name(ros_type)}/{type_hash}"
+
+
+def ros_key(
+    form: str, topic: str, ros_type: str, type_hash: str, domain: int = 0, namespace: str = ""
+) -> str:
+    """The key of ``topic`` in key form ``form`` (:data:`ROS2DDS` or :data:`RMW_ZENOH`)."""
+    if form == ROS2DDS:
+        return ros2dds_key(topic, namespace)
+    if form == RMW_ZENOH:
+        return rmw_zenoh_key(topic, ros_type, type_hash, domain, namespace)
+    raise ValueError(f"unknown ROS 2 key form {form!r} (one of {', '.join(ROS_KEY_FORMS)})")

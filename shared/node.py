@@ -7,6 +7,12 @@ decoded message and returns the messages to send as ``(stream, message)`` pairs;
 (request -> reply). A raw input (``"**"``, the recorder) is ``on_sample(key, payload)``.
 Queries the node makes go through ``self.ctx.query(...)``, which the bus provides.
 
+A node with ROS 2 topics in the graph file (``ros2: inputs/outputs``, keys outside
+``fetch/``, CDR payloads) names their key expressions in ``ros2_keys()``, takes each input
+in ``on_ros2_<topic>(payload, key)`` and returns a :class:`Ros2Sample` for each output, as
+``(topic, Ros2Sample(...))``; :func:`dispatch_ros2` and :func:`ros2_ready` are their
+dispatch and check. Only the Zenoh runtime has a ROS 2 side; the in-memory bus drops them.
+
 :func:`dispatch` is the only place a payload becomes a handler call: decoding, the check
 that the message's robot is the key's, and turning a handler fault into an error event. The
 Zenoh runtime (:mod:`shared.runtime`) and the in-memory bus (:mod:`shared.memory_bus`) both
@@ -17,6 +23,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any, Protocol, TypeVar
 
 from shared import keys
@@ -29,6 +36,14 @@ Out = tuple[str, Message]  # (stream, message)
 T = TypeVar("T", bound=Message)
 UNKNOWN_ROBOT = "unknown"
 MAX_DETAIL = 4000
+
+
+@dataclass(frozen=True)
+class Ros2Sample:
+    """A sample for a ROS 2 topic: its CDR payload and, for rmw_zenoh, the attachment."""
+
+    payload: bytes
+    attachment: bytes | None = None
 
 
 class Context(Protocol):
@@ -91,6 +106,10 @@ class Node:
             ),
         )
 
+    def ros2_keys(self) -> dict[str, str]:
+        """The key expression of each ROS 2 topic the graph file declares for the node."""
+        return {}
+
     def timers(self) -> list[tuple[float, Callable[[float], list[Out]]]]:
         """``(period_s, fn(now_s))`` pairs for a bus that runs on the wall clock (the Zenoh
         runtime); the lock-step in-memory bus needs none."""
@@ -105,6 +124,10 @@ def handler_name(stream: str) -> str:
     return "on_" + stream.replace("/", "_")
 
 
+def ros2_handler_name(topic: str) -> str:
+    return "on_ros2_" + topic.replace("/", "_")
+
+
 def answer_name(stream: str) -> str:
     return "answer_" + stream.replace("/", "_")
 
@@ -116,11 +139,18 @@ def check_handlers(spec: NodeSpec, node: Node) -> None:
         for name in (
             *("on_sample" if s == ALL else handler_name(s) for s in spec.inputs),
             *(answer_name(s) for s in spec.queryables),
+            *(ros2_handler_name(t) for t in spec.ros2_inputs),
         )
         if not callable(getattr(node, name, None))
     ]
     if missing:
         raise UndeclaredKey(f"node {spec.id!r} lacks {missing} for the inputs the graph declares")
+    topics = {*spec.ros2_inputs, *spec.ros2_outputs}
+    named = set(node.ros2_keys()) if topics else set()
+    if topics - named:
+        raise UndeclaredKey(
+            f"node {spec.id!r} names no key for the ROS 2 topics {sorted(topics - named)}"
+        )
 
 
 def _decoder(cls: type[Message]) -> Callable[[bytes, str, str], Message]:
@@ -159,6 +189,33 @@ def dispatch(spec: NodeSpec, node: Node, key_expr: str, payload: bytes) -> list[
     return _call(node, key_expr, msg.trial, lambda: handler(msg), robot)
 
 
+def dispatch_ros2(spec: NodeSpec, node: Node, topic: str, key_expr: str, payload: bytes):
+    """Deliver one ROS 2 sample to ``node.on_ros2_<topic>``; what it answers, or an error
+    event. Never raises."""
+    handler = getattr(node, ros2_handler_name(topic))
+    return _call(node, key_expr, "", lambda: handler(payload, key_expr))
+
+
+def ros2_ready(
+    spec: NodeSpec, node: Node, outs: list[Out]
+) -> tuple[list[tuple[str, bytes, bytes | None]], list[Out]]:
+    """``(key, payload, attachment)`` of each :class:`Ros2Sample` among ``outs`` the graph
+    declares for the node, and error events for those it does not."""
+    ready: list[tuple[str, bytes, bytes | None]] = []
+    errors: list[Out] = []
+    names = node.ros2_keys()
+    for topic, msg in outs:
+        if not isinstance(msg, Ros2Sample):
+            continue
+        try:
+            spec.check_ros2_output(topic)
+        except UndeclaredKey as exc:
+            errors.append(node.error("", topic, "undeclared_output", str(exc)))
+            continue
+        ready.append((names[topic], msg.payload, msg.attachment))
+    return ready, errors
+
+
 def _call(
     node: Node, key_expr: str, trial: str, fn: Callable[[], Any], robot: str = ""
 ) -> list[Out]:
@@ -184,6 +241,8 @@ def checked(spec: NodeSpec, node: Node, outs: list[Out]) -> list[tuple[str, byte
     """``(key, payload)`` of each output; an undeclared stream becomes an error event."""
     ready: list[tuple[str, bytes]] = []
     for stream, msg in outs:
+        if isinstance(msg, Ros2Sample):  # the ROS 2 side (ros2_ready), not the fetch bus
+            continue
         try:
             spec.check_output(stream)
             declared = spec.outputs.get(stream, "ErrorEvent")

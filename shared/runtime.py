@@ -28,7 +28,16 @@ from shared.bus import open_client, router_endpoint
 from shared.codec import decode, encode
 from shared.errors import DecodeError, QueryError
 from shared.graph import ALL, Graph, NodeSpec, load_graph
-from shared.node import BusContext, Node, answer, check_handlers, checked, dispatch
+from shared.node import (
+    BusContext,
+    Node,
+    answer,
+    check_handlers,
+    checked,
+    dispatch,
+    dispatch_ros2,
+    ros2_ready,
+)
 from shared.schema import Message
 
 Item = tuple[
@@ -76,18 +85,21 @@ class Runtime:
                 raise QueryError(str(exc)) from None
         raise QueryError(f"{key_expr}: no reply within {timeout_s} s (is the node up?)")
 
-    def _put(self, key_expr: str, payload: bytes) -> None:
+    def _put(self, key_expr: str, payload: bytes, attachment: bytes | None = None) -> None:
         pub = self._publishers.get(key_expr)
         if pub is None:
             assert self.session is not None
             pub = self._publishers[key_expr] = self.session.declare_publisher(
                 key_expr, congestion_control=zenoh.CongestionControl.BLOCK
             )
-        pub.put(payload)
+        pub.put(payload, attachment=attachment)
 
     def _send(self, spec: NodeSpec, node: Node, outs) -> None:
-        for key_expr, payload in checked(spec, node, outs):
+        ros2, errors = ros2_ready(spec, node, outs) if spec.ros2_outputs else ([], [])
+        for key_expr, payload in checked(spec, node, [*outs, *errors]):
             self._put(key_expr, payload)
+        for key_expr, payload, attachment in ros2:
+            self._put(key_expr, payload, attachment)
 
     # --- callbacks (network threads): enqueue only ------------------------------------------
     def _on_sample(self, spec: NodeSpec, node: Node) -> Callable[[zenoh.Sample], None]:
@@ -95,6 +107,14 @@ class Runtime:
             if sample.kind == zenoh.SampleKind.PUT:
                 item = (spec, node, str(sample.key_expr), sample.payload.to_bytes())
                 self._inbox.put(("sample", item))
+
+        return callback
+
+    def _on_ros2(self, spec: NodeSpec, node: Node, topic: str) -> Callable[[zenoh.Sample], None]:
+        def callback(sample: zenoh.Sample) -> None:
+            if sample.kind == zenoh.SampleKind.PUT:
+                item = (spec, node, topic, str(sample.key_expr), sample.payload.to_bytes())
+                self._inbox.put(("ros2", item))
 
         return callback
 
@@ -143,6 +163,15 @@ class Runtime:
                     # so samples keep their arrival order across all of this node's keys
                     cb = zenoh.handlers.Callback(self._on_sample(spec, node), indirect=False)
                     declared.append(self.session.declare_subscriber(key_expr, cb))
+                for topic in spec.ros2_inputs:
+                    cb = zenoh.handlers.Callback(self._on_ros2(spec, node, topic), indirect=False)
+                    key_expr = node.ros2_keys()[topic]
+                    # remote samples only: a ROS 2 topic the node also publishes is not echoed
+                    declared.append(
+                        self.session.declare_subscriber(
+                            key_expr, cb, allowed_origin=zenoh.Locality.REMOTE
+                        )
+                    )
                 for stream in spec.queryables:
                     cb = zenoh.handlers.Callback(self._on_query(spec, node), indirect=False)
                     declared.append(self.session.declare_queryable(keys.key(keys.ANY, stream), cb))
@@ -161,6 +190,9 @@ class Runtime:
                 if kind == "sample":
                     spec, node, key_expr, payload = item
                     self._send(spec, node, dispatch(spec, node, key_expr, payload))
+                elif kind == "ros2":
+                    spec, node, topic, key_expr, payload = item
+                    self._send(spec, node, dispatch_ros2(spec, node, topic, key_expr, payload))
                 elif kind == "query":
                     self._answer(*item)
             for spec, node in self.nodes:

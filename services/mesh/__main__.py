@@ -9,6 +9,7 @@ import time
 
 from services.mesh.processes import DEFAULT_RUN_DIR, Launcher, stop_pids
 from shared.bus import open_client, router_endpoint
+from shared.errors import GraphFileError, UnknownNode
 from shared.graph import load_graph
 from shared.world import DEFAULT_WORLD
 
@@ -49,6 +50,13 @@ def main(argv: list[str] | None = None) -> int:
     up.add_argument(
         "--scenario", default="", help="scenario of a plain-text instruction (the zenoh CLI)"
     )
+    up.add_argument(
+        "--with",
+        dest="extra",
+        action="append",
+        default=[],
+        help="also start this optional node of deploy/graph.yaml (ros2); may repeat",
+    )
     sub.add_parser("down", help="stop what 'up' started")
     st = sub.add_parser("status", help="which services are alive (liveliness tokens)")
     st.add_argument("--router", default=None)
@@ -56,16 +64,26 @@ def main(argv: list[str] | None = None) -> int:
     lg.add_argument("-n", type=int, default=20)
     args = parser.parse_args(argv)
     pid_file = DEFAULT_RUN_DIR / "mesh.json"
-    expected = [n.id for n in load_graph().launched]
+    graph = load_graph()
+    expected = [n.id for n in graph.launched]
 
     if args.cmd == "up":
         if pid_file.exists():
             print(f"mesh already up ({pid_file}); run 'make down' first", file=sys.stderr)
             return 1
         endpoint = f"tcp/127.0.0.1:{args.port}"
-        launcher = Launcher(
-            endpoint, world=args.world, homes=args.homes or None, scenario=args.scenario
-        )
+        try:
+            launcher = Launcher(
+                endpoint,
+                world=args.world,
+                homes=args.homes or None,
+                scenario=args.scenario,
+                extra=tuple(args.extra),
+            )
+        except (UnknownNode, GraphFileError) as exc:
+            print(f"python -m services.mesh up: {exc}", file=sys.stderr)
+            return 2
+        expected = launcher.expected()
         launcher.start()
         alive = wait_alive(endpoint, expected)
         missing = sorted(set(expected) - alive)
@@ -95,8 +113,10 @@ def main(argv: list[str] | None = None) -> int:
             return 1
         for name in expected:
             print(f"{name:12s} {'alive' if name in alive else 'MISSING'}")
+        optional = {n.id for n in graph.nodes}
         for name in sorted(alive - set(expected)):
-            print(f"{name:12s} alive (not in deploy/graph.yaml)")
+            note = "optional" if name in optional else "not in deploy/graph.yaml"
+            print(f"{name:12s} alive ({note})")
         return 0 if set(expected) <= alive else 1
     if args.cmd == "logs":
         for log in sorted((DEFAULT_RUN_DIR / "logs").glob("*.log")):

@@ -11,6 +11,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from shared.errors import GraphFileError
 from shared.graph import Graph, load_graph
 from shared.world import DEFAULT_WORLD
 
@@ -24,10 +25,17 @@ class ProcessSpec:
     command: tuple[str, ...]
 
 
-def mesh_processes(graph: Graph, **values: str) -> tuple[ProcessSpec, list[ProcessSpec]]:
-    """(router, launched nodes) of the graph file, placeholders filled from ``values``."""
+def mesh_processes(
+    graph: Graph, extra: tuple[str, ...] = (), **values: str
+) -> tuple[ProcessSpec, list[ProcessSpec]]:
+    """(router, launched nodes) of the graph file, placeholders filled from ``values``;
+    ``extra`` names optional nodes (``launch: false``) to start as well (``ros2``)."""
     router = ProcessSpec(name="router", command=tuple(graph.router_command(**values)))
-    nodes = [ProcessSpec(name=n.id, command=tuple(n.command(**values))) for n in graph.launched]
+    specs = [*graph.launched, *(graph.node(n) for n in extra if not graph.node(n).launch)]
+    for spec in specs:
+        if not spec.node:
+            raise GraphFileError(f"node {spec.id!r} is a client, not a process the mesh starts")
+    nodes = [ProcessSpec(name=n.id, command=tuple(n.command(**values))) for n in specs]
     return router, nodes
 
 
@@ -44,6 +52,7 @@ class Launcher:
         scenario: str = "",
         graph: Graph | None = None,
         with_router: bool = True,
+        extra: tuple[str, ...] = (),
     ) -> None:
         self.run_dir = Path(run_dir)
         self.values = {
@@ -53,7 +62,7 @@ class Launcher:
             "homes": str(homes or ""),
             "scenario": scenario,
         }
-        self.router, self.services = mesh_processes(graph or load_graph(), **self.values)
+        self.router, self.services = mesh_processes(graph or load_graph(), extra, **self.values)
         self.with_router = with_router
         self.procs: dict[str, subprocess.Popen] = {}
 
