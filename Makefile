@@ -46,10 +46,12 @@ format: $(STAMP)
 # --- the service mesh (router + six services), in the background ---------------------
 # The mesh runs trials in any home of WORLD and HOMES; a plain-text instruction (the zenoh CLI)
 # runs SCENARIO of WORLD.
-# ROS2=1 also starts the ROS 2 bridge (docs/ros2.md): ROS2_KEYS=ros2dds|rmw_zenoh,
+# ROS2=1 also starts the ROS 2 bridge (docs/ros2.md); ROS2=robot starts, instead of the
+# simulator, the node that drives a ROS 2 robot. ROS2_KEYS=ros2dds|rmw_zenoh,
 # ROS2_NAMESPACE=<ns>, ROS_DOMAIN_ID=<id>, ROS2_ROBOT=<robot id>.
+ROS2_UP = $(if $(filter robot,$(ROS2)),--with ros2_robot --without simulator,$(if $(ROS2),--with ros2))
 up: $(STAMP)
-	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(if $(ROS2),--with ros2)
+	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(ROS2_UP)
 
 down: $(STAMP)
 	$(PY) -m services.mesh down
@@ -69,9 +71,10 @@ replay: $(STAMP)
 	@test -n "$(FILE)" || (echo "usage: make replay FILE=recording.rrd [SPEED=1.0]" && false)
 	$(PY) -m services.recorder.replay "$(FILE)" --speed $(SPEED) --router $(ROUTER)
 
-# The ROS 2 bridge in the foreground, beside a mesh that is up (same variables as make up).
+# The ROS 2 bridge in the foreground, beside a mesh that is up (same variables as make up;
+# ROS2=robot: the robot role, with a mesh started without its simulator).
 ros2: $(STAMP)
-	$(PY) -m services.ros2 --router $(ROUTER)
+	$(PY) -m services.ros2 --router $(ROUTER) $(if $(filter robot,$(ROS2)),--role robot)
 
 # A recording as a ROS 2 bag (/cmd_vel, /odom, /instruction); STORAGE=mcap for one .mcap file.
 STORAGE ?= sqlite3

@@ -121,6 +121,24 @@ nodes:
         odom: nav_msgs/msg/Odometry
         instruction: std_msgs/msg/String
 
+  - id: ros2_robot
+    about: "a ROS 2 robot in the simulator's place: cmd_vel goes out as Twist, its Odometry comes in as odom"
+    module: services.ros2
+    node: services.ros2.robot:Ros2RobotNode
+    launch: false  # optional, instead of the simulator: make up ROS2=robot (docs/ros2.md)
+    args: ["--router", "{router}", "--role", "robot"]
+    inputs:
+      trial/start: TrialStart
+      cmd_vel: VelocityCommand
+      trial/end: TrialEnd
+    outputs:
+      odom: Odometry
+    ros2:
+      inputs:
+        odom: nav_msgs/msg/Odometry
+      outputs:
+        cmd_vel: geometry_msgs/msg/Twist
+
   - id: runner
     about: the experiment runner and `fetch` (a client, not launched by the mesh)
     module: services.experiment

@@ -57,6 +57,12 @@ def main(argv: list[str] | None = None) -> int:
         default=[],
         help="also start this optional node of deploy/graph.yaml (ros2); may repeat",
     )
+    up.add_argument(
+        "--without",
+        action="append",
+        default=[],
+        help="leave out this node (simulator, when a ROS 2 robot replaces it); may repeat",
+    )
     sub.add_parser("down", help="stop what 'up' started")
     st = sub.add_parser("status", help="which services are alive (liveliness tokens)")
     st.add_argument("--router", default=None)
@@ -79,6 +85,7 @@ def main(argv: list[str] | None = None) -> int:
                 homes=args.homes or None,
                 scenario=args.scenario,
                 extra=tuple(args.extra),
+                without=tuple(args.without),
             )
         except (UnknownNode, GraphFileError) as exc:
             print(f"python -m services.mesh up: {exc}", file=sys.stderr)

@@ -26,12 +26,16 @@ class ProcessSpec:
 
 
 def mesh_processes(
-    graph: Graph, extra: tuple[str, ...] = (), **values: str
+    graph: Graph, extra: tuple[str, ...] = (), without: tuple[str, ...] = (), **values: str
 ) -> tuple[ProcessSpec, list[ProcessSpec]]:
     """(router, launched nodes) of the graph file, placeholders filled from ``values``;
-    ``extra`` names optional nodes (``launch: false``) to start as well (``ros2``)."""
+    ``extra`` names optional nodes (``launch: false``) to start as well (``ros2``),
+    ``without`` launched ones to leave out (``simulator``, when a ROS 2 robot replaces it)."""
     router = ProcessSpec(name="router", command=tuple(graph.router_command(**values)))
+    for name in without:
+        graph.node(name)  # UnknownNode for a name the graph does not have
     specs = [*graph.launched, *(graph.node(n) for n in extra if not graph.node(n).launch)]
+    specs = [s for s in specs if s.id not in without]
     for spec in specs:
         if not spec.node:
             raise GraphFileError(f"node {spec.id!r} is a client, not a process the mesh starts")
@@ -53,6 +57,7 @@ class Launcher:
         graph: Graph | None = None,
         with_router: bool = True,
         extra: tuple[str, ...] = (),
+        without: tuple[str, ...] = (),
     ) -> None:
         self.run_dir = Path(run_dir)
         self.values = {
@@ -62,7 +67,9 @@ class Launcher:
             "homes": str(homes or ""),
             "scenario": scenario,
         }
-        self.router, self.services = mesh_processes(graph or load_graph(), extra, **self.values)
+        self.router, self.services = mesh_processes(
+            graph or load_graph(), extra, without, **self.values
+        )
         self.with_router = with_router
         self.procs: dict[str, subprocess.Popen] = {}
 

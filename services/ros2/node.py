@@ -28,8 +28,6 @@ from shared.errors import DecodeError
 from shared.node import Node, Out, Ros2Sample
 from shared.schema import Odometry, TrialEnd, TrialStart, VelocityCommand
 
-ROS_TYPES = {"cmd_vel": cdr.TWIST, "odom": cdr.ODOMETRY, "instruction": cdr.STRING}
-
 
 def rmw_zenoh_attachment(sequence: int, stamp_ns: int, gid: bytes) -> bytes:
     """The attachment rmw_zenoh reads with each sample: the publisher's sequence number and
@@ -40,8 +38,38 @@ def rmw_zenoh_attachment(sequence: int, stamp_ns: int, gid: bytes) -> bytes:
     return struct.pack("<qq", sequence, stamp_ns) + gid
 
 
-class Ros2BridgeNode(Node):
+class Ros2Topics:
+    """The ROS 2 topics of a node for one robot: their keys in one key form, and samples
+    (with rmw_zenoh's attachment when that is the form)."""
+
+    ROS_TYPES: dict[str, str] = {}
+
+    def __init__(
+        self, robot: str, form: str, namespace: str, domain: int, clock_ns: Callable[[], int]
+    ) -> None:
+        keys.key(robot, keys.ODOM)  # a valid robot id
+        self.robot, self.form = robot, form
+        self._keys = {
+            topic: keys.ros_key(form, topic, t, cdr.type_hash(t), domain, namespace)
+            for topic, t in self.ROS_TYPES.items()
+        }
+        self._clock_ns = clock_ns
+        self._sequence: dict[str, int] = {}
+
+    def ros2_keys(self) -> dict[str, str]:
+        return dict(self._keys)
+
+    def _sample(self, topic: str, payload: bytes) -> Ros2Sample:
+        if self.form != keys.RMW_ZENOH:
+            return Ros2Sample(payload)
+        seq = self._sequence[topic] = self._sequence.get(topic, 0) + 1
+        gid = hashlib.sha256(self._keys[topic].encode()).digest()[:16]
+        return Ros2Sample(payload, rmw_zenoh_attachment(seq, self._clock_ns(), gid))
+
+
+class Ros2BridgeNode(Ros2Topics, Node):
     id = "ros2"
+    ROS_TYPES = {"cmd_vel": cdr.TWIST, "odom": cdr.ODOMETRY, "instruction": cdr.STRING}
 
     def __init__(
         self,
@@ -51,22 +79,12 @@ class Ros2BridgeNode(Node):
         domain: int = 0,
         clock_ns: Callable[[], int] = time.time_ns,
     ) -> None:
-        super().__init__()
-        keys.key(robot, keys.ODOM)  # a valid robot id
-        self.robot, self.form = robot, form
-        self._keys = {
-            topic: keys.ros_key(form, topic, t, cdr.type_hash(t), domain, namespace)
-            for topic, t in ROS_TYPES.items()
-        }
-        self._clock_ns = clock_ns
-        self._sequence: dict[str, int] = {}
+        Node.__init__(self)
+        Ros2Topics.__init__(self, robot, form, namespace, domain, clock_ns)
         self.trial: str | None = None  # the robot's current trial, from its odometry
         self.tick = 0
         self.stamp_s = 0.0
         self._told_idle = False
-
-    def ros2_keys(self) -> dict[str, str]:
-        return dict(self._keys)
 
     # --- fetch side -------------------------------------------------------------------------
     def on_trial_start(self, msg: TrialStart) -> list[Out]:
@@ -114,10 +132,3 @@ class Ros2BridgeNode(Node):
             w_radps=w,
         )
         return [(keys.CMD_VEL, cmd)]
-
-    def _sample(self, topic: str, payload: bytes) -> Ros2Sample:
-        if self.form != keys.RMW_ZENOH:
-            return Ros2Sample(payload)
-        seq = self._sequence[topic] = self._sequence.get(topic, 0) + 1
-        gid = hashlib.sha256(self._keys[topic].encode()).digest()[:16]
-        return Ros2Sample(payload, rmw_zenoh_attachment(seq, self._clock_ns(), gid))
