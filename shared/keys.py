@@ -1,4 +1,5 @@
-"""The one key-expression builder: ``fetch/<robot>/<stream>``; nothing else types keys.
+"""The one key-expression builder: ``fetch/<robot>/<stream>``, and the ROS 2 topics' keys of
+the two ROS 2 bridges (:func:`ros_key`, docs/ros2.md); nothing else types keys.
 
 Streams are lower snake case, ``/``-separated, never with a leading ``/``. Liveliness tokens
 live under the verbatim chunk ``@alive`` so that ``fetch/**`` (the recorder) never sees them.

@@ -3,7 +3,10 @@
 A process runs one node (or a few sharing one session): the runtime subscribes to exactly
 the node's declared inputs (``deploy/graph.yaml``), declares its queryables, a liveliness
 token ``fetch/@alive/<node id>``, and one publisher per key it sends on, and refuses to
-publish a stream the graph does not declare for the node (an error event instead).
+publish a stream the graph does not declare for the node (an error event instead). A node
+with ROS 2 topics in the graph file (the ROS 2 bridge) is also subscribed to the keys it
+names for its ROS 2 inputs (samples from other sessions only) and publishes its
+:class:`~shared.node.Ros2Sample` outputs, with their attachments, on its ROS 2 keys.
 
 Zenoh callbacks only enqueue ``(key, payload)``; the process's main thread takes samples
 from that one queue in arrival order and calls :func:`shared.node.dispatch`, so a node's

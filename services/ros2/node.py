@@ -12,7 +12,8 @@ ROS 2 side (keys outside ``fetch/``, in the key form of zenoh-bridge-ros2dds or 
 * ``odom`` out (``nav_msgs/msg/Odometry``): every odometry sample of the robot.
 * ``instruction`` out (``std_msgs/msg/String``): the text of each trial as it starts.
 
-The CDR translation is :mod:`services.ros2.cdr`.
+The CDR translation is :mod:`services.ros2.cdr`; :class:`Ros2Topics` (keys, samples and
+rmw_zenoh's attachment) is shared with the robot role (:mod:`services.ros2.robot`).
 """
 
 from __future__ import annotations
