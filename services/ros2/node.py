@@ -29,14 +29,17 @@ from shared.errors import DecodeError
 from shared.node import Node, Out, Ros2Sample
 from shared.schema import Odometry, TrialEnd, TrialStart, VelocityCommand
 
+GID_BYTES = 16  # RMW_GID_STORAGE_SIZE
+
 
 def rmw_zenoh_attachment(sequence: int, stamp_ns: int, gid: bytes) -> bytes:
-    """The attachment rmw_zenoh reads with each sample: the publisher's sequence number and
-    source timestamp (nanoseconds) as little-endian int64, then its 16-byte gid, in Zenoh's
-    serialization format (fixed-size values concatenated, no length prefixes)."""
-    if len(gid) != 16:
-        raise ValueError(f"a gid has 16 bytes, got {len(gid)}")
-    return struct.pack("<qq", sequence, stamp_ns) + gid
+    """The attachment rmw_zenoh reads with each sample, in Zenoh's serialization format as
+    zenoh-cpp's ``ext::Serializer`` writes rmw_zenoh's ``AttachmentData``: the publisher's
+    sequence number and source timestamp (nanoseconds) as little-endian int64, then its
+    16-byte gid as a sequence (its length, 16, as a one-byte LEB128, then the bytes)."""
+    if len(gid) != GID_BYTES:
+        raise ValueError(f"a gid has {GID_BYTES} bytes, got {len(gid)}")
+    return struct.pack("<qqB", sequence, stamp_ns, GID_BYTES) + gid
 
 
 class Ros2Topics:
@@ -64,7 +67,7 @@ class Ros2Topics:
         if self.form != keys.RMW_ZENOH:
             return Ros2Sample(payload)
         seq = self._sequence[topic] = self._sequence.get(topic, 0) + 1
-        gid = hashlib.sha256(self._keys[topic].encode()).digest()[:16]
+        gid = hashlib.sha256(self._keys[topic].encode()).digest()[:GID_BYTES]
         return Ros2Sample(payload, rmw_zenoh_attachment(seq, self._clock_ns(), gid))
 
 

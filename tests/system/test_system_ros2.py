@@ -180,9 +180,9 @@ def test_twist_on_the_rmw_zenoh_key_drives_the_robot_and_odometry_comes_back(ses
         check_driven(odom[last_start:], 20, 10)
         # each sample carries rmw_zenoh's attachment: sequence number, source time, gid
         atts = [a for _, a in ros.samples]
-        assert all(a is not None and len(a) == 32 for a in atts)
+        assert all(a is not None and len(a) == 33 for a in atts)
         seqs = [int.from_bytes(a[:8], "little", signed=True) for a in atts]
         assert seqs == list(range(seqs[0], seqs[0] + len(seqs)))
-        assert len({a[16:] for a in atts}) == 1
+        assert len({a[16:] for a in atts}) == 1  # one publisher: one gid (a 16-byte sequence)
     finally:
         ros.close()

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+import zenoh
+import zenoh.ext as ze
 
 from services.ros2 import cdr
 from services.ros2.node import Ros2BridgeNode, rmw_zenoh_attachment
@@ -126,7 +128,7 @@ def test_the_runtime_check_sends_declared_ros2_topics_to_their_keys():
     outs = [*node.on_odom(odometry(1, robot="robot1", trial="t")), ("tf", Ros2Sample(b"x"))]
     ready, errors = ros2_ready(spec, node, outs)
     assert [k for k, _, _ in ready] == [node.ros2_keys()["odom"]]
-    assert ready[0][2] == rmw_zenoh_attachment(1, 123, ready[0][2][16:])
+    assert ready[0][2] == rmw_zenoh_attachment(1, 123, ready[0][2][17:])
     [(stream, err)] = errors
     assert stream == "error/ros2" and err.error == "undeclared_output" and "'tf'" in err.detail
     assert checked(spec, node, outs) == []  # not fetch-bus messages
@@ -141,10 +143,13 @@ def test_a_node_without_keys_for_its_ros2_topics_is_refused():
         check_handlers(load_graph().node("ros2"), Keyless())
 
 
-def test_rmw_zenoh_attachment_layout():
-    att = rmw_zenoh_attachment(3, 1_700_000_000_123_456_789, bytes(range(16)))
-    assert att == (3).to_bytes(8, "little") + (1_700_000_000_123_456_789).to_bytes(
-        8, "little"
-    ) + bytes(range(16))
+def test_rmw_zenoh_attachment_is_what_the_zenoh_serializer_writes():
+    gid = bytes(range(16))
+    att = rmw_zenoh_attachment(3, 1_700_000_000_123_456_789, gid)
+    # int64, int64, then the gid as a sequence, as rmw_zenoh's AttachmentData is written
+    want = ze.z_serialize((ze.Int64(3), ze.Int64(1_700_000_000_123_456_789), gid)).to_bytes()
+    assert att == want and len(att) == 33
+    seq, stamp, back = ze.z_deserialize(tuple[ze.Int64, ze.Int64, bytes], zenoh.ZBytes(att))
+    assert (int(seq), int(stamp), back) == (3, 1_700_000_000_123_456_789, gid)
     with pytest.raises(ValueError):
         rmw_zenoh_attachment(1, 1, b"short")

@@ -79,7 +79,7 @@ def test_rmw_zenoh_form_keys_and_attachments():
     n = Ros2RobotNode("robot1", keys.RMW_ZENOH, "bot1", 3, clock_ns=lambda: 5)
     assert n.ros2_keys()["cmd_vel"].startswith("3/bot1/cmd_vel/geometry_msgs::msg::dds_::Twist_/")
     [(_, sample)] = n.on_trial_start(trial_start(robot="robot1", trial="t"))
-    assert sample.attachment[:16] == (1).to_bytes(8, "little") + (5).to_bytes(8, "little")
+    assert sample.attachment[:17] == (1).to_bytes(8, "little") + (5).to_bytes(8, "little") + b"\x10"
 
 
 def test_a_negative_period_is_refused():
