@@ -101,6 +101,8 @@ ROS_KEY_FORMS = (ROS2DDS, RMW_ZENOH)
 _ROS_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _ROS_TYPE = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)/msg/([A-Z][A-Za-z0-9]*)$")
 _TYPE_HASH = re.compile(r"^RIHS01_[0-9a-f]{64}$")
+NO_TYPE_HASH = "TypeHashNotSupported"  # rmw_zenoh's hash part on Humble, which has none
+ANY_TYPE_HASH = "*"  # a subscription that hears every distribution's hash part
 
 
 def ros_name(topic: str, namespace: str = "") -> str:
@@ -133,10 +135,12 @@ def ros2dds_key(topic: str, namespace: str = "") -> str:
 def rmw_zenoh_key(
     topic: str, ros_type: str, type_hash: str, domain: int = 0, namespace: str = ""
 ) -> str:
-    """rmw_zenoh's key of ``topic``: ``<domain>/<name>/<DDS type name>/<type hash>``."""
+    """rmw_zenoh's key of ``topic``: ``<domain>/<name>/<DDS type name>/<type hash>``; the hash
+    is ``RIHS01_<64 hex>`` (Iron and later), :data:`NO_TYPE_HASH` (Humble) or
+    :data:`ANY_TYPE_HASH` (a subscription to either)."""
     if not (isinstance(domain, int) and 0 <= domain <= 232):
         raise ValueError(f"ROS 2 domain id must be 0..232, got {domain!r}")
-    if not _TYPE_HASH.match(type_hash):
+    if not (_TYPE_HASH.match(type_hash) or type_hash in (NO_TYPE_HASH, ANY_TYPE_HASH)):
         raise ValueError(f"not a RIHS01 type hash: {type_hash!r}")
     return f"{domain}/{ros_name(topic, namespace)[1:]}/{dds_type_name(ros_type)}/{type_hash}"
 

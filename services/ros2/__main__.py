@@ -50,6 +50,13 @@ def main(argv: list[str] | None = None) -> int:
         help="ROS 2 namespace of the topics (default $FETCH_ROS2_NAMESPACE, else none)",
     )
     parser.add_argument(
+        "--humble",
+        action="store_true",
+        default=env("ROS_DISTRO") == "humble",
+        help="rmw_zenoh keys as Humble writes them (TypeHashNotSupported for the type hash); "
+        "default when $ROS_DISTRO is humble",
+    )
+    parser.add_argument(
         "--odom-period-s",
         type=float,
         default=0.1,
@@ -69,10 +76,17 @@ def main(argv: list[str] | None = None) -> int:
         domain = int(args.domain)
         if args.role == "robot":
             node = Ros2RobotNode(
-                args.robot, args.key_form, args.namespace, domain, args.odom_period_s
+                args.robot,
+                args.key_form,
+                args.namespace,
+                domain,
+                args.odom_period_s,
+                humble=args.humble,
             )
         else:
-            node = Ros2BridgeNode(args.robot, args.key_form, args.namespace, domain)
+            node = Ros2BridgeNode(
+                args.robot, args.key_form, args.namespace, domain, humble=args.humble
+            )
     except ValueError as exc:
         print(f"python -m services.ros2: {exc}", file=sys.stderr)
         return 2

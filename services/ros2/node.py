@@ -44,17 +44,33 @@ def rmw_zenoh_attachment(sequence: int, stamp_ns: int, gid: bytes) -> bytes:
 
 class Ros2Topics:
     """The ROS 2 topics of a node for one robot: their keys in one key form, and samples
-    (with rmw_zenoh's attachment when that is the form)."""
+    (with rmw_zenoh's attachment when that is the form). In rmw_zenoh's form the node
+    publishes with the type hash of Iron and later (Humble's rmw_zenoh writes
+    ``TypeHashNotSupported`` there: ``humble=True``) and subscribes with ``*`` in its place,
+    so it hears publishers of either."""
 
     ROS_TYPES: dict[str, str] = {}
+    ROS_INPUTS: frozenset[str] = frozenset()
 
     def __init__(
-        self, robot: str, form: str, namespace: str, domain: int, clock_ns: Callable[[], int]
+        self,
+        robot: str,
+        form: str,
+        namespace: str,
+        domain: int,
+        clock_ns: Callable[[], int],
+        humble: bool = False,
     ) -> None:
         keys.key(robot, keys.ODOM)  # a valid robot id
         self.robot, self.form = robot, form
+
+        def hash_part(topic: str, ros_type: str) -> str:
+            if topic in self.ROS_INPUTS:
+                return keys.ANY_TYPE_HASH
+            return keys.NO_TYPE_HASH if humble else cdr.type_hash(ros_type)
+
         self._keys = {
-            topic: keys.ros_key(form, topic, t, cdr.type_hash(t), domain, namespace)
+            topic: keys.ros_key(form, topic, t, hash_part(topic, t), domain, namespace)
             for topic, t in self.ROS_TYPES.items()
         }
         self._clock_ns = clock_ns
@@ -74,6 +90,7 @@ class Ros2Topics:
 class Ros2BridgeNode(Ros2Topics, Node):
     id = "ros2"
     ROS_TYPES = {"cmd_vel": cdr.TWIST, "odom": cdr.ODOMETRY, "instruction": cdr.STRING}
+    ROS_INPUTS = frozenset({"cmd_vel"})
 
     def __init__(
         self,
@@ -82,9 +99,10 @@ class Ros2BridgeNode(Ros2Topics, Node):
         namespace: str = "",
         domain: int = 0,
         clock_ns: Callable[[], int] = time.time_ns,
+        humble: bool = False,
     ) -> None:
         Node.__init__(self)
-        Ros2Topics.__init__(self, robot, form, namespace, domain, clock_ns)
+        Ros2Topics.__init__(self, robot, form, namespace, domain, clock_ns, humble)
         self.trial: str | None = None  # the robot's current trial, from its odometry
         self.tick = 0
         self.stamp_s = 0.0

@@ -33,6 +33,7 @@ EPS_S = 1e-6
 class Ros2RobotNode(Ros2Topics, Node):
     id = "ros2_robot"
     ROS_TYPES = {"cmd_vel": cdr.TWIST, "odom": cdr.ODOMETRY}
+    ROS_INPUTS = frozenset({"odom"})
 
     def __init__(
         self,
@@ -42,9 +43,10 @@ class Ros2RobotNode(Ros2Topics, Node):
         domain: int = 0,
         period_s: float = 0.1,
         clock_ns: Callable[[], int] = time.time_ns,
+        humble: bool = False,
     ) -> None:
         Node.__init__(self)
-        Ros2Topics.__init__(self, robot, form, namespace, domain, clock_ns)
+        Ros2Topics.__init__(self, robot, form, namespace, domain, clock_ns, humble)
         if not period_s >= 0:
             raise ValueError(f"the odometry period must be >= 0 s, got {period_s}")
         self.period_s = period_s

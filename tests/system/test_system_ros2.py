@@ -178,6 +178,12 @@ def test_twist_on_the_rmw_zenoh_key_drives_the_robot_and_odometry_comes_back(ses
         odom = ros.odometry()
         last_start = max(i for i, o in enumerate(odom) if o.stamp_s == 0.0)
         check_driven(odom[last_start:], 20, 10)
+        # Humble's rmw_zenoh writes no type hash; the bridge hears that key form too
+        humble_key = keys.rmw_zenoh_key("cmd_vel", cdr.TWIST, keys.NO_TYPE_HASH, RMW_DOMAIN)
+        before = ros.odometry()[-1]
+        drive(session, ros, humble_key, [(0.3, 0.0)] * 5)
+        after = ros.odometry()[-1]
+        assert math.hypot(after.x_m - before.x_m, after.y_m - before.y_m) > 0.05
         # each sample carries rmw_zenoh's attachment: sequence number, source time, gid
         atts = [a for _, a in ros.samples]
         assert all(a is not None and len(a) == 33 for a in atts)

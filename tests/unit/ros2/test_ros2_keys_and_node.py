@@ -34,6 +34,15 @@ def test_rmw_zenoh_keys_are_domain_name_type_and_hash():
     assert odom.startswith("42/bot1/odom/nav_msgs::msg::dds_::Odometry_/RIHS01_")
 
 
+def test_rmw_zenoh_inputs_hear_every_distribution_and_humble_outputs_have_no_hash():
+    jazzy = Ros2BridgeNode(form=keys.RMW_ZENOH).ros2_keys()
+    assert jazzy["cmd_vel"] == "0/cmd_vel/geometry_msgs::msg::dds_::Twist_/*"
+    assert jazzy["odom"].endswith("/" + cdr.type_hash(cdr.ODOMETRY))
+    humble = Ros2BridgeNode(form=keys.RMW_ZENOH, humble=True).ros2_keys()
+    assert humble["odom"] == "0/odom/nav_msgs::msg::dds_::Odometry_/TypeHashNotSupported"
+    assert Ros2BridgeNode(form=keys.ROS2DDS, humble=True).ros2_keys()["odom"] == "odom"
+
+
 @pytest.mark.parametrize(
     "call",
     [
