@@ -81,7 +81,8 @@ def node_table(graph: Graph) -> str:
         ins += [f"`{t}` (ROS 2)" for t in n.ros2_inputs]
         outs = [f"`{s}`" for s in n.outputs] + [f"`{s}` (asks)" for s in n.queries]
         outs += [f"`{t}` (ROS 2)" for t in n.ros2_outputs]
-        proc = f"`python -m {n.module}`" + ("" if n.launch else " (a client)")
+        kind = "" if n.launch else " (optional)" if n.node else " (a client)"
+        proc = f"`python -m {n.module}`{kind}"
         rows.append(f"| {n.id} | {n.about} | {', '.join(ins)} | {', '.join(outs)} | {proc} |")
     return "\n".join(rows)
 

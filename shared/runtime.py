@@ -98,7 +98,7 @@ class Runtime:
         pub.put(payload, attachment=attachment)
 
     def _send(self, spec: NodeSpec, node: Node, outs) -> None:
-        ros2, errors = ros2_ready(spec, node, outs) if spec.ros2_outputs else ([], [])
+        ros2, errors = ros2_ready(spec, node, outs)
         for key_expr, payload in checked(spec, node, [*outs, *errors]):
             self._put(key_expr, payload)
         for key_expr, payload, attachment in ros2:

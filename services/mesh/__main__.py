@@ -118,6 +118,8 @@ def main(argv: list[str] | None = None) -> int:
         except Exception as exc:
             print(f"router {router} unreachable: {exc}")
             return 1
+        if pid_file.exists():  # the nodes `up` started (ROS2=robot leaves out the simulator)
+            expected = [n for n in json.loads(pid_file.read_text())["pids"] if n != "router"]
         for name in expected:
             print(f"{name:12s} {'alive' if name in alive else 'MISSING'}")
         optional = {n.id for n in graph.nodes}
