@@ -29,17 +29,20 @@ from shared.errors import DecodeError
 from shared.node import Node, Out, Ros2Sample
 from shared.schema import Odometry, TrialEnd, TrialStart, VelocityCommand
 
-GID_BYTES = 16  # RMW_GID_STORAGE_SIZE
+GID_BYTES = 16  # RMW_GID_STORAGE_SIZE since Iron (Humble's is 24)
+HUMBLE_GID_BYTES = 24
 
 
 def rmw_zenoh_attachment(sequence: int, stamp_ns: int, gid: bytes) -> bytes:
     """The attachment rmw_zenoh reads with each sample, in Zenoh's serialization format as
     zenoh-cpp's ``ext::Serializer`` writes rmw_zenoh's ``AttachmentData``: the publisher's
     sequence number and source timestamp (nanoseconds) as little-endian int64, then its
-    16-byte gid as a sequence (its length, 16, as a one-byte LEB128, then the bytes)."""
-    if len(gid) != GID_BYTES:
-        raise ValueError(f"a gid has {GID_BYTES} bytes, got {len(gid)}")
-    return struct.pack("<qqB", sequence, stamp_ns, GID_BYTES) + gid
+    gid as a sequence (its length, 16 or Humble's 24, as a one-byte LEB128, then the bytes)."""
+    if len(gid) not in (GID_BYTES, HUMBLE_GID_BYTES):
+        raise ValueError(
+            f"a gid has {GID_BYTES} bytes ({HUMBLE_GID_BYTES} on Humble), got {len(gid)}"
+        )
+    return struct.pack("<qqB", sequence, stamp_ns, len(gid)) + gid
 
 
 class Ros2Topics:
@@ -63,6 +66,7 @@ class Ros2Topics:
     ) -> None:
         keys.key(robot, keys.ODOM)  # a valid robot id
         self.robot, self.form = robot, form
+        self._gid_bytes = HUMBLE_GID_BYTES if humble else GID_BYTES
 
         def hash_part(topic: str, ros_type: str) -> str:
             if topic in self.ROS_INPUTS:
@@ -83,7 +87,7 @@ class Ros2Topics:
         if self.form != keys.RMW_ZENOH:
             return Ros2Sample(payload)
         seq = self._sequence[topic] = self._sequence.get(topic, 0) + 1
-        gid = hashlib.sha256(self._keys[topic].encode()).digest()[:GID_BYTES]
+        gid = hashlib.sha256(self._keys[topic].encode()).digest()[: self._gid_bytes]
         return Ros2Sample(payload, rmw_zenoh_attachment(seq, self._clock_ns(), gid))
 
 

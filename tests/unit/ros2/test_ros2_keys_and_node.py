@@ -160,5 +160,8 @@ def test_rmw_zenoh_attachment_is_what_the_zenoh_serializer_writes():
     assert att == want and len(att) == 33
     seq, stamp, back = ze.z_deserialize(tuple[ze.Int64, ze.Int64, bytes], zenoh.ZBytes(att))
     assert (int(seq), int(stamp), back) == (3, 1_700_000_000_123_456_789, gid)
+    humble = Ros2BridgeNode(form=keys.RMW_ZENOH, humble=True)
+    [(_, sample)] = humble.on_odom(odometry(0, robot="robot1", trial="t"))
+    assert sample.attachment[16] == 24 and len(sample.attachment) == 16 + 1 + 24
     with pytest.raises(ValueError):
         rmw_zenoh_attachment(1, 1, b"short")
