@@ -34,11 +34,17 @@ ZENOH_CLI_CONFIG := --config $(SECURE_DIR)/clients/$(CLI_USER).json5
 UP_NEEDS := certs
 endif
 export FETCH_ROUTER := $(ROUTER)
+ROS2_KEYS ?= ros2dds
+ROS2_NAMESPACE ?=
+ROS2_ROBOT ?= $(ROBOT)
+up ros2: export FETCH_ROS2_KEY_FORM = $(ROS2_KEYS)
+up ros2: export FETCH_ROS2_NAMESPACE = $(ROS2_NAMESPACE)
+up ros2: export FETCH_ROS2_ROBOT = $(ROS2_ROBOT)
 BUS = $(if $(ZENOH_CONFIG),--zenoh-config $(ZENOH_CONFIG),--router $(ROUTER))
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client $(if $(ZENOH_CONFIG),--config $(ZENOH_CONFIG),$(ZENOH_CLI_CONFIG) --cfg 'connect/endpoints:["$(ROUTER)"]') --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs
+.PHONY: setup test lint format up down status logs fetch replay ros2 rosbag demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs
 
 setup: $(STAMP)
 
@@ -62,10 +68,14 @@ format: $(STAMP)
 # --- the service mesh (router + six services), in the background ---------------------
 # The mesh runs trials in any home of WORLD and HOMES; a plain-text instruction (the zenoh CLI)
 # runs SCENARIO of WORLD.
+# ROS2=1 also starts the ROS 2 bridge (docs/ros2.md); ROS2=robot starts, instead of the
+# simulator, the node that drives a ROS 2 robot. ROS2_KEYS=ros2dds|rmw_zenoh,
+# ROS2_NAMESPACE=<ns>, ROS_DOMAIN_ID=<id>, ROS2_ROBOT=<robot id>.
+ROS2_UP = $(if $(filter robot,$(ROS2)),--with ros2_robot --without simulator,$(if $(ROS2),--with ros2))
 up: $(STAMP) $(UP_NEEDS)
 	$(PY) -m services.mesh up $(BUS) --port $(PORT) $(if $(SERVICES),--only "$(SERVICES)") \
 	  $(if $(ROUTER_CONFIG),--router-config $(ROUTER_CONFIG)) \
-	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(UP_SECURE)
+	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(UP_SECURE) $(ROS2_UP)
 
 down: $(STAMP)
 	$(PY) -m services.mesh down
@@ -91,6 +101,17 @@ replay: $(STAMP)
 	@test -n "$(FILE)" || (echo "usage: make replay FILE=recording.rrd [SPEED=1.0]" && false)
 	$(PY) -m services.recorder.replay "$(FILE)" --speed $(SPEED) $(BUS) \
 	  --namespace "$(NAMESPACE)" --record $(REPLAY_OUT) --world $(WORLD) --homes $(HOMES)
+
+# The ROS 2 bridge in the foreground, beside a mesh that is up (same variables as make up;
+# ROS2=robot: the robot role, with a mesh started without its simulator).
+ros2: $(STAMP)
+	$(PY) -m services.ros2 --router $(ROUTER) $(if $(filter robot,$(ROS2)),--role robot)
+
+# A recording as a ROS 2 bag (/cmd_vel, /odom, /instruction); STORAGE=mcap for one .mcap file.
+STORAGE ?= sqlite3
+rosbag: $(STAMP)
+	@test -n "$(FILE)" -a -n "$(OUT)" || (echo "usage: make rosbag FILE=recording.rrd OUT=<new dir> [STORAGE=sqlite3|mcap]" && false)
+	$(PY) -m services.ros2.bag "$(FILE)" "$(OUT)" --storage $(STORAGE)
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
 ROBOTS ?= 1

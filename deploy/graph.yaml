@@ -99,6 +99,46 @@ nodes:
     outputs:
       recording: RecordingSaved
 
+  - id: ros2
+    about: "the ROS 2 bridge: Twist on cmd_vel drives the robot, its odom goes out as Odometry (CDR)"
+    module: services.ros2
+    node: services.ros2.node:Ros2BridgeNode
+    launch: false  # optional: make up ROS2=1, or make ros2 beside a running mesh (docs/ros2.md)
+    args: ["--router", "{router}"]
+    inputs:
+      trial/start: TrialStart
+      odom: Odometry
+      trial/end: TrialEnd
+    outputs:
+      cmd_vel: VelocityCommand
+    # ROS 2 topics: keys outside fetch/ in zenoh-bridge-ros2dds's form (the topic name,
+    # `cmd_vel`, under the bridge's namespace if any) or rmw_zenoh's
+    # (`<domain>/cmd_vel/geometry_msgs::msg::dds_::Twist_/RIHS01_<hash>`), CDR payloads
+    ros2:
+      inputs:
+        cmd_vel: geometry_msgs/msg/Twist
+      outputs:
+        odom: nav_msgs/msg/Odometry
+        instruction: std_msgs/msg/String
+
+  - id: ros2_robot
+    about: "a ROS 2 robot in the simulator's place: cmd_vel goes out as Twist, its Odometry comes in as odom"
+    module: services.ros2
+    node: services.ros2.robot:Ros2RobotNode
+    launch: false  # optional, instead of the simulator: make up ROS2=robot (docs/ros2.md)
+    args: ["--router", "{router}", "--role", "robot"]
+    inputs:
+      trial/start: TrialStart
+      cmd_vel: VelocityCommand
+      trial/end: TrialEnd
+    outputs:
+      odom: Odometry
+    ros2:
+      inputs:
+        odom: nav_msgs/msg/Odometry
+      outputs:
+        cmd_vel: geometry_msgs/msg/Twist
+
   - id: runner
     about: the experiment runner and `fetch` (a client, not launched by the mesh)
     module: services.experiment

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from services.mesh.processes import DEFAULT_RUN_DIR, Launcher, stop_pids
 from shared.bus import client_config, config_endpoints, make_config, open_client, router_endpoint
-from shared.errors import SecureProfileError
+from shared.errors import GraphFileError, SecureProfileError, UnknownNode
 from shared.graph import load_graph
 from shared.secure import SecureProfile, tls_endpoint
 from shared.world import DEFAULT_WORLD
@@ -116,6 +116,19 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="a secure profile folder (make certs): TLS, a user per service, the graph's ACL",
     )
+    up.add_argument(
+        "--with",
+        dest="extra",
+        action="append",
+        default=[],
+        help="also start this optional node of deploy/graph.yaml (ros2); may repeat",
+    )
+    up.add_argument(
+        "--without",
+        action="append",
+        default=[],
+        help="leave out this node (simulator, when a ROS 2 robot replaces it); may repeat",
+    )
     sub.add_parser("down", help="stop what 'up' started")
     st = sub.add_parser("status", help="which services are alive (liveliness tokens)")
     st.add_argument("--router", default=None)
@@ -125,14 +138,15 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     run_dir = args.run_dir
     pid_file = run_dir / "mesh.json"
-    expected = [n.id for n in load_graph().launched]
+    graph = load_graph()
+    expected = [n.id for n in graph.launched]
 
     if args.cmd == "up":
         if pid_file.exists():
             print(f"mesh already up ({pid_file}); run 'make down' first", file=sys.stderr)
             return 1
         try:
-            with_router, services = chosen(args.only, expected)
+            with_router, services = chosen(args.only, [*expected, *args.extra])
             endpoint = args.router or f"tcp/127.0.0.1:{args.port}"
             served, used = endpoints_of(endpoint, args.zenoh_config, args.router_config)
             if args.zenoh_config and not args.router and used:
@@ -148,17 +162,24 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"error: {exc}", file=sys.stderr)
                 return 2
             served = used = endpoint
-        launcher = Launcher(
-            endpoint,
-            run_dir=run_dir,
-            world=args.world,
-            homes=args.homes or None,
-            scenario=args.scenario,
-            with_router=with_router,
-            zenoh_config=args.zenoh_config,
-            router_config=args.router_config,
-            env=env,
-        )
+        try:
+            launcher = Launcher(
+                endpoint,
+                run_dir=run_dir,
+                world=args.world,
+                homes=args.homes or None,
+                scenario=args.scenario,
+                with_router=with_router,
+                zenoh_config=args.zenoh_config,
+                router_config=args.router_config,
+                env=env,
+                extra=tuple(args.extra),
+                without=tuple(args.without),
+            )
+        except (UnknownNode, GraphFileError) as exc:
+            print(f"python -m services.mesh up: {exc}", file=sys.stderr)
+            return 2
+        services = [s for s in launcher.expected() if s in services]
         launcher.start(services)
         alive = wait_alive(
             None if config and not args.secure else endpoint, services, config_file=config
@@ -194,10 +215,14 @@ def main(argv: list[str] | None = None) -> int:
             )
             print(f"router {router} unreachable{hint}: {exc}")
             return 1
+        if pid_file.exists():  # the nodes `up` started (ROS2=robot leaves out the simulator)
+            expected = [n for n in json.loads(pid_file.read_text())["pids"] if n != "router"]
         for name in expected:
             print(f"{name:12s} {'alive' if name in alive else 'MISSING'}")
+        optional = {n.id for n in graph.nodes}
         for name in sorted(alive - set(expected)):
-            print(f"{name:12s} alive (not in deploy/graph.yaml)")
+            note = "optional" if name in optional else "not in deploy/graph.yaml"
+            print(f"{name:12s} alive ({note})")
         return 0 if set(expected) <= alive else 1
     if args.cmd == "logs":
         for log in sorted((run_dir / "logs").glob("*.log")):

@@ -11,6 +11,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from shared.errors import GraphFileError
 from shared.graph import Graph, load_graph
 from shared.world import DEFAULT_WORLD
 
@@ -37,16 +38,30 @@ def with_config_file(command: list[str], flag: str, config_file: str) -> list[st
 
 
 def mesh_processes(
-    graph: Graph, zenoh_config: str = "", router_config: str = "", **values: str
+    graph: Graph,
+    extra: tuple[str, ...] = (),
+    without: tuple[str, ...] = (),
+    zenoh_config: str = "",
+    router_config: str = "",
+    **values: str,
 ) -> tuple[ProcessSpec, list[ProcessSpec]]:
     """(router, launched nodes) of the graph file, placeholders filled from ``values``;
+    ``extra`` names optional nodes (``launch: false``) to start as well (``ros2``),
+    ``without`` launched ones to leave out (``simulator``, when a ROS 2 robot replaces it);
     ``zenoh_config`` (services) and ``router_config`` (the router) replace the endpoint."""
     command = graph.router_command(**values)
     if router_config:
         command = with_config_file(command, "--listen", router_config)
     router = ProcessSpec(name="router", command=tuple(command))
+    for name in without:
+        graph.node(name)  # UnknownNode for a name the graph does not have
+    specs = [*graph.launched, *(graph.node(n) for n in extra if not graph.node(n).launch)]
+    specs = [s for s in specs if s.id not in without]
+    for spec in specs:
+        if not spec.node:
+            raise GraphFileError(f"node {spec.id!r} is a client, not a process the mesh starts")
     nodes = []
-    for n in graph.launched:
+    for n in specs:
         command = n.command(**values)
         if zenoh_config:
             command = with_config_file(command, "--router", zenoh_config)
@@ -70,6 +85,8 @@ class Launcher:
         zenoh_config: str = "",
         router_config: str = "",
         env: dict[str, dict[str, str]] | None = None,
+        extra: tuple[str, ...] = (),
+        without: tuple[str, ...] = (),
     ) -> None:
         self.run_dir = Path(run_dir)
         # per process name, variables added to its environment (the secure profile gives
@@ -84,7 +101,7 @@ class Launcher:
         }
         self.configs = {"zenoh_config": zenoh_config, "router_config": router_config}
         self.router, self.services = mesh_processes(
-            graph or load_graph(), **self.configs, **self.values
+            graph or load_graph(), extra, without, **self.configs, **self.values
         )
         self.with_router = with_router
         self.procs: dict[str, subprocess.Popen] = {}

@@ -40,8 +40,10 @@ def test_each_stream_has_exactly_the_publishers_the_graph_declares():
     graph = load_graph()
     acl = access_control(graph, ["cli", "ann"])
     assert acl["enabled"] is True and acl["default_permission"] == "deny"
-    assert publishers(acl, keys.ODOM) == {"simulator"}
-    assert publishers(acl, keys.CMD_VEL) == {"planner"}
+    # the optional ROS 2 nodes (launch: false) are declared publishers too: the robot role
+    # replaces the simulator, the bridge relays a ROS 2 robot's own commands
+    assert publishers(acl, keys.ODOM) == {"simulator", "ros2_robot"}
+    assert publishers(acl, keys.CMD_VEL) == {"planner", "ros2"}
     assert publishers(acl, keys.SNAPSHOT) == {"perception"}
     assert publishers(acl, keys.INSTRUCTION) == {"runner", "cli", "ann"}
     assert publishers(acl, keys.TRIAL_END) == {"planner", "simulator", "runner"}
