@@ -20,7 +20,10 @@ from shared.geometry import Point
 
 KINDS_FILE = Path(__file__).resolve().parent / "data" / "furniture_kinds.yaml"
 KINDS_FORMAT = "fetch-furniture-kinds/1"
-FIELDS = ("has_top", "table_like", "height_m", "size_m", "front", "against_wall")
+FIELDS = ("has_top", "table_like", "height_m", "size_m", "front", "against_wall", "sides")
+SIDES = ("own", "facing")  # whose left and right a kind's sides are (see the kinds file)
+# what every kind of the kinds file states ("sides" may be left out: "own")
+STATED = tuple(f for f in FIELDS if f != "sides")
 # what a kind new to a world file must state (the rest has neutral defaults)
 REQUIRED_NEW = ("has_top", "table_like", "height_m")
 
@@ -36,6 +39,7 @@ class FurnitureKind:
     size_m: Point | None = None  # [along its width, along its depth]
     front: str = ""
     against_wall: bool = False
+    sides: str = "own"
 
 
 def _fields(file: Path | str, entry: str, data: Any, required: tuple[str, ...]) -> dict:
@@ -76,6 +80,10 @@ def _fields(file: Path | str, entry: str, data: Any, required: tuple[str, ...]) 
         ):
             fail("size_m", f"expected [width, depth] of positive numbers, got {s!r}")
         out["size_m"] = (float(s[0]), float(s[1]))
+    if "sides" in data:
+        if data["sides"] not in SIDES:
+            fail("sides", f"expected one of {', '.join(SIDES)}, got {data['sides']!r}")
+        out["sides"] = data["sides"]
     if "front" in data:
         if not isinstance(data["front"], str):
             fail("front", f"expected text, got {data['front']!r}")
@@ -99,7 +107,7 @@ def _read_kinds(file: str) -> dict[str, FurnitureKind]:
     if not isinstance(kinds, dict) or not kinds:
         raise WorldFileError(path, "(top)", "kinds", "expected a mapping of kind names")
     return {
-        str(name): FurnitureKind(name=str(name), **_fields(path, f"kinds.{name}", data, FIELDS))
+        str(name): FurnitureKind(name=str(name), **_fields(path, f"kinds.{name}", data, STATED))
         for name, data in kinds.items()
     }
 

@@ -17,6 +17,9 @@ from shared.schema import FurniturePercept, GroundingCandidate, GroundingReply, 
 
 FRAMES = ("intrinsic", "relative")
 GENERIC_TARGET = "table"
+# the target of a description that names no support ("it's on your left as you go in"): any
+# item whose top can hold a small object (a table, a bed, a counter, a dresser)
+UNNAMED_TARGET = "anything with a top"
 TIE_SHARE = 0.85  # an item scoring at least this share of the best one ties with it
 
 
@@ -25,10 +28,13 @@ def box_of(f: FurniturePercept) -> Box:
 
 
 def matches(f: FurniturePercept, name: str) -> bool:
-    """Whether perceived furniture answers to ``name`` ('table' = any table-like item)."""
+    """Whether perceived furniture answers to ``name`` ('table' = any table-like item,
+    :data:`UNNAMED_TARGET` any item with a top)."""
     name = name.lower()
     if name == GENERIC_TARGET and f.table_like:
         return True
+    if name == UNNAMED_TARGET:
+        return f.table_like or f.has_top
     return name == f.category.lower() or name in (n.lower() for n in f.names)
 
 

@@ -80,6 +80,7 @@ class Lexicon:
     distance_units: Mapping[str, float]
     numbers: Mapping[str, float]
     vague_counts: Mapping[str, float]
+    body_heights: Mapping[str, float]  # "waist" (high): metres above the floor
     # phrases read whole (longest first): relation -> direction, frame cues, region phrases,
     # distance cues (words, metres, until); the region reference of a phrase's words
     furniture_relations: tuple[tuple[Name, str], ...] = ()
@@ -318,6 +319,7 @@ def load_lexicon(path: str | Path = DEFAULT_LEXICON) -> Lexicon:
         distance_units=r.numbers("distance_units", float),
         numbers=r.numbers("numbers", float),
         vague_counts=r.numbers("vague_counts", float),
+        body_heights=r.numbers("body_heights", float),
         furniture_relations=_phrase_table(r, "furniture_relations"),
         frame_cues=_phrase_table(r, "frame_cues"),
         region_phrases=_phrase_table(r, "region_phrases"),

@@ -70,3 +70,9 @@ class Phrase:
     room_place: bool = False  # a whole region phrase of the room ("across from the door")
     from_item: bool = False  # opens with "from": a viewpoint ("from the dresser")
     seat: bool = False  # opens with a seat preposition ("in the recliner")
+    slight: bool = False  # opens with a small degree ("slightly to the left", "a bit right")
+    # names a room for the side or wall facing it ("the kitchen side of the bed", "near the
+    # lounge wall", "the wall between the bedroom and the hall"): ``rooms`` holds it
+    room_wall: bool = False
+    # the height of a top the words give ("about waist high": 0.85; None when none is said)
+    height_m: float | None = None

@@ -184,6 +184,9 @@ class PhraseReader:
                     n = float(count)
                 except ValueError:
                     continue
+            whole = _number(lex, toks[i - 4]) if i >= 4 else None
+            if count == "half" and toks[i - 3 : i - 1] == ["and", "a"] and whole is not None:
+                n = whole + 0.5  # "about four and a half metres"
             return n * lex.distance_units[unit]
         return -1.0
 
@@ -242,8 +245,18 @@ class PhraseReader:
             negated=bool(set(ws) & negations),
             relation_negated=any(w in negations and w not in own for w in ws),
             room_place=whole,
+            height_m=self._height(ws),
+            room_wall=_room_wall(ws, rooms, self.lex.family("room_side_words")),
             **self._roles(ws, directions, ordinal - 1 if counted == "door" and ordinal else 0),
         )
+
+    def _height(self, ws: list[str]) -> float | None:
+        """Metres of a height the body gives ("about waist high", "knee height"), or None."""
+        heights, after = self.lex.body_heights, self.lex.family("height_words")
+        for w, nxt in zip(ws, ws[1:], strict=False):
+            if w in heights and nxt in after:
+                return heights[w]
+        return None
 
     def _side(self, ws: list[str]) -> str:
         """The side a phrase gives a door: the left/right word nearest a door word ("take a
@@ -292,7 +305,26 @@ class PhraseReader:
             "named_part": _names_part(ws, fam("named_sides")),
             "from_item": first == "from",
             "seat": first in fam("seat_prepositions"),
+            "slight": any(tuple(ws[: len(s)]) == s for s in self.lex.phrase_family("slight")),
         }
+
+
+def _number(lex: Lexicon, tok: str) -> float | None:
+    """A count in words ("four") or figures ("4"), or None."""
+    if tok in lex.numbers:
+        return lex.numbers[tok]
+    try:
+        return float(tok)
+    except ValueError:
+        return None
+
+
+def _room_wall(ws: list[str], rooms: list, side_words: frozenset[str]) -> bool:
+    """A room named for the side or wall facing it: "the kitchen side of the bed", "near
+    the lounge wall", "the wall between the bedroom and the hall"."""
+    if any(e < len(ws) and ws[e] in side_words for _, e, _ in rooms):
+        return True
+    return len(rooms) >= 2 and "between" in ws
 
 
 def _names_part(ws: list[str], named: frozenset[str]) -> bool:

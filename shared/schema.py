@@ -111,7 +111,8 @@ class RdtNode:
     """One Reference-Direction-Target node (paper Table II).
 
     ``reference`` is NONE, ROOM, WALL, ROBOT, FURNITURE or SIZE (``direction`` small, large,
-    long or narrow: the target's footprint among those of its kind); ``reference_object`` names the
+    long or narrow: the target's footprint among those of its kind; height: its top's
+    height, ``height_m``); ``reference_object`` names the
     furniture (or the second one for ``between``); ``target`` is the furniture searched
     for ("table" when the description names none); ``distance_m`` a dynamic step length
     when the words give one (negative: until the next cue or an obstacle).
@@ -132,11 +133,16 @@ class RdtNode:
     # the relative frame seen from this furniture item, not the robot ("on the other side
     # of the bed from the dresser")
     viewer_object: str = ""
+    # only a little toward ``direction`` ("slightly to the right": ahead and a bit right)
+    slight: bool = False
+    # SIZE ``height``: the height of the target's top the words give, in metres ("about
+    # waist high"); negative when none is said
+    height_m: float = -1.0
 
 
 @dataclass(frozen=True, kw_only=True)
 class RdtChain(Message):
-    SCHEMA: ClassVar[str] = "fetch.RdtChain/1"
+    SCHEMA: ClassVar[str] = "fetch.RdtChain/2"
 
     status: str
     message: str

@@ -192,6 +192,7 @@ def _furniture(r: _Reader, room_ids: set[str], kinds: dict[str, FurnitureKind]) 
         height_m=r.num("height_m", True, default=kind.height_m),
         table_like=r.bool("table_like", default=kind.table_like),
         has_top=r.bool("has_top", default=kind.has_top),
+        sides=kind.sides,
     )
 
 

@@ -134,6 +134,9 @@ class Furniture:
     height_m: float
     table_like: bool
     has_top: bool = False  # its top can hold a small object
+    # whose left and right its sides are: "own" (its front's), "facing" (of someone facing
+    # its front: a bed's left side as seen from its foot); from its kind
+    sides: str = "own"
 
     @property
     def box(self) -> Box:

@@ -109,6 +109,8 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             elif "object" in kinds:
                 p.kind = "OBTP"
                 _absorb_copula(p, ps, k)
+            elif "room" in kinds and _room_wall(p):
+                p.kind = "IRMRP"  # "the kitchen side of the bed": a side of the room it is in
             elif "room" in kinds and words[0] in V.PASSING:
                 p.kind = "IRMRP" if entered else "ORMRP"  # "go past the kitchen": the way
             elif "room" in kinds:
@@ -135,6 +137,8 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 # "on the table by the door", "the bedside table nearest the door, in the
                 # bedroom": the room's near side
                 p.kind = "IRMRP"
+            elif _gives_height(words):
+                p.kind = "IRMRP"  # "about waist high": how high the support's top is
             elif p.has_direction():
                 after_room = bool(labelled) and labelled[-1].kind == "ORMTP" and not arrived
                 if after_room and (p.path or not any(w in V.ROOM_REGION_WORDS for w in words)):
@@ -168,6 +172,28 @@ def _relation_to_pronoun(words: list[str]) -> bool:
         return False
     pronoun = words[-1] in V.ITEM_PRONOUNS or "its" in words
     return pronoun and bool(set(words) & V.RELATION_WORDS)
+
+
+def _room_wall(p: Phrase) -> bool:
+    """A room named for the side or wall facing it ("on the kitchen side of the bed", "near
+    the lounge wall") or a wall between two rooms ("between the bedroom and the hall"): a
+    place in the room the object is in, not a room to go to."""
+    toks = p.toks
+    rooms = [i for i, t in enumerate(toks) if t.mention and t.mention[0] == "room"]
+    words = {t.norm for t in toks}
+    if "between" in words and "and" in words and not any(m[0] == "furniture" for m in p.mentions):
+        return True  # the start room ("the hall") is no mention: one room may be all there is
+    for i in rooms:
+        j = i + max(toks[i].mention_len, 1)
+        if j < len(toks) and toks[j].norm in V.ROOM_SIDE_WORDS:
+            return True
+    return False
+
+
+def _gives_height(words: list[str]) -> bool:
+    """ "about waist high", "at knee height": a height the body gives."""
+    pairs = zip(words, words[1:], strict=False)
+    return any(w in V.BODY_HEIGHTS and nxt in V.HEIGHT_WORDS for w, nxt in pairs)
 
 
 def _door_side(words: list[str]) -> bool:

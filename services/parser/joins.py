@@ -15,8 +15,9 @@ from services.parser.phrases import Phrase
 
 
 def is_side(p: Phrase) -> bool:
-    """A side phrase: "on your right", "to the left", "on the left-hand side"."""
-    words = p.words()
+    """A side phrase: "on your right", "to the left", "on the left-hand side" (also after a
+    degree: "slightly to the left")."""
+    words = p.undegreed()
     return (
         not p.mentions
         and bool(words)

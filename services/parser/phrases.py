@@ -1,6 +1,7 @@
 """Phrases: where a clause's spatial phrases begin and end.
 
-Phrases are opened by prepositions and relation words, by a new noun phrase after a
+Phrases are opened by prepositions and relation words (a degree before one, "slightly"
+or "a little", opens the phrase with it), by a new noun phrase after a
 complete one ("to the right" + "the fork") and by a self-repair ("no, sorry, the
 armchair"), and closed by commas. A negation ("not the big table", "isn't on the desk")
 makes one phrase of its scope, up to a comma, "but", "and" or the clause's end: nothing
@@ -48,6 +49,12 @@ class Phrase:
 
     def words(self) -> list[str]:
         return [t.norm for t in self.toks]
+
+    def undegreed(self) -> list[str]:
+        """Its words without a leading degree ("slightly to the right": "to the right")."""
+        ws = self.words()
+        n = max((len(d) for d in V.SLIGHT if tuple(ws[: len(d)]) == d), default=0)
+        return ws[n:]
 
     def has_direction(self) -> bool:
         return any(w in V.DIRECTION_WORDS for w in self.words())
@@ -99,13 +106,19 @@ def phrases(clause: list[Tok]) -> list[Phrase]:
             V.CONTINUERS[t.norm] is None or prev in V.CONTINUERS[t.norm]
         )
         only_starters = all(c.norm in V.PHRASE_STARTERS for c in cur)  # "in between", "over by"
-        if t.norm == "and" and not any(c.norm == "between" for c in cur):
+        half = word_at(clause, i + 1) == "a" and word_at(clause, i + 2) == "half"
+        if t.norm == "and" and not half and not any(c.norm == "between" for c in cur):
             close()
             conj = True
             i += 1
             continue
         adjective = prev in V.DETERMINERS  # "the near side", "the far end", "the back wall"
-        if t.norm in V.PHRASE_STARTERS and cur and not (continues or only_starters or adjective):
+        slight = tuple(c.norm for c in cur) in V.SLIGHT  # "a little" + "to the left"
+        if (
+            t.norm in V.PHRASE_STARTERS
+            and cur
+            and not (continues or only_starters or adjective or slight)
+        ):
             close()
         cur.append(t)
         i += 1

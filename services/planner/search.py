@@ -11,7 +11,7 @@ from collections.abc import Generator
 
 import numpy as np
 
-from shared.grounding import GENERIC_TARGET, TIE_SHARE, Grounding
+from shared.grounding import GENERIC_TARGET, TIE_SHARE, UNNAMED_TARGET, Grounding
 from shared.schema import Pose
 from shared.world import Room
 
@@ -50,7 +50,9 @@ class Search:
         left = [c for c in g.ranked("intrinsic") if c.id not in tried]
         if not g.references_seen:  # look for the reference itself, anywhere unseen
             return False, unseen.astype(float)
-        if self.chain.target != GENERIC_TARGET and not any(c.named for c in left):
+        if self.chain.target not in (GENERIC_TARGET, UNNAMED_TARGET) and not any(
+            c.named for c in left
+        ):
             return False, unseen.astype(float)  # nothing of the kind named seen yet: look on
         bar = max((c.approx for c in left), default=0.0)
         hope = np.asarray(g.probe_scores, float) if g.probe_scores else np.ones(len(unseen))

@@ -15,7 +15,7 @@ order and the wire form are the shared contract, :mod:`shared.grounding`.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 import numpy as np
 
@@ -28,9 +28,10 @@ from services.reasoner.relations import (
     robot_degree,
     room_degree,
 )
+from services.reasoner.room_walls import shared_wall_degree
 from services.reasoner.sizes import size_degree
 from shared.geometry import Box
-from shared.grounding import FRAMES, Candidate, Grounding, matches
+from shared.grounding import FRAMES, UNNAMED_TARGET, Candidate, Grounding, matches
 from shared.schema import FurniturePercept, Pose, RdtNode
 
 
@@ -43,12 +44,20 @@ def ground(
     current: Pose | None = None,
     in_room: Callable[[FurniturePercept], bool] = lambda f: True,
     probes: np.ndarray | None = None,
+    rooms: Mapping[str, Box] | None = None,
+    sensor_height_m: float = math.inf,
 ) -> Grounding:
     """Rank candidates for ``target`` among ``furniture`` in both frames; with ``probes``
-    (N x 2 points), also how promising each of those places is (:func:`potential`)."""
+    (N x 2 points), also how promising each of those places is (:func:`potential`).
+    ``rooms``: every room's outline by id, for a side named by another room (``room_walls``).
+    A support the words do not name (:data:`UNNAMED_TARGET`) is any item with a top the
+    sensor, at ``sensor_height_m``, looks down on (not the top of a tall bookcase)."""
+    rooms = rooms or {}
     memory = {f.id: f for f in furniture}
     nodes = [n for n in nodes if n.reference != "NONE"]
     named = [f for f in furniture if matches(f, target) and in_room(f)]
+    if target == UNNAMED_TARGET:
+        named = [f for f in named if f.table_like or f.height_m < sensor_height_m]
     cands = named or [f for f in furniture if f.table_like and in_room(f)]
     refs = {n.reference_object for n in nodes if n.reference == "FURNITURE"}
     refs |= {n.viewer_object for n in nodes if n.reference == "FURNITURE" and n.viewer_object}
@@ -67,11 +76,14 @@ def ground(
                     deg, why = furniture_degree(c, node, memory, node.frame or frame, view)
                 elif node.reference == "ROBOT":  # after a dynamic description's moves: now
                     view = current or entry
-                    deg = robot_degree(c, node.direction, view)
+                    deg = robot_degree(c, node.direction, view, node.slight)
                     why = f"{node.direction} of the robot" + ("" if current else " at the entry")
                 elif node.reference == "SIZE":
-                    deg = size_degree(c, node.direction, cands)
+                    deg = size_degree(c, node.direction, cands, node.height_m)
                     why = f"the {node.direction} one"
+                elif node.reference == "WALL" and node.direction == "shared":
+                    deg = shared_wall_degree(c, node, room, rooms)
+                    why = f"on the {node.reference_object} side"
                 elif node.reference in ("ROOM", "WALL"):
                     deg = room_degree(c, node, entry, room, node.reference == "WALL")
                     why = f"{node.direction} of the room" + (
@@ -101,6 +113,7 @@ def ground(
                 room,
                 current,
                 np.array([[c.center_x_m, c.center_y_m]]),
+                rooms,
             )[0]
         )
         approx *= 1.0 if named else 0.3
@@ -127,7 +140,7 @@ def ground(
     probe_scores = (
         []
         if probes is None or not len(probes)
-        else potential(target, nodes, furniture, entry, room, current, probes).tolist()
+        else potential(target, nodes, furniture, entry, room, current, probes, rooms).tolist()
     )
     return Grounding(
         by_frame=scored,

@@ -58,6 +58,12 @@ class Home:
         """Whether an item of this home answering to the name has a top (a chair has none)."""
         return any(f.has_top for f in self.items_named(furniture_name.lower()))
 
+    def sides_facing(self, furniture_name: str) -> bool:
+        """Whether the items answering to the name have their sides called as seen facing
+        their front (a bed's left side as seen from its foot; the kind's ``sides``)."""
+        items = self.items_named(furniture_name.lower())
+        return bool(items) and all(f.sides == "facing" for f in items)
+
     def rooms_holding(self, furniture_name: str) -> set[str]:
         return {f.room for f in self.items_named(furniture_name)}
 

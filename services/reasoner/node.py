@@ -36,7 +36,8 @@ class ReasonerNode(Node):
     def answer_ground(self, q: GroundingQuery) -> GroundingReply:
         """Rank the candidate target furniture of a node chain, in both reference frames."""
         try:
-            room = self.worlds.get(q.world).room(q.room)
+            world = self.worlds.get(q.world)
+            room = world.room(q.room)
         except (UnknownId, WorldFileError) as exc:
             return GroundingReply(
                 robot=q.robot,
@@ -63,6 +64,8 @@ class ReasonerNode(Node):
             q.current,
             lambda f: room.contains(f.center_x_m, f.center_y_m),
             probes,
+            {r.id: r.bounds for r in world.rooms},
+            world.robot.sensor.height_m,
         )
         return to_reply(g, q.robot, q.trial, q.stamp_s)
 

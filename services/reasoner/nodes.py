@@ -4,8 +4,10 @@ is built from its chunk's typed phrase (``Home.phrase``)."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from services.reasoner.home import Home
-from shared.schema import Chunk, RdtNode
+from shared.schema import Chunk, Phrase, RdtNode
 from shared.world import ENTRY_DEPTH_M
 
 MIN_STEP_M = 0.3  # a counted first step still moves at least this far
@@ -35,6 +37,32 @@ def furniture_node(home: Home, c: Chunk, target: str) -> RdtNode | None:
     )
 
 
+def wall_named(found: list[RdtNode]) -> list[RdtNode]:
+    """ "close to the wall, the one between the bedroom and the hall": when a wall is named
+    by the room behind it, "the wall" said without one is that wall, not any wall."""
+    if not any(n.reference == "WALL" and n.direction == "shared" for n in found):
+        return found
+    return [n for n in found if not (n.reference == "WALL" and n.direction == "any")]
+
+
+MIRRORED = {"left": "right", "right": "left"}
+
+
+def sides_as_called(home: Home, n: RdtNode) -> RdtNode:
+    """ "the left side of the bed": for a kind whose sides are called as seen facing its
+    front (``sides: facing``), the left is its own right. With no frame stated, the node
+    then reads in the item's own frame; a stated frame ("as you face it") is kept."""
+    if (
+        n.reference == "FURNITURE"
+        and n.direction in MIRRORED
+        and not n.frame
+        and not n.viewer_object
+        and home.sides_facing(n.reference_object)
+    ):
+        return replace(n, direction=MIRRORED[n.direction], frame="intrinsic")
+    return n
+
+
 SIZES = ("small", "large", "long", "narrow")
 
 
@@ -49,14 +77,55 @@ def size_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
     ]
 
 
+def height_nodes(home: Home, seq: list[Chunk], target: str) -> list[RdtNode]:
+    """ "about waist high", "the table at knee height": a SIZE node for the first height the
+    description gives the support (not a reference's: "next to the knee-high stool")."""
+    for c in seq:
+        p = home.phrase(c)
+        if p.height_m is not None and not p.negated and c.type in ("FURTP", "IRMRP"):
+            node = RdtNode(reference="SIZE", direction="height", target=target, phrase=c.text)
+            return [replace(node, chunk_type=c.type, height_m=p.height_m)]
+    return []
+
+
+def room_wall_node(p: Phrase, c: Chunk, target: str) -> RdtNode:
+    """The wall of this room facing a room the phrase names ("the kitchen side of the bed",
+    "the wall between the bedroom and the hall"): ``room_walls`` picks the room that is not
+    this one."""
+    second = p.rooms[1] if len(p.rooms) > 1 else ""
+    node = RdtNode(reference="WALL", direction="shared", target=target, phrase=c.text)
+    return replace(
+        node, chunk_type=c.type, reference_object=p.rooms[0], second_reference_object=second
+    )
+
+
+def _furniture_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
+    """A furniture reference's node, and the wall a room names in it ("on the hall side of
+    the bed": near the bed, on the side facing the hall)."""
+    p = home.phrase(c)
+    out = [n] if (n := furniture_node(home, c, target)) else []
+    if out and p.room_wall and p.rooms:
+        out.append(room_wall_node(p, c, target))
+    return out
+
+
 def region_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
     """One node per direction a region phrase names ("the back right corner": two); a
     phrase that only states the viewpoint ("as you look in from the door") is no region."""
     p = home.phrase(c)
     if p.negated or p.frame or p.way_in or p.keeping:
         return []  # no constraint, a viewpoint, the way in, or guidance for the walk
+    if p.room_wall and p.rooms:  # "the kitchen side of the bed", "near the lounge wall"
+        return [room_wall_node(p, c, target)]
     return [
-        RdtNode(reference=p.reference, direction=x, target=target, phrase=c.text, chunk_type=c.type)
+        RdtNode(
+            reference=p.reference,
+            direction=x,
+            target=target,
+            phrase=c.text,
+            chunk_type=c.type,
+            slight=p.slight,
+        )
         for x in p.region
     ]
 
@@ -68,7 +137,7 @@ def static_nodes(home: Home, seq: list[Chunk], target: str) -> list[RdtNode]:
         c for c in seq if c.type == "IRMRP" or (c.type == "ORMRP" and home.phrase(c).room_place)
     ]
     regions = [n for c in placed for n in region_nodes(home, c, target)]
-    refs = [n for c in seq if c.type == "FURRP" if (n := furniture_node(home, c, target))]
+    refs = [n for c in seq if c.type == "FURRP" for n in _furniture_nodes(home, c, target)]
     return regions + refs
 
 
@@ -111,6 +180,6 @@ def dynamic_nodes(home: Home, seq: list[Chunk], target: str) -> list[RdtNode]:
                 nodes.append(n)
         elif c.type == "IRMRP":
             nodes.extend(region_nodes(home, c, target))
-        elif c.type == "FURRP" and (n := furniture_node(home, c, target)):
-            nodes.append(n)
+        elif c.type == "FURRP":
+            nodes.extend(_furniture_nodes(home, c, target))
     return nodes

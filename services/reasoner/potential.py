@@ -9,6 +9,8 @@ two frames (or the one the words state).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 
 from services.reasoner.relations import (
@@ -21,6 +23,7 @@ from services.reasoner.relations import (
     room_degree,
     soft,
 )
+from services.reasoner.room_walls import shared_wall_degree
 from shared.geometry import Box
 from shared.grounding import FRAMES
 from shared.schema import FurniturePercept, Pose, RdtNode
@@ -36,6 +39,7 @@ def potential(
     room: Box,
     current: Pose | None,
     points: np.ndarray,
+    rooms: Mapping[str, Box] | None = None,
 ) -> np.ndarray:
     """The score a small table-like item would get at each of ``points`` (N x 2), with the
     same node degrees as a real candidate and the better of the two frames per node: how
@@ -55,7 +59,9 @@ def potential(
                 [furniture_degree(probes, node, memory, fr, view)[0] for fr in frames], axis=0
             )
         elif node.reference == "ROBOT":  # after a dynamic description's moves: now
-            deg = robot_degree(probes, node.direction, current or entry)
+            deg = robot_degree(probes, node.direction, current or entry, node.slight)
+        elif node.reference == "WALL" and node.direction == "shared":
+            deg = shared_wall_degree(probes, node, room, rooms or {})
         elif node.reference in ("ROOM", "WALL"):
             deg = room_degree(probes, node, entry, room, node.reference == "WALL")
         else:

@@ -37,6 +37,8 @@ from shared.schema import FurniturePercept, Pose, RdtNode
 DIRECTION_ANGLE = {"front": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "back": math.pi}
 # "to your left" points into the visual field: ahead on the left more than square left
 ROBOT_ANGLE = {"front": 0.0, "left": math.radians(75), "right": -math.radians(75), "back": math.pi}
+# "slightly to your left": ahead, a little to that side
+SLIGHT_ANGLE = {"left": math.radians(25), "right": -math.radians(25)}
 FRAME_FREE = ("side", "between", "head", "foot", "far_end", "near_end")
 ENDS = ("head", "foot", "far_end", "near_end")
 UNSEEN_REFERENCE = 0.25  # degree of a relation whose reference has not been perceived
@@ -309,13 +311,15 @@ def end_degree(c, ref: Box, end_yaw: float, scale_m: float = END_SCALE_M):
     return np.where(inside, 1.0, np.exp(-d / scale_m) * np.where(d == 0.0, END_TOUCH, 1.0))
 
 
-def robot_degree(c: FurniturePercept | Probes, direction: str, pose: Pose):
+def robot_degree(c: FurniturePercept | Probes, direction: str, pose: Pose, slight: bool = False):
     """'To your left', 'in front of you': max(0, cos(bearing - direction))^0.7, times a
-    mild preference for what is near (exp(-d / 8 m)): of two items ahead, the nearer one."""
+    mild preference for what is near (exp(-d / 8 m)): of two items ahead, the nearer one.
+    ``slight`` ("slightly to your left"): the direction is ahead and a little to that side."""
     if direction == "middle":
         return _value(c, 1.0)
     dx, dy = c.center_x_m - pose.x_m, c.center_y_m - pose.y_m
-    diff = np.arctan2(dy, dx) - pose.yaw_rad - ROBOT_ANGLE.get(direction, 0.0)
+    angles = SLIGHT_ANGLE if slight and direction in SLIGHT_ANGLE else ROBOT_ANGLE
+    diff = np.arctan2(dy, dx) - pose.yaw_rad - angles.get(direction, 0.0)
     ahead = np.maximum(0.0, np.cos(diff)) ** ROBOT_SHARPNESS
     return _value(c, ahead * np.exp(-np.hypot(dx, dy) / ROBOT_NEAR_M))
 

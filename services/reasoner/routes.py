@@ -29,12 +29,15 @@ def walk_guidance(home: Home, seq: list[Chunk]) -> dict[int, str]:
 
 
 def turns_in(home: Home, seq: list[Chunk]) -> dict[int, str]:
-    """ "turn left into the bedroom": a turn right before the room's name is the turn in
-    at its door, not a move inside (id -> note)."""
+    """ "turn left into the bedroom", "turn right and go through it": a turn right before
+    the room's name or the entering itself is the turn in at its door, not a move inside
+    (id -> note)."""
     ordered = sorted(seq, key=lambda c: c.start)
     out = {}
     for c, nxt in zip(ordered, ordered[1:], strict=False):
         p = home.phrase(c)
-        if c.type == "IRMRP" and nxt.type == "ORMTP" and p.motion and p.side:
+        if c.type != "IRMRP" or not (p.motion and p.side):
+            continue
+        if nxt.type == "ORMTP" or (nxt.type == "IRMRP" and home.phrase(nxt).entering):
             out[id(c)] = f"'{c.text}': the turn in at the door"
     return out

@@ -7,11 +7,13 @@ against the longest of them; ``narrow``: how elongated, long side over short sid
 the most elongated), and against what the word means for furniture on its own (a small top
 is at most :data:`SMALL_M2`, a large one at least :data:`LARGE_M2`, a long one
 :data:`LONG_M` long, a narrow one :data:`NARROW_RATIO` times as long as it is deep), so that
-the only table seen is not "the long narrow table" while others are still unseen.
+the only table seen is not "the long narrow table" while others are still unseen. A
+height the body gives ("about waist high") is judged against the item's own height.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 from shared.schema import FurniturePercept
@@ -20,6 +22,7 @@ SMALL_M2 = 0.3
 LARGE_M2 = 1.0
 LONG_M = 1.4
 NARROW_RATIO = 2.5
+HEIGHT_SCALE_M = 0.15  # "about waist high": a top 15 cm off counts 1/e
 
 
 def _measure(f: FurniturePercept, size: str) -> float:
@@ -31,8 +34,13 @@ def _measure(f: FurniturePercept, size: str) -> float:
     return long / short  # narrow
 
 
-def size_degree(c: FurniturePercept, size: str, cands: Sequence[FurniturePercept]) -> float:
-    """The degree to which ``c`` is the ``size`` one (small, large, long, narrow) of ``cands``."""
+def size_degree(
+    c: FurniturePercept, size: str, cands: Sequence[FurniturePercept], height_m: float = -1.0
+) -> float:
+    """The degree to which ``c`` is the ``size`` one (small, large, long, narrow) of ``cands``;
+    ``height``: how near its top is to ``height_m`` (exp(-gap / HEIGHT_SCALE_M))."""
+    if size == "height":
+        return math.exp(-abs(c.height_m - height_m) / HEIGHT_SCALE_M)
     values = [_measure(f, size) for f in cands] or [_measure(c, size)]
     v = _measure(c, size)
     if size == "small":

@@ -21,11 +21,12 @@ from dataclasses import KW_ONLY, dataclass, field, replace
 
 from services.reasoner import discourse, nodes, notes, rooms, routes
 from services.reasoner.home import Home
+from shared.grounding import UNNAMED_TARGET
 from shared.lexicon import Lexicon
 from shared.schema import Chunk, RdtChain, RdtNode, Status
 from shared.world import World
 
-DEFAULT_TARGET = "table"
+DEFAULT_TARGET = UNNAMED_TARGET
 
 
 @dataclass(frozen=True)
@@ -129,6 +130,7 @@ class Translator:
         typed = {c.text: home.phrase(c) for c in placed}
         found = discourse.seen_from(build(home, placed, target_name), typed)
         found += [replace(n, target=target_name) for n in sized]
+        found += nodes.height_nodes(home, placed, target_name)
         found, imagined = discourse.imagined_viewer(found, text, home.furniture_in, typed, home.lex)
         frame = self.reader.stated_frame(text or " ".join(c.norm or c.text for c in seq))
         if frame:
@@ -140,6 +142,7 @@ class Translator:
                 else n
                 for n in found
             ]
+        found = nodes.wall_named([nodes.sides_as_called(home, n) for n in found])
         said = [guidance[id(c)] for c in seq if id(c) in guidance]
         said += notes.notes(home, placed, found)
         if imagined:
@@ -170,6 +173,8 @@ class Translator:
         if target != DEFAULT_TARGET and room not in self.home.rooms_holding(target):
             return Status.UNGROUNDED, f"there is no {target} in the {room}"
         for n in found:
+            if n.reference == "WALL":
+                continue  # a side named by another room ("the kitchen side of the bed")
             for ref in (n.reference_object, n.second_reference_object):
                 if ref and room not in self.home.rooms_holding(ref):
                     return Status.UNGROUNDED, f"there is no {ref} in the {room}"

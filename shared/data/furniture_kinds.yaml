@@ -14,6 +14,10 @@
 #                 place it with its width along the wall it stands against
 #   front         what its intrinsic front is (front_yaw_rad points that way); for people
 #   against_wall  usually stands with its back to a wall
+#   sides         whose left and right its sides are called by: "own" (default), those of
+#                 someone using it from its front (a couch's left as sat on); "facing", those
+#                 of someone standing at its front and facing it (the left side of a bed as
+#                 seen from its foot)
 #
 # A kind's name is what people call it, lower case, spaces between words.
 format: fetch-furniture-kinds/1
@@ -80,7 +84,7 @@ kinds:
   # --- beds ---------------------------------------------------------------------------
   bed:
     {has_top: true, table_like: false, height_m: 0.6, size_m: [2.0, 1.6],
-     front: "the foot of the bed", against_wall: true}
+     front: "the foot of the bed", against_wall: true, sides: facing}
   # --- seats (a cushion is not where a small object is kept) ---------------------------
   couch:
     {has_top: false, table_like: false, height_m: 0.85, size_m: [2.1, 0.9],

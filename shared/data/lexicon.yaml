@@ -166,6 +166,11 @@ words:
                   hand]
   # A side phrase of only these words: "on your left", "to the right-hand side of you".
   bare_side_words: [on, to, your, the, left, right, hand, side, of, you]
+  # after a room's name: the side or wall of the room the robot is in that faces that room
+  # ("the kitchen side of the bed", "near the lounge wall", "the hall end of the room")
+  room_side_words: [side, wall, end, half]
+  # after a body part: a height ("waist high", "knee height"; `body_heights`)
+  height_words: [high, height, level, tall, hight]
 
   # --- fillers, repairs and noise ---
   fillers: [yeah, yep, yup, huh, um, umm, uh, uhh, er, erm, ah, hmm, mm, like, okay, ok, so,
@@ -310,6 +315,10 @@ phrases:
   subordinator_phrases: [as soon as, the moment]
   # the robot faces back the way it came: later sides swap
   turn_around: [turn around, turn round, turn back, about turn, about face, u turn]
+  # A small offset toward a direction ("slightly to the right", "a little to your left"): it
+  # opens the phrase of its direction.
+  slight: [slightly, a little, a bit, a little bit, a tad, a touch, just a little, just a bit,
+           somewhat, a wee bit, a smidge]
 
 # A starter that only continues the phrase before it when it follows one of these words
 # ("in front of", "next to", "to the right of", "across from"); [] = after any word.
@@ -351,6 +360,7 @@ confusions:
   - {word: font, meant: front, before: [in, the], after: [of]}  # "in font of the sofa"
   - {word: write, meant: right, before: ["@side_before"]}  # "turn write", "on your write"
   - {word: rite, meant: right, before: ["@side_before"]}
+  - {word: waste, meant: waist, after: ["@height_words"]}  # "about waste high"
   # "turn lift", not "take the lift"
   - {word: lift, meant: left, before: [turn, your, to, hang, bear, veer, "on"]}
   # "to" before a determiner (or a side), never "too"/"two": "go too the den" (not "two left
@@ -391,6 +401,10 @@ numbers: {a: 1.0, an: 1.0, one: 1.0, two: 2.0, three: 3.0, four: 4.0, five: 5.0,
 # Vague counts of metres or yards only ("a few meters"; "a few steps" is a phrase of
 # `distances` below).
 vague_counts: {few: 2.5, couple: 2.0, several: 3.0}
+# Heights the body gives a top ("about waist high", "knee height", "at chest level"):
+# metres above the floor, followed by a word of `height_words`.
+body_heights: {ankle: 0.1, shin: 0.3, knee: 0.5, thigh: 0.65, hip: 0.8, waist: 0.85,
+               belly: 0.95, stomach: 0.95, chest: 1.2, shoulder: 1.4, eye: 1.55, head: 1.7}
 
 # --- phrases read whole: the dictionary of spatial phrases (paper section III.D, Table II) ---
 # Phrases and their variants mapped to RDT parts, matched on lower-case words, longest phrase
@@ -463,7 +477,8 @@ frame_cues:
               "if you were sitting in it", "if you were lying in it", "if you were lying on it",
               "if you were in it", "if you were in bed", "lying in bed", "sitting on the couch",
               "sitting on the sofa", "its own left", "its own right", "from its point of view",
-              "its left", "its right"]
+              "its left", "its right", "lying in it", "lying on it", "sitting in it",
+              "sitting on it", "sat in it", "sat on it", "lie in it", "lie on it"]
 
 # Distance cues for a dynamic step: metres (negative = until the next cue or an obstacle),
 # or `until`: middle (of the room), wall (the structure, not furniture, stops you).

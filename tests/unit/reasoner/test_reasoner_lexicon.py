@@ -11,7 +11,7 @@ from services.parser.chunker import chunk_text
 from services.parser.tokens import clean, mark_mentions, tokenize
 from services.parser.vocabulary import Names
 from services.reasoner.translator import Translation, Translator, preorder
-from shared.grounding import matches
+from shared.grounding import GENERIC_TARGET, UNNAMED_TARGET, matches
 from shared.home_names import home_names
 from shared.lexicon import load_lexicon
 from shared.schema import Status
@@ -54,8 +54,10 @@ def test_furniture_words_read_alike(word):
         return
     if parsed[1] in LEX.generic_furniture and not found:
         # a word for any item ("the cabinet" in a home without one): furniture to the
-        # parser, the default table-like target to the reasoner
-        assert found == [] and _run(f"the fork is on the {word}")[1].target == "table"
+        # parser, any table-like item ("the dinner table") or any item with a top ("the
+        # cabinet") to the reasoner
+        expected = GENERIC_TARGET if parsed[1] == GENERIC_TARGET else UNNAMED_TARGET
+        assert found == [] and _run(f"the fork is on the {word}")[1].target == expected
         return
     assert found[:1] == [parsed[1]], word
     assert found[0] == HOME.furniture.get(tuple(word.split()), found[0])

@@ -39,6 +39,24 @@ def test_the_paper_home_takes_has_top_from_its_kinds():
     assert no_top == {"couch", "armchair", "desk_chair"}
 
 
+def test_a_beds_sides_are_called_as_seen_facing_it_and_a_couchs_as_its_own():
+    kinds = read_kinds()
+    assert kinds["bed"].sides == "facing"
+    assert kinds["couch"].sides == kinds["table"].sides == "own"
+
+
+def test_a_kinds_side_convention_must_be_own_or_facing(tmp_path: Path):
+    path = tmp_path / "kinds.yaml"
+    path.write_text(
+        "format: fetch-furniture-kinds/1\nkinds:\n  table: {has_top: true, table_like: true,"
+        " height_m: 0.7, size_m: [1, 1], front: x, against_wall: false, sides: mirrored}\n"
+    )
+    with pytest.raises(WorldFileError) as err:
+        read_kinds(path)
+    assert (err.value.entry, err.value.field) == ("kinds.table", "sides")
+    assert "own, facing" in str(err.value)
+
+
 @pytest.mark.parametrize(
     "text,entry,field",
     [
