@@ -100,7 +100,7 @@ nodes:
       recording: RecordingSaved
 
   - id: runner
-    about: the experiment runner and `fetch` (a client, not launched by the mesh)
+    about: the experiment runner and `fetch-robot fetch` (a client, not launched by the mesh)
     module: services.experiment
     launch: false
     inputs:
@@ -108,13 +108,14 @@ nodes:
       trial/end: TrialEnd
       trial/snapshot: SensorSnapshot
       recording: RecordingSaved
+      error/parser: ErrorEvent  # a refused instruction ends the wait at once
     outputs:
       instruction: Instruction
       trial/record: TrialRecord
       trial/end: TrialEnd  # ends a stalled trial (aborted)
 
   - id: cli
-    about: "a person with the `zenoh` command-line tool (`make fetch`), plain text or msgpack"
+    about: "a person with the `zenoh` command-line tool (`make put`), plain text or msgpack"
     module: zenoh
     launch: false
     outputs:

@@ -19,7 +19,7 @@ from typing import Any, TypeVar
 import msgpack
 
 from shared.errors import DecodeError
-from shared.schema import Instruction, Message
+from shared.schema import BY_SCHEMA, Instruction, Message
 
 T = TypeVar("T", bound=Message)
 
@@ -153,3 +153,21 @@ def decode_instruction(payload: bytes, robot: str, key: str = "") -> Instruction
     if not text.strip() or any(ord(c) < 32 and c not in "\t\n\r" for c in text):
         raise DecodeError(key, "text", "plain text instruction is empty or has control bytes")
     return Instruction(robot=robot, trial="", text=text)
+
+
+def decode_any(payload: bytes, key: str = "") -> Message:
+    """Decode and validate a message of whichever type its ``schema`` field names (a tool
+    that reads every key, such as the ``zenoh`` CLI's msgpack decoder), or raise
+    :class:`DecodeError`."""
+    largest = max(t.MAX_BYTES for t in BY_SCHEMA.values())
+    if len(payload) > largest:
+        raise DecodeError(key, "", f"payload of {len(payload)} bytes exceeds {largest}")
+    try:
+        data = msgpack.unpackb(payload, raw=False, strict_map_key=True)
+    except Exception as exc:  # msgpack raises several unrelated types
+        raise DecodeError(key, "", f"not msgpack ({type(exc).__name__}: {exc})") from None
+    schema = data.get("schema") if isinstance(data, dict) else None
+    cls = BY_SCHEMA.get(schema) if isinstance(schema, str) else None
+    if cls is None:
+        raise DecodeError(key, "schema", f"not a message schema of this project: {schema!r}")
+    return decode(payload, cls, key)

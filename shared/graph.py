@@ -97,7 +97,7 @@ class Graph:
         ]
 
     def publishers(self, stream: str) -> list[str]:
-        return [n.id for n in self.nodes if stream in n.outputs]
+        return [n.id for n in self.nodes if stream in n.outputs or stream == n.error_stream]
 
     def subscribers(self, stream: str) -> list[str]:
         return [n.id for n in self.nodes if stream in n.inputs or ALL in n.inputs]

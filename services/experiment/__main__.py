@@ -24,6 +24,7 @@ import json
 import queue
 import socket
 import sys
+import tempfile
 import threading
 import time
 from pathlib import Path
@@ -54,6 +55,16 @@ def free_endpoint() -> str:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return f"tcp/127.0.0.1:{s.getsockname()[1]}"
+
+
+def default_out(corpus: Path | None) -> Path:
+    """Where a run writes when no ``--out`` is given: each kind of run its own folder, so an
+    example command never overwrites the paper's experiment (``results/experiment``)."""
+    if corpus is None:
+        return Path("results/fetch")
+    if corpus.name == "fetch_corpus.jsonl":
+        return Path("results/experiment")
+    return Path("results") / corpus.stem
 
 
 def load_corpus(path: Path, mode: str, worlds: Worlds) -> list[TrialRequest]:
@@ -199,7 +210,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--corpus", type=Path, default=None, help="JSONL file of trials")
     p.add_argument("--mode", choices=("paper", "verified", "both"), default="paper")
     p.add_argument("--robots", type=int, default=1, help="robots running at once")
-    p.add_argument("--out", type=Path, default=Path("results/experiment"))
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="output folder (default: results/experiment for the paper's corpus, "
+        "results/<corpus name> for another, results/fetch for --text)",
+    )
     p.add_argument("--router", default=None, help="use a running mesh at this endpoint")
     p.add_argument("--world", type=Path, default=DEFAULT_WORLD, help="the default home")
     p.add_argument(
@@ -252,7 +269,17 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
 
-    args.out.mkdir(parents=True, exist_ok=True)
+    args.out = args.out or default_out(args.corpus)
+    try:
+        args.out.mkdir(parents=True, exist_ok=True)
+        tempfile.NamedTemporaryFile(dir=args.out, prefix=".write-check-").close()
+    except OSError as exc:
+        print(
+            f"error: cannot write to {args.out} ({exc.strerror or exc}): choose a folder you"
+            " can write to with --out",
+            file=sys.stderr,
+        )
+        return 2
     launcher, router = None, args.router
     if router is None and not args.in_process:
         router = free_endpoint()

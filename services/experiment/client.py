@@ -132,7 +132,10 @@ class MeshClient:
             lost += self._missing_nodes()
         record = watch.record(req, world, time.monotonic() - t0, lost)
         self._pubs[keys.TRIAL_RECORD].put(encode(record))
-        self._wait(watch, lambda: watch.recording is not None, recording_wait_s, recording_wait_s)
+        if not watch.refused:  # a refused instruction started no trial: nothing is recorded
+            self._wait(
+                watch, lambda: watch.recording is not None, recording_wait_s, recording_wait_s
+            )
         if watch.recording is not None:
             record = dataclasses.replace(record, recording=watch.recording.path)
         with self._lock:

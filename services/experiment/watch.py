@@ -13,6 +13,7 @@ from shared import keys, metrics
 from shared.codec import decode
 from shared.errors import DecodeError
 from shared.schema import (
+    ErrorEvent,
     Odometry,
     Pose,
     RecordingSaved,
@@ -22,11 +23,13 @@ from shared.schema import (
     TrialRecord,
 )
 
+PARSER_ERRORS = f"{keys.ERROR}/parser"  # a refused instruction: the trial never starts
 WATCHED = {
     keys.ODOM: Odometry,
     keys.TRIAL_END: TrialEnd,
     keys.SNAPSHOT: SensorSnapshot,
     keys.RECORDING: RecordingSaved,
+    PARSER_ERRORS: ErrorEvent,
 }
 
 
@@ -57,6 +60,7 @@ class TrialWatch:
     snapshot: SensorSnapshot | None = None
     recording: RecordingSaved | None = None
     errors: list[str] = field(default_factory=list)
+    refused: str = ""  # why the parser refused this trial's instruction ("" = it did not)
 
     def on_sample(self, key_expr: str, payload: bytes) -> None:
         """Keep what belongs to this trial (undecodable samples are noted, not fatal)."""
@@ -80,12 +84,15 @@ class TrialWatch:
             self.end = self.end or msg
         elif isinstance(msg, SensorSnapshot):
             self.snapshot = msg
+        elif isinstance(msg, ErrorEvent):
+            self.refused = self.refused or f"{msg.error}: {msg.detail}"
         else:
             self.recording = msg
 
     @property
     def done(self) -> bool:
-        return self.snapshot is not None
+        """The outcome is in: the final snapshot, or the parser's refusal (no trial runs)."""
+        return self.snapshot is not None or bool(self.refused)
 
     def last_tick(self) -> int | None:
         return max((o.tick for o in self.odom), default=None)
@@ -104,6 +111,8 @@ class TrialWatch:
         else:
             status, success, in_view = Status.ABORTED, False, []
             message = lost or "no outcome"
+            if self.refused:
+                message = f"the parser refused the instruction ({self.refused})"
             last = odom[-1] if odom else None
             pose = Pose(
                 x_m=last.x_m if last else 0.0,

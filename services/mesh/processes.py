@@ -12,10 +12,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from shared.graph import Graph, load_graph
+from shared.paths import run_dir
 from shared.world import DEFAULT_WORLD
 
 REPO = Path(__file__).resolve().parents[2]
-DEFAULT_RUN_DIR = REPO / ".run"
+DEFAULT_RUN_DIR = run_dir()  # .run/ of a checkout; $FETCH_RUN_DIR; see shared/paths.py
 
 
 @dataclass(frozen=True, kw_only=True)
