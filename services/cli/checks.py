@@ -121,26 +121,31 @@ def homes_folders(homes: str, flag: str = "--homes") -> str:
 
 
 def writable_folder(path: str | Path, flag: str = "--out") -> Path:
-    """Create ``path`` if needed and prove a file can be written in it, or a CliError."""
-    p = Path(path).expanduser()
+    """``path`` made absolute once a file could be written in it (or, when it does not exist
+    yet, in the nearest folder above it that does); creates nothing. A CliError otherwise."""
+    p = Path(path).expanduser().absolute()
+    probe = p
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
     try:
-        p.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile(dir=p, prefix=".write-check-"):
+        if not probe.is_dir():
+            raise NotADirectoryError(errno.ENOTDIR, "Not a directory", str(probe))
+        with tempfile.NamedTemporaryFile(dir=probe, prefix=".write-check-"):
             pass
     except OSError as exc:
         reason = exc.strerror or type(exc).__name__
         raise CliError(
             f"cannot write to {p} ({reason}): choose a folder you can write to with {flag}"
         ) from None
-    return p.resolve()
+    return p
 
 
 def writable_file(path: str | Path, flag: str = "--out") -> Path:
     p = Path(path).expanduser()
-    writable_folder(p.parent if str(p.parent) else Path("."), flag)
     if p.is_dir():
         raise CliError(f"{p} is a folder: give a file name with {flag}")
-    return p.resolve()
+    writable_folder(p.parent, flag)
+    return p.absolute()
 
 
 def load_worlds(world: str | Path, homes: str) -> Worlds:

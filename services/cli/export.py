@@ -31,6 +31,8 @@ def export(recording: Path, out: Path | None, streams: Sequence[str] | None = No
             f"cannot read the recording {recording} ({type(exc).__name__}): give an .rrd file"
             " the recorder wrote"
         ) from None
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
     sink = sys.stdout if out is None else open(out, "w", encoding="utf-8")  # noqa: SIM115
     try:
         for s in samples:

@@ -11,6 +11,8 @@ import argparse
 import sys
 from pathlib import Path
 
+import zenoh
+
 from services.cli import checks
 from services.cli.checks import CliError
 from shared.errors import FetchError
@@ -218,10 +220,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
         return 130
-    except Exception as exc:
-        if type(exc).__module__ != "zenoh":  # a bug, not a user's mistake: show it whole
-            raise
-        # the router went away in the middle of a command
+    except zenoh.ZError as exc:  # the router went away in the middle of a command
         print(
             f"{PROG}: error: zenoh: {checks.zenoh_reason(exc)}: is the router still up?"
             " ('make status')",

@@ -70,10 +70,10 @@ def test_replay_with_no_router_says_start_the_mesh(env, tmp_path):
     one_line_error(run(["replay", str(rec), "--router", unreachable()], env), "cannot reach")
 
 
-def test_make_fetch_with_no_mesh_is_one_line_from_the_command(env):
-    port = str(free_port())
+def test_make_fetch_with_no_mesh_is_one_line_from_the_command(env, tmp_path):
+    port, out = str(free_port()), tmp_path / "fetch-out"
     done = subprocess.run(
-        ["make", "-s", "-C", str(REPO), "fetch", f"PORT={port}", "TEXT=the fork"],
+        ["make", "-s", "-C", str(REPO), "fetch", f"PORT={port}", "TEXT=the fork", f"OUT={out}"],
         env=env,
         capture_output=True,
         text=True,
@@ -82,6 +82,7 @@ def test_make_fetch_with_no_mesh_is_one_line_from_the_command(env):
     assert done.returncode != 0 and "Traceback" not in done.stderr
     ours = [ln for ln in done.stderr.splitlines() if ln.startswith("fetch-robot")]
     assert len(ours) == 1 and f"127.0.0.1:{port}" in ours[0] and "make up" in ours[0]
+    assert not out.exists()  # a refused command changes nothing
 
 
 # --- port busy -----------------------------------------------------------------------------

@@ -14,8 +14,10 @@ from pathlib import Path
 import pytest
 import yaml
 
+from shared.bus import open_client
+from shared.codec import decode_any, to_dict
 from shared.world import DEFAULT_WORLD
-from tests.busutil import REPO, free_port, wait_for
+from tests.busutil import REPO, Collector, free_port, wait_for
 
 MUG = "um, the mug, it's uh on the night stand in the bedroom"
 ZENOH = Path(sys.executable).parent / "zenoh"
@@ -101,6 +103,20 @@ def test_make_fetch_reports_the_outcome_and_export_reads_its_recording(mesh):
     assert snapshot["status"] == "succeeded" and snapshot["png"].endswith(" bytes>")
     assert [line["seq"] for line in lines] == sorted(line["seq"] for line in lines)
     assert f"{len(lines)} messages" in exported.stdout
+
+    # and replay publishes its samples again (a stream only the recorder reads)
+    behaviour = by_key["fetch/robot1/behaviour"]
+    session = open_client(router=f"tcp/127.0.0.1:{mesh['port']}")
+    try:
+        seen = Collector(session, "fetch/robot1/behaviour")
+        args = ["replay", str(recording), "--speed", "0", "--only-stream", "behaviour"]
+        replayed = cli(*args, env=mesh["env"])
+        assert replayed.returncode == 0, replayed.stderr
+        assert wait_for(lambda: len(seen.samples) == len(behaviour), timeout=10)
+        assert [to_dict(decode_any(p)) for _, p in seen.samples] == behaviour
+        seen.close()
+    finally:
+        session.close()
 
 
 def test_make_fetch_exits_non_zero_when_the_fetch_fails(mesh):

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import socket
+from pathlib import Path
 
 import pytest
 
 from services.cli import checks
 from services.cli.checks import CliError
+from services.experiment.__main__ import default_out
 from shared import paths
 
 
@@ -29,8 +31,9 @@ def test_zenoh_reason_drops_the_rust_source_location():
     assert checks.zenoh_reason(exc) == "Unable to connect to any of [Single(tcp/127.0.0.1:1)]!"
 
 
-def test_writable_folder_creates_it_and_refuses_one_under_a_file(tmp_path):
-    assert checks.writable_folder(tmp_path / "a" / "b").is_dir()
+def test_writable_folder_creates_nothing_and_refuses_one_under_a_file(tmp_path):
+    assert checks.writable_folder(tmp_path / "a" / "b") == tmp_path / "a" / "b"
+    assert not (tmp_path / "a").exists() and not list(tmp_path.iterdir())
     (tmp_path / "f").write_text("")
     with pytest.raises(CliError, match="cannot write to .* --out"):
         checks.writable_folder(tmp_path / "f" / "out")
@@ -57,3 +60,11 @@ def test_the_mesh_info_falls_back_to_the_defaults_without_a_pid_file(tmp_path, m
         "/w/home.yaml",
         "mug",
     )
+
+
+def test_each_kind_of_run_has_its_own_output_folder():
+    assert default_out(checks.DEFAULT_CORPUS) == Path("results/experiment")
+    assert default_out(Path("scenarios/examples/heldout_test.jsonl")) == Path(
+        "results/heldout_test"
+    )
+    assert default_out(None) == Path("results/fetch")
