@@ -29,6 +29,7 @@ import threading
 import time
 from pathlib import Path
 
+import zenoh
 from tqdm import tqdm
 
 from services.experiment import plots, report
@@ -357,6 +358,14 @@ def main(argv: list[str] | None = None) -> int:
                 f"{mode}: {ok}/{len(records)} succeeded in {wall:.1f} s wall; "
                 f"report {out_dir / 'report.md'}"
             )
+    except zenoh.ZError as exc:  # no router at --router, or it went away: one line
+        reason = str(exc).split("  at /", 1)[0]
+        print(
+            f"error: Zenoh router {router}: {reason} (start the mesh with 'make up' or leave"
+            " out --router to run on an embedded one)",
+            file=sys.stderr,
+        )
+        return 1
     finally:
         if launcher is not None:
             launcher.stop()

@@ -60,6 +60,13 @@ def test_fetch_with_no_router_says_start_the_mesh(env):
     assert ".rs:" not in line  # no Rust source location
 
 
+def test_the_experiment_module_with_no_router_is_one_line(env, tmp_path):
+    router = unreachable()
+    args = ["--text", "the fork", "--router", router, "--out", str(tmp_path / "o")]
+    line = one_line_error(run(args, env, module="services.experiment"), router, "make up")
+    assert ".rs:" not in line
+
+
 def test_status_with_no_router_says_start_the_mesh(env):
     one_line_error(run(["mesh", "status", "--router", unreachable()], env), "make up")
 
