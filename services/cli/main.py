@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import NoReturn
 
 import zenoh
 
@@ -24,11 +25,11 @@ PROG = "fetch-robot"
 class Parser(argparse.ArgumentParser):
     """argparse, with a usage error as one line that points at --help."""
 
-    def error(self, message: str):  # noqa: D401 - argparse's hook
+    def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
-def _mesh_parsers(sub) -> None:
+def _mesh_parsers(sub: argparse._SubParsersAction) -> None:
     mesh = sub.add_parser("mesh", help="the router and the services in the background")
     msub = mesh.add_subparsers(dest="mesh_cmd", required=True, parser_class=Parser)
     up = msub.add_parser("up", help="start the router and the six services (make up)")
@@ -66,6 +67,8 @@ def build_parser() -> Parser:
         "experiment",
         help="trials of a corpus (or --text) through the mesh; any flag of\n"
         "'python -m services.experiment' is passed on",
+        epilog="Other flags go to 'python -m services.experiment': --mode paper|verified|both,"
+        " --robots N, --in-process, --no-progress, --trial-timeout-s S.",
     )
     e.add_argument("--corpus", default=None, help="JSONL descriptions (default: the paper's)")
     e.add_argument("--text", default=None, help="one description instead of a corpus")
@@ -75,7 +78,12 @@ def build_parser() -> Parser:
     e.add_argument("--out", default=None, help="output folder (default: one per corpus)")
     e.add_argument("--router", default=None, help="use a running mesh instead of its own")
 
-    r = sub.add_parser("replay", help="publish a recording's samples again (flags: --speed ...)")
+    r = sub.add_parser(
+        "replay",
+        help="publish a recording's samples again (flags: --speed ...)",
+        epilog="Other flags go to 'python -m services.recorder.replay': --speed X (0: at once),"
+        " --only-stream STREAM ...",
+    )
     r.add_argument("file", help="a recording (.rrd)")
     r.add_argument("--router", default=None, help="default: the running mesh's router")
 
@@ -92,7 +100,7 @@ def _pid_file() -> Path:
     return DEFAULT_RUN_DIR / "mesh.json"
 
 
-def cmd_mesh(args, extra: list[str]) -> int:
+def cmd_mesh(args: argparse.Namespace, extra: list[str]) -> int:
     from services.mesh.__main__ import main as mesh_main
 
     pid_file = _pid_file()
@@ -128,7 +136,7 @@ def cmd_mesh(args, extra: list[str]) -> int:
     return mesh_main([args.mesh_cmd])
 
 
-def cmd_fetch(args, extra: list[str]) -> int:
+def cmd_fetch(args: argparse.Namespace, extra: list[str]) -> int:
     from services.experiment.__main__ import main as experiment_main
 
     if args.mode not in MODES:
@@ -153,7 +161,7 @@ def cmd_fetch(args, extra: list[str]) -> int:
     return experiment_main(argv)
 
 
-def cmd_experiment(args, extra: list[str]) -> int:
+def cmd_experiment(args: argparse.Namespace, extra: list[str]) -> int:
     from services.experiment.__main__ import default_out
     from services.experiment.__main__ import main as experiment_main
 
@@ -177,7 +185,7 @@ def cmd_experiment(args, extra: list[str]) -> int:
     return experiment_main(argv + extra)
 
 
-def cmd_replay(args, extra: list[str]) -> int:
+def cmd_replay(args: argparse.Namespace, extra: list[str]) -> int:
     from services.recorder.replay import main as replay_main
 
     rec = checks.readable_file(args.file, "recording", "the FILE argument (make replay FILE=)")
@@ -186,7 +194,7 @@ def cmd_replay(args, extra: list[str]) -> int:
     return replay_main([str(rec), "--router", router, *extra])
 
 
-def cmd_export(args, extra: list[str]) -> int:
+def cmd_export(args: argparse.Namespace, extra: list[str]) -> int:
     from services.cli.export import export
 
     rec = checks.readable_file(args.file, "recording", "the FILE argument")
