@@ -40,27 +40,46 @@ ROS2_ROBOT ?= $(ROBOT)
 up ros2: export FETCH_ROS2_KEY_FORM = $(ROS2_KEYS)
 up ros2: export FETCH_ROS2_NAMESPACE = $(ROS2_NAMESPACE)
 up ros2: export FETCH_ROS2_ROBOT = $(ROS2_ROBOT)
+MODE ?= paper
+# the fetch-robot command (docs/cli.md), run from the checkout's .venv
+CLI := $(PY) -m services.cli
+# --router and --scenario only when given (make fetch PORT=... / SCENARIO=...); else the
+# running mesh's own
+ROUTER_ARG = $(if $(filter command line environment,$(origin ROUTER) $(origin PORT)),--router $(ROUTER))
+SCENARIO_ARG = $(if $(filter command line environment,$(origin SCENARIO)),--scenario "$(SCENARIO)")
+OUT_ARG = $(if $(OUT),--out "$(OUT)")
 BUS = $(if $(ZENOH_CONFIG),--zenoh-config $(ZENOH_CONFIG),--router $(ROUTER))
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client $(if $(ZENOH_CONFIG),--config $(ZENOH_CONFIG),$(ZENOH_CLI_CONFIG) --cfg 'connect/endpoints:["$(ROUTER)"]') --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay ros2 rosbag demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs
+.PHONY: help setup test lint format up down status logs fetch put replay ros2 rosbag demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs
 
+## setup: create .venv from the locks (runtime + development) and install the package in it
 setup: $(STAMP)
 
-$(STAMP): requirements.lock pyproject.toml
+# The development lock includes the runtime one; the package itself (the fetch-robot command
+# and the zenoh CLI's msgpack codec) is installed editable, without touching the network.
+$(STAMP): requirements.lock requirements-dev.lock pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements-dev.lock
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	$(VENV)/bin/rerun analytics disable >/dev/null
 	touch $(STAMP)
 
+## help: list the targets
+help:
+	@sed -n 's/^## //p' $(MAKEFILE_LIST)
+
+## test: every test (unit, real router + service processes, whole fetches)
 test: $(STAMP)
 	$(PY) -m pytest -q
 
+## lint: ruff check and ruff format --check
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
 
+## format: ruff format and ruff check --fix
 format: $(STAMP)
 	$(VENV)/bin/ruff format .
 	$(VENV)/bin/ruff check --fix .
@@ -72,42 +91,54 @@ format: $(STAMP)
 # simulator, the node that drives a ROS 2 robot. ROS2_KEYS=ros2dds|rmw_zenoh,
 # ROS2_NAMESPACE=<ns>, ROS_DOMAIN_ID=<id>, ROS2_ROBOT=<robot id>.
 ROS2_UP = $(if $(filter robot,$(ROS2)),--with ros2_robot --without simulator,$(if $(ROS2),--with ros2))
+## up: start the mesh in the background (PORT=7447 WORLD=... HOMES=... SCENARIO=fork;
+##     SERVICES=, ROUTER_CONFIG=, ZENOH_CONFIG= (docs/hosts.md), SECURE=1, ROS2=1|robot)
 up: $(STAMP) $(UP_NEEDS)
-	$(PY) -m services.mesh up $(BUS) --port $(PORT) $(if $(SERVICES),--only "$(SERVICES)") \
+	$(CLI) mesh up $(BUS) --port $(PORT) $(if $(SERVICES),--only "$(SERVICES)") \
 	  $(if $(ROUTER_CONFIG),--router-config $(ROUTER_CONFIG)) \
 	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(UP_SECURE) $(ROS2_UP)
 
+## down: stop the mesh
 down: $(STAMP)
-	$(PY) -m services.mesh down
+	$(CLI) mesh down
 
+## status: the mesh's router, home and scenario, and which services are alive
 status: $(STAMP)
-	$(PY) -m services.mesh status $(BUS) $(STATUS_SECURE)
+	$(CLI) mesh status $(if $(ZENOH_CONFIG),--zenoh-config $(ZENOH_CONFIG),$(ROUTER_ARG)) $(STATUS_SECURE)
 
-# Development certificates, passwords and client files of the secure profile (kept when
-# they exist; CLI_USERS="ann bob" names the people who may send instructions).
+## certs: development certificates, passwords and client files of the secure profile (kept
+##        when they exist; CLI_USERS="ann bob" names the people who may send instructions)
 certs: $(STAMP)
 	$(PY) -m shared.secure create $(SECURE_DIR) --port $(PORT) $(foreach u,$(CLI_USERS),--cli-user $(u))
 
+## logs: the last lines of every service log
 logs: $(STAMP)
-	$(PY) -m services.mesh logs
+	$(CLI) mesh logs
 
-# Publish a description with the real zenoh command-line tool (plain UTF-8 is accepted).
+## fetch: one fetch on the running mesh; prints the outcome, exits 0 only on success
+##        (TEXT="..." SCENARIO=... MODE=paper|verified OUT=results/fetch)
 fetch: $(STAMP)
+	$(CLI) fetch "$(TEXT)" $(SCENARIO_ARG) --mode $(MODE) $(ROUTER_ARG) $(OUT_ARG) $(EXP_SECURE)
+
+## put: publish TEXT as plain text with the real zenoh CLI (runs the mesh's scenario)
+put: $(STAMP)
 	$(ZENOH_CLI) put -k fetch/$(ROBOT)/instruction -v "$(TEXT)"
 
-# Publish a recording's raw samples again, in their original order, into the Zenoh namespace
-# NAMESPACE (live services do not hear it), recorded again into REPLAY_OUT (docs/replay.md).
+## replay: publish a recording's raw samples again, in order, into the Zenoh namespace
+##         NAMESPACE (live services do not hear it), recorded again into REPLAY_OUT
+##         (FILE=x.rrd SPEED=1.0; docs/replay.md)
 replay: $(STAMP)
 	@test -n "$(FILE)" || (echo "usage: make replay FILE=recording.rrd [SPEED=1.0]" && false)
-	$(PY) -m services.recorder.replay "$(FILE)" --speed $(SPEED) $(BUS) \
+	$(CLI) replay "$(FILE)" --speed $(SPEED) $(ROUTER_ARG) \
 	  --namespace "$(NAMESPACE)" --record $(REPLAY_OUT) --world $(WORLD) --homes $(HOMES)
 
-# The ROS 2 bridge in the foreground, beside a mesh that is up (same variables as make up;
-# ROS2=robot: the robot role, with a mesh started without its simulator).
+## ros2: the ROS 2 bridge in the foreground, beside a mesh that is up (ROS2=robot: the robot
+##       role, with a mesh started without its simulator; docs/ros2.md)
 ros2: $(STAMP)
 	$(PY) -m services.ros2 --router $(ROUTER) $(if $(filter robot,$(ROS2)),--role robot)
 
-# A recording as a ROS 2 bag (/cmd_vel, /odom, /instruction); STORAGE=mcap for one .mcap file.
+## rosbag: a recording as a ROS 2 bag (/cmd_vel, /odom, /instruction)
+##         (FILE=x.rrd OUT=<new dir> STORAGE=sqlite3|mcap)
 STORAGE ?= sqlite3
 rosbag: $(STAMP)
 	@test -n "$(FILE)" -a -n "$(OUT)" || (echo "usage: make rosbag FILE=recording.rrd OUT=<new dir> [STORAGE=sqlite3|mcap]" && false)
@@ -115,22 +146,27 @@ rosbag: $(STAMP)
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
 ROBOTS ?= 1
+## experiment: the paper's experiment through the mesh, both modes (ROBOTS=1) -> results/experiment
 experiment: $(STAMP) $(UP_NEEDS)
-	$(PY) -m services.experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment $(EXP_SECURE)
+	$(CLI) experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment $(EXP_SECURE)
 
-# One fetch trial through the mesh: outcome, recording, record appended to results/demo.
+## demo: one fetch on its own embedded mesh (TEXT=... SCENARIO=...) -> results/demo
 demo: $(STAMP) $(UP_NEEDS)
-	$(PY) -m services.experiment --text "$(TEXT)" --scenario $(SCENARIO) --world $(WORLD) --out results/demo $(EXP_SECURE)
+	$(CLI) experiment --text "$(TEXT)" --scenario $(SCENARIO) --world $(WORLD) --out results/demo $(EXP_SECURE)
 
+## bench: timing figures (not a test)
 bench: $(STAMP)
 	$(PY) -m bench
 
+## clean: remove .run, results and caches
 clean:
-	rm -rf .run results .pytest_cache .ruff_cache
+	rm -rf .run results .pytest_cache .ruff_cache build *.egg-info
 
+## eval-parser: chunk scores of the parser on the corpora
 eval-parser: $(STAMP)
 	$(PY) -m services.parser.evaluation
 
+## eval-reasoner: grounding scores of the reasoner with perfect perception
 eval-reasoner: $(STAMP)
 	$(PY) -m services.experiment.grounding_eval
 
@@ -138,6 +174,7 @@ eval-reasoner: $(STAMP)
 # one process), in the paper's home and every home a record names.
 NATURAL ?= $(wildcard scenarios/examples/*.jsonl scenarios/examples/homes/*.jsonl)
 EVERY_HOME = scenarios/homes:scenarios/homes/generated:scenarios/homes/heldout:scenarios/homes/heldout/generated
+## eval-natural: whole fetches on the natural descriptions (in one process)
 eval-natural: $(STAMP)
 	@for f in $(NATURAL); do \
 	  echo "== $$f"; \
@@ -150,10 +187,12 @@ eval-natural: $(STAMP)
 # mesh, both modes: results/homes/report.md and success_per_home.png.
 # LIMIT: about this many template descriptions per home (0: all of them).
 LIMIT ?= 20
+## eval-homes: whole fetches in many homes (LIMIT=20) -> results/homes
 eval-homes: $(STAMP)
 	$(PY) -m services.experiment.homes_eval --homes $(HOMES) --limit $(LIMIT) --out results/homes
 
 # The README's key table and docs/protocol.md, from deploy/graph.yaml.
+## docs: regenerate the key tables from deploy/graph.yaml
 docs: $(STAMP)
 	$(PY) -m shared.graph_docs
 	$(PY) -m shared.secure deploy

@@ -25,10 +25,12 @@ import os
 import queue
 import socket
 import sys
+import tempfile
 import threading
 import time
 from pathlib import Path
 
+import zenoh
 from tqdm import tqdm
 
 from services.experiment import plots, report
@@ -66,6 +68,16 @@ def secure_endpoint(profile_dir: Path, port: int) -> tuple[str, dict[str, dict[s
     endpoint, env, config = secure_mesh(SecureProfile(profile_dir), port, names)
     os.environ[ENV_ZENOH_CONFIG] = config
     return endpoint, env
+
+
+def default_out(corpus: Path | None) -> Path:
+    """Where a run writes when no ``--out`` is given: each kind of run its own folder, so an
+    example command never overwrites the paper's experiment (``results/experiment``)."""
+    if corpus is None:
+        return Path("results/fetch")
+    if corpus.name == "fetch_corpus.jsonl":
+        return Path("results/experiment")
+    return Path("results") / corpus.stem
 
 
 def load_corpus(path: Path, mode: str, worlds: Worlds) -> list[TrialRequest]:
@@ -211,7 +223,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--corpus", type=Path, default=None, help="JSONL file of trials")
     p.add_argument("--mode", choices=("paper", "verified", "both"), default="paper")
     p.add_argument("--robots", type=int, default=1, help="robots running at once")
-    p.add_argument("--out", type=Path, default=Path("results/experiment"))
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="output folder (default: results/experiment for the paper's corpus, "
+        "results/<corpus name> for another, results/fetch for --text)",
+    )
     p.add_argument("--router", default=None, help="use a running mesh at this endpoint")
     p.add_argument("--world", type=Path, default=DEFAULT_WORLD, help="the default home")
     p.add_argument(
@@ -270,7 +288,17 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
 
-    args.out.mkdir(parents=True, exist_ok=True)
+    args.out = args.out or default_out(args.corpus)
+    try:
+        args.out.mkdir(parents=True, exist_ok=True)
+        tempfile.NamedTemporaryFile(dir=args.out, prefix=".write-check-").close()
+    except OSError as exc:
+        print(
+            f"error: cannot write to {args.out} ({exc.strerror or exc}): choose a folder you"
+            " can write to with --out",
+            file=sys.stderr,
+        )
+        return 2
     launcher, router = None, args.router
     if router is None and not args.in_process:
         router, env = free_endpoint(), None
@@ -355,6 +383,14 @@ def main(argv: list[str] | None = None) -> int:
                 f"{mode}: {ok}/{len(records)} succeeded in {wall:.1f} s wall; "
                 f"report {out_dir / 'report.md'}"
             )
+    except zenoh.ZError as exc:  # no router at --router, or it went away: one line
+        reason = str(exc).split("  at /", 1)[0]
+        print(
+            f"error: Zenoh router {router}: {reason} (start the mesh with 'make up' or leave"
+            " out --router to run on an embedded one)",
+            file=sys.stderr,
+        )
+        return 1
     finally:
         if launcher is not None:
             launcher.stop()
