@@ -59,3 +59,27 @@ def test_the_heldout_generated_homes_are_the_generators_seed_2(tmp_path):
 @pytest.mark.parametrize("path", GENERATED, ids=lambda p: p.stem)
 def test_heldout_generated_home_is_sane(path: Path):
     assert problems(load_world(path)) == []
+
+
+GENERATED3 = sorted((HELDOUT / "generated3").glob("*.yaml"))
+
+
+def test_the_second_heldout_generated_set_is_the_generators_seed_3(tmp_path):
+    """A second set kept apart, drawn with a seed no other set uses, and drawn again the same."""
+    from scenarios.homes.generate import main
+
+    assert len(GENERATED3) == 4
+    assert main(["--seed", "3", "--count", "4", "--out", str(tmp_path)]) == 0
+    for p in GENERATED3:
+        assert (tmp_path / p.name).read_text() == p.read_text(), p.name
+        assert p.with_suffix(".png").is_file(), f"{p.name} has no picture"
+    others = {
+        p.stem for p in (*GENERATED, *(ROOT / "scenarios" / "homes" / "generated").glob("*.yaml"))
+    }
+    assert not others & {p.stem for p in GENERATED3}
+
+
+@pytest.mark.parametrize("path", GENERATED3, ids=lambda p: p.stem)
+def test_second_heldout_generated_home_is_sane(path: Path):
+    # as drawn: the generator's own checks (an object may be seen from only a few places)
+    assert problems(load_world(path)) == []
