@@ -7,6 +7,7 @@ STAMP := $(VENV)/.installed
 PORT ?= 7447
 ROUTER ?= tcp/127.0.0.1:$(PORT)
 ROBOT ?= robot1
+ROBOTS ?= 1
 SCENARIO ?= fork
 WORLD ?= scenarios/two_room_home.yaml
 HOMES ?= scenarios/homes:scenarios/homes/generated
@@ -16,7 +17,7 @@ export FETCH_ROUTER := $(ROUTER)
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client --cfg 'connect/endpoints:["$(ROUTER)"]' --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
+.PHONY: setup test lint format up down status logs fetch replay demo experiment bench chaos clean eval-parser eval-reasoner eval-natural eval-homes docs
 
 setup: $(STAMP)
 
@@ -40,8 +41,9 @@ format: $(STAMP)
 # --- the service mesh (router + six services), in the background ---------------------
 # The mesh runs trials in any home of WORLD and HOMES; a plain-text instruction (the zenoh CLI)
 # runs SCENARIO of WORLD.
+# ROBOTS: the robots the mesh serves, N (robot1..robotN) or names joined with ','.
 up: $(STAMP)
-	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO)
+	$(PY) -m services.mesh up --port $(PORT) --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) --robots $(ROBOTS)
 
 down: $(STAMP)
 	$(PY) -m services.mesh down
@@ -62,7 +64,6 @@ replay: $(STAMP)
 	$(PY) -m services.recorder.replay "$(FILE)" --speed $(SPEED) --router $(ROUTER)
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
-ROBOTS ?= 1
 experiment: $(STAMP)
 	$(PY) -m services.experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment
 
@@ -72,6 +73,13 @@ demo: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m bench
+
+# kill -9 of every service in turn during a 40-trial run against a supervised mesh (make up's):
+# restarts, aborted, retried and lost records (docs/faults.md). CHAOS_PORT: the mesh's port.
+CHAOS_PORT ?= 7450
+TRIALS ?= 40
+chaos: $(STAMP)
+	$(PY) -m services.experiment.chaos --trials $(TRIALS) --port $(CHAOS_PORT) --out results/chaos
 
 clean:
 	rm -rf .run results .pytest_cache .ruff_cache

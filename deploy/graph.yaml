@@ -10,7 +10,8 @@
 # Streams are the part of the key after `fetch/<robot>/`. `"**"` means every sample of every
 # robot, undecoded (the recorder). Placeholders in `args`: {router} the router endpoint,
 # {world} the default home's world file, {homes} a folder of further world files,
-# {scenario} the default scenario, {recordings} the recording folder.
+# {scenario} the default scenario, {recordings} the recording folder, {robots} the robots the
+# mesh serves ("robot1,robot2", "4" for robot1..robot4, "" for any robot).
 format: fetch-graph/1
 
 router:
@@ -23,9 +24,10 @@ nodes:
     module: services.parser
     node: services.parser.node:ParserNode
     launch: true
-    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--scenario", "{scenario}"]
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--scenario", "{scenario}", "--robots", "{robots}"]
     inputs:
       instruction: Instruction  # or plain UTF-8 text (the zenoh CLI)
+      trial/end: TrialEnd  # the robot is free again
     outputs:
       trial/start: TrialStart
       chunks: ChunkTree
@@ -35,7 +37,7 @@ nodes:
     module: services.reasoner
     node: services.reasoner.node:ReasonerNode
     launch: true
-    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}"]
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--robots", "{robots}"]
     inputs:
       chunks: ChunkTree
     outputs:
@@ -48,11 +50,12 @@ nodes:
     module: services.planner
     node: services.planner.node:PlannerNode
     launch: true
-    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}"]
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--robots", "{robots}"]
     inputs:
       trial/start: TrialStart
       rdt: RdtChain
       percepts: Percepts
+      trial/end: TrialEnd  # ended elsewhere (timeout, runner, supervisor)
     outputs:
       cmd_vel: VelocityCommand
       behaviour: BehaviourState
@@ -65,7 +68,7 @@ nodes:
     module: services.simulator
     node: services.simulator.node:SimulatorNode
     launch: true
-    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}"]
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--robots", "{robots}"]
     inputs:
       trial/start: TrialStart
       cmd_vel: VelocityCommand
@@ -79,7 +82,7 @@ nodes:
     module: services.perception
     node: services.perception.node:PerceptionNode
     launch: true
-    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}"]
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--robots", "{robots}"]
     inputs:
       trial/start: TrialStart
       odom: Odometry
@@ -93,7 +96,7 @@ nodes:
     module: services.recorder
     node: services.recorder.node:RecorderNode
     launch: true
-    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--out-dir", "{recordings}"]
+    args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--out-dir", "{recordings}", "--robots", "{robots}"]
     inputs:
       "**": raw
     outputs:
@@ -108,10 +111,24 @@ nodes:
       trial/end: TrialEnd
       trial/snapshot: SensorSnapshot
       recording: RecordingSaved
+      error/parser: ErrorEvent  # an instruction refused (the robot is busy)
     outputs:
       instruction: Instruction
       trial/record: TrialRecord
       trial/end: TrialEnd  # ends a stalled trial (aborted)
+
+  - id: supervisor
+    about: "the mesh's supervisor (`make up`, the runner): restarts a service that dies, ends its trials aborted"
+    module: services.mesh
+    node: services.mesh.supervisor_node:SupervisorNode
+    launch: false
+    inputs:
+      instruction: Instruction
+      trial/start: TrialStart
+      odom: Odometry
+      trial/end: TrialEnd
+    outputs:
+      trial/end: TrialEnd  # aborted, naming the service that died
 
   - id: cli
     about: "a person with the `zenoh` command-line tool (`make fetch`), plain text or msgpack"

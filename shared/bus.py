@@ -14,6 +14,8 @@ import argparse
 import json
 import logging
 import os
+import threading
+import time
 
 import zenoh
 
@@ -62,10 +64,48 @@ def make_config(
 
 
 def open_client(router: str | None = None, config_file: str | None = None) -> zenoh.Session:
-    """A client session connected to the router (see module docstring for the lookup)."""
+    """A client session connected to the router (see module docstring for the lookup);
+    raises ``zenoh.ZError`` at once when no router answers."""
     config_file = config_file or os.environ.get(ENV_ZENOH_CONFIG) or None
     connect = None if config_file and not router else [router_endpoint(router)]
     return zenoh.open(make_config("client", connect=connect, config_file=config_file))
+
+
+RETRY_S = 0.5  # how often a service tries a router that is not up yet
+
+
+def open_client_waiting(
+    router: str | None = None,
+    config_file: str | None = None,
+    stop: threading.Event | None = None,
+    name: str = "",
+) -> zenoh.Session | None:
+    """A client session, waiting for a router that is not up yet (one log line when it is
+    not, one when it is); None when ``stop`` is set first. Once open, Zenoh reconnects the
+    session by itself after a router restart, declarations included."""
+    endpoint = router_endpoint(router)
+    waited = 0.0
+    while True:
+        try:
+            session = open_client(router, config_file)
+        except zenoh.ZError as exc:
+            if waited == 0.0:
+                log.warning(
+                    "%s: router %s is not up yet (%s); waiting for it, retrying every %g s",
+                    name or "client",
+                    endpoint,
+                    str(exc).split(" at ")[0],
+                    RETRY_S,
+                )
+            waited += RETRY_S
+            if stop is not None and stop.wait(RETRY_S):
+                return None
+            if stop is None:
+                time.sleep(RETRY_S)
+            continue
+        if waited:
+            log.info("%s: router %s is up after %.1f s", name or "client", endpoint, waited)
+        return session
 
 
 def add_bus_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -80,7 +120,23 @@ def add_bus_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParse
         help=f"JSON5 Zenoh client configuration (default ${ENV_ZENOH_CONFIG})",
     )
     parser.add_argument("--log-level", default=os.environ.get("FETCH_LOG_LEVEL", "INFO"))
+    parser.add_argument(
+        "--robots",
+        type=_robots,
+        default=None,
+        help="the robots this mesh serves: names joined with ',', or N for robot1..robotN "
+        "(default: any robot); samples of any other robot are refused with an error event",
+    )
     return parser
+
+
+def _robots(spec: str) -> frozenset[str] | None:
+    from shared.bounds import robot_list  # bounds needs no Zenoh; keep the import light
+
+    try:
+        return robot_list(spec)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def setup_logging(level: str = "INFO") -> None:

@@ -2,7 +2,8 @@
 
 ``decode`` validates everything it returns: the payload must be msgpack, within the type's
 ``MAX_BYTES``, carry the expected ``schema`` name, and every field must be present with the
-declared type (nested dataclasses and lists included). Any violation raises
+declared type (nested dataclasses and lists included) and, for a number, inside its field's
+bound (finite, and within :mod:`shared.bounds`' limit for its unit). Any violation raises
 :class:`DecodeError`, naming the key and the field.
 """
 
@@ -18,6 +19,7 @@ from typing import Any, TypeVar
 
 import msgpack
 
+from shared import bounds
 from shared.errors import DecodeError
 from shared.schema import Instruction, Message
 
@@ -83,10 +85,16 @@ def _convert(value: Any, tp: Any, key: str, path: str) -> Any:
             raise DecodeError(key, path, f"expected a number, got {type(value).__name__}")
         if not math.isfinite(value):
             raise DecodeError(key, path, "number is not finite")
+        why = bounds.check_number(path, value)
+        if why:
+            raise DecodeError(key, path, why)
         return float(value)
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise DecodeError(key, path, f"expected an integer, got {type(value).__name__}")
+        why = bounds.check_number(path, value)
+        if why:
+            raise DecodeError(key, path, why)
         return value
     if tp in (str, bool, bytes):
         if not isinstance(value, tp):
@@ -124,7 +132,11 @@ def decode(payload: bytes, cls: type[T], key: str = "") -> T:
     schema = data.get("schema")
     if schema != cls.SCHEMA:
         raise DecodeError(key, "schema", f"expected '{cls.SCHEMA}', got {schema!r}")
-    return _build(cls, data, key)
+    msg = _build(cls, data, key)
+    field, why = bounds.message_problem(msg)
+    if why:
+        raise DecodeError(key, field, why)
+    return msg
 
 
 def _unpack(payload: bytes, cls: type[Message], key: str) -> Any:

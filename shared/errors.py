@@ -18,6 +18,9 @@
     ├── UndeclaredKey (ValueError)  a node published or subscribed to a stream the graph file
     │                               does not declare for it
     ├── DecodeError (ValueError)    a payload that is not a valid message for its key
+    │   └── OutOfBounds             a value a message may not mean (shared/bounds.py): a
+    │                               pose off the map, a footprint larger than the home, a
+    │                               robot the mesh does not serve, a stale trial or tick
     ├── QueryError (RuntimeError)   a bus query that got no valid reply in time
     ├── GroundingRefused            the reasoner answered a grounding query with a refusal
     │                               (a home or room it does not know)
@@ -109,6 +112,15 @@ class DecodeError(FetchError, ValueError):
         self.key, self.field, self.reason = key, field, reason
         where = f" field '{field}'" if field else ""
         super().__init__(f"bad payload on '{key}'{where}: {reason}")
+
+
+class OutOfBounds(DecodeError):
+    """A well-formed message whose value is out of bounds for the trial or the mesh (a pose
+    off the map, a footprint larger than the home, a robot the mesh does not serve, a trial
+    or tick that is not the running one's); names the field and the bound."""
+
+    def __init__(self, field: str, reason: str, key: str = "") -> None:
+        super().__init__(key, field, reason)
 
 
 class QueryError(FetchError, RuntimeError):

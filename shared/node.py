@@ -29,6 +29,9 @@ Out = tuple[str, Message]  # (stream, message)
 T = TypeVar("T", bound=Message)
 UNKNOWN_ROBOT = "unknown"
 MAX_DETAIL = 4000
+MAX_REPORTED = 256  # robot names refused and reported once each (then reported afresh)
+IDLE_S = 30.0  # wall time after which a node forgets a robot it has heard nothing of
+SWEEP_S = 1.0  # how often it looks (a timer of the Zenoh runtime)
 
 
 class Context(Protocol):
@@ -64,10 +67,59 @@ class Node:
     """Base of every node: its graph id, its bus context, and error events."""
 
     id = ""
+    # the robots of the mesh's configured list (None: any robot); set by the bus
+    served: frozenset[str] | None = None
 
     def __init__(self) -> None:
         self.ctx: Context | None = None
         self.log = logging.getLogger(f"fetch.{self.id}")
+        self.refused_robots: set[str] = set()
+        self.sweeps = 0  # idle sweeps so far (a wall-clock bus runs them every SWEEP_S)
+        self.last_heard: dict[str, int] = {}  # robot -> the sweep count when last heard of
+
+    # --- per-robot state and its idle time ---------------------------------------------------
+    def forget(self, robot: str) -> list[Out]:
+        """Free every piece of state held for ``robot`` (its trial is over or it went
+        idle); what it returns is sent. Nodes that keep per-robot state override it."""
+        return []
+
+    def keeps_robot_state(self) -> bool:
+        return type(self).forget is not Node.forget
+
+    def heard(self, robot: str) -> None:
+        self.last_heard[robot] = self.sweeps
+
+    def sweep(self, _now_s: float = 0.0) -> list[Out]:
+        """One idle sweep: forget every robot not heard of for ``IDLE_S``."""
+        self.sweeps += 1
+        limit = IDLE_S / SWEEP_S
+        out: list[Out] = []
+        for robot in [r for r, t in self.last_heard.items() if self.sweeps - t > limit]:
+            del self.last_heard[robot]
+            self.log.info("%s: idle for %g s, its state freed", robot, IDLE_S)
+            out += self.forget(robot)
+        return out
+
+    def admits(self, robot: str) -> bool:
+        return self.served is None or robot in self.served
+
+    def refuse_robot(self, robot: str, key_expr: str) -> list[Out]:
+        """An error event for the first sample of a robot outside the mesh's list."""
+        if robot in self.refused_robots:
+            return []
+        if len(self.refused_robots) >= MAX_REPORTED:
+            self.refused_robots.clear()
+        self.refused_robots.add(robot)
+        known = ", ".join(sorted(self.served or ()))
+        return [
+            self.error(
+                UNKNOWN_ROBOT,
+                key_expr,
+                "unknown_robot",
+                f"robot {robot!r} is not in the mesh's robot list ({known}); its samples "
+                "are ignored",
+            )
+        ]
 
     def attach(self, ctx: Context) -> None:
         self.ctx = ctx
@@ -132,7 +184,13 @@ def _decoder(cls: type[Message]) -> Callable[[bytes, str, str], Message]:
 def dispatch(spec: NodeSpec, node: Node, key_expr: str, payload: bytes) -> list[Out]:
     """Deliver one sample to ``node``; what it answers, or an error event. Never raises."""
     if ALL in spec.inputs:
-        return _call(node, key_expr, "", lambda: node.on_sample(key_expr, payload))
+        if node.served is not None:
+            try:
+                if keys.parse(key_expr)[0] not in node.served:
+                    return []  # a robot outside the mesh's list: not recorded
+            except ValueError:
+                pass
+        return call_handler(node, key_expr, "", lambda: node.on_sample(key_expr, payload))
     try:
         robot, stream = keys.parse(key_expr)
         keys.key(robot, stream)
@@ -140,6 +198,8 @@ def dispatch(spec: NodeSpec, node: Node, key_expr: str, payload: bytes) -> list[
         return [node.error("", key_expr, "bad_key", str(exc))]
     if stream not in spec.inputs:
         return []
+    if not node.admits(robot):
+        return node.refuse_robot(robot, key_expr)
     cls = spec.input_type(stream)
     try:
         msg = _decoder(cls)(payload, robot, key_expr)
@@ -156,12 +216,14 @@ def dispatch(spec: NodeSpec, node: Node, key_expr: str, payload: bytes) -> list[
             )
         ]
     handler = getattr(node, handler_name(stream))
-    return _call(node, key_expr, msg.trial, lambda: handler(msg), robot)
+    node.heard(robot)
+    return call_handler(node, key_expr, msg.trial, lambda: handler(msg), robot)
 
 
-def _call(
+def call_handler(
     node: Node, key_expr: str, trial: str, fn: Callable[[], Any], robot: str = ""
 ) -> list[Out]:
+    """``fn()``'s outputs, or an error event when it raises (never fatal)."""
     try:
         return list(fn() or [])
     except Exception as exc:  # a handler fault is reported, never fatal
@@ -173,6 +235,8 @@ def answer(spec: NodeSpec, node: Node, key_expr: str, payload: bytes) -> bytes:
     """The encoded reply of ``node`` to a query on ``key_expr``; raises on a bad request
     (:class:`DecodeError`) or a handler fault (the bus replies with the error)."""
     robot, stream = keys.parse(key_expr)
+    if not node.admits(robot):
+        raise DecodeError(key_expr, "robot", f"{robot!r} is not in the mesh's robot list")
     request_cls = TYPES[spec.queryables[stream][0]]
     request = decode(payload, request_cls, key_expr)
     if request.robot != robot:

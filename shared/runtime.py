@@ -10,6 +10,11 @@ from that one queue in arrival order and calls :func:`shared.node.dispatch`, so 
 handlers never run concurrently. A bad payload becomes an error event on
 ``fetch/<robot>/error/<node id>`` and the node keeps running. Every publisher uses BLOCK
 congestion control: in lock-step one lost sample would stall a trial.
+
+A process started before its router waits for it (one log line saying so); after a router
+restart Zenoh reconnects the session and restores its declarations, and the runtime logs
+the loss and the return. ``robots`` (the mesh's configured robot list) restricts the robots
+served: a sample of any other robot is refused with one error event per robot name.
 """
 
 from __future__ import annotations
@@ -24,12 +29,14 @@ from collections.abc import Callable
 import zenoh
 
 from shared import keys
-from shared.bus import open_client, router_endpoint
+from shared.bus import open_client_waiting, router_endpoint
 from shared.codec import decode, encode
 from shared.errors import DecodeError, QueryError
 from shared.graph import ALL, Graph, NodeSpec, load_graph
-from shared.node import BusContext, Node, answer, check_handlers, checked, dispatch
+from shared.node import SWEEP_S, BusContext, Node, answer, call_handler, check_handlers, checked, dispatch
 from shared.schema import Message
+
+ROUTER_CHECK_S = 0.5  # how often the runtime looks whether its router is still there
 
 Item = tuple[
     str, object
@@ -44,6 +51,7 @@ class Runtime:
         config_file: str | None = None,
         graph: Graph | None = None,
         name: str | None = None,
+        robots: frozenset[str] | None = None,
     ) -> None:
         graph = graph or load_graph()
         self.nodes: list[tuple[NodeSpec, Node]] = []
@@ -51,6 +59,8 @@ class Runtime:
             spec = graph.node(node.id)
             check_handlers(spec, node)
             node.attach(BusContext(spec, self.query))
+            if robots is not None:
+                node.served = robots
             self.nodes.append((spec, node))
         self.name = name or self.nodes[0][0].id
         self._router, self._config_file = router, config_file
@@ -123,17 +133,40 @@ class Runtime:
         self._stop.set()
         self._inbox.put(("stop", None))
 
+    def post(self, node: Node, fn: Callable[[], list]) -> None:
+        """Run ``fn()`` on the runtime's own thread, as a handler of ``node`` (another
+        thread's event, such as a supervisor's), and send what it returns."""
+        spec = next(s for s, n in self.nodes if n is node)
+        self._inbox.put(("call", (spec, node, fn)))
+
+    def connected(self) -> bool:
+        session = self.session
+        return session is not None and bool(list(session.info.routers_zid()))
+
+    def _watch_router(self, was: bool) -> bool:
+        now = self.connected()
+        if was and not now:
+            self.log.warning("lost the router %s; reconnecting", router_endpoint(self._router))
+        elif now and not was:
+            self.log.info("reconnected to the router %s", router_endpoint(self._router))
+        return now
+
     def run(self) -> None:
         """Open the session, declare everything, and serve until SIGTERM / SIGINT / stop()."""
         if threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGTERM, signal.SIGINT):
                 signal.signal(sig, lambda *_: self.stop())
-        self.session = open_client(self._router, self._config_file)
+        self.session = open_client_waiting(self._router, self._config_file, self._stop, self.name)
+        if self.session is None:  # stopped while waiting for the router
+            return
         declared: list = []
         timers = [
             [period, time.monotonic() + period, fn, spec, node]
             for spec, node in self.nodes
-            for period, fn in node.timers()
+            for period, fn in [
+                *node.timers(),
+                *([(SWEEP_S, node.sweep)] if node.keeps_robot_state() else []),
+            ]
         ]
         try:
             for spec, node in self.nodes:
@@ -152,10 +185,13 @@ class Runtime:
                 ", ".join(s.id for s, _ in self.nodes),
                 router_endpoint(self._router),
             )
+            linked, next_check = True, time.monotonic() + ROUTER_CHECK_S
             while not self._stop.is_set():
                 wait = self._run_timers(timers) if timers else 0.5
+                if time.monotonic() >= next_check:
+                    linked, next_check = self._watch_router(linked), time.monotonic() + 1.0
                 try:
-                    kind, item = self._inbox.get(timeout=wait)
+                    kind, item = self._inbox.get(timeout=min(wait, ROUTER_CHECK_S))
                 except queue.Empty:
                     continue
                 if kind == "sample":
@@ -163,6 +199,9 @@ class Runtime:
                     self._send(spec, node, dispatch(spec, node, key_expr, payload))
                 elif kind == "query":
                     self._answer(*item)
+                elif kind == "call":
+                    spec, node, fn = item
+                    self._send(spec, node, call_handler(node, f"call/{spec.id}", "", fn))
             for spec, node in self.nodes:
                 self._send(spec, node, node.close())
         finally:

@@ -352,6 +352,7 @@ class TrialRecord(Message):
     landmark: str = ""  # none / goal / path, when the corpus says
     frame_ambiguous: bool = False  # the corpus marks the description frame-ambiguous
     local_grounding: bool = False  # the planner grounded locally (the reasoner was down)
+    retried: bool = False  # the first run was aborted by a fault; this is the second
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -15,6 +15,9 @@ it has one) and then the verified mode (object named and confirmed by perception
 request names the scenario's object, or a record's ``object``, as a user asks "fetch my
 wallet" whether or not the description names it).
 ``--robots N`` runs N robots at once (the robot id namespaces the keys).
+The mesh it starts is supervised (``services/mesh/supervise.py``): a service that dies is
+restarted and its trial ends ``aborted``; ``--retries`` (default 1) runs an aborted trial
+again, and its record says ``retried``. Each description's id is recorded once.
 """
 
 from __future__ import annotations
@@ -37,6 +40,7 @@ from services.experiment.shortest import shortest_to_view_m
 from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import wait_alive
 from services.mesh.processes import Launcher
+from services.mesh.supervise import Supervisor
 from shared.bus import open_client
 from shared.codec import to_dict
 from shared.errors import CorpusError, UnknownId, WorldFileError
@@ -110,8 +114,11 @@ def run_trials(
     out_file: Path,
     timeout_s: float,
     progress: bool,
+    worlds: Worlds | None = None,
+    retries: int = 1,
 ) -> list[dict]:
-    """Run ``reqs`` on ``robots`` robots at once; every record is a flushed line."""
+    """Run ``reqs`` on ``robots`` robots at once; every record is a flushed line; an
+    aborted trial is run again up to ``retries`` times."""
     todo: queue.Queue[TrialRequest] = queue.Queue()
     for r in reqs:
         todo.put(r)
@@ -123,17 +130,17 @@ def run_trials(
         with open(out_file, "a", encoding="utf-8") as out:
 
             def worker(robot: str) -> None:
-                client = MeshClient(session, robot, default_world)
+                client = MeshClient(session, robot, default_world, worlds)
                 try:
                     while True:
                         try:
                             req = todo.get_nowait()
                         except queue.Empty:
                             return
-                        rec = client.run(req, timeout_s=timeout_s)
+                        rec = client.run_retrying(req, retries, timeout_s=timeout_s)
                         line = record_line(rec)
                         with lock:
-                            out.write(json.dumps(line) + "\n")
+                            out.write(json.dumps(line, allow_nan=False) + "\n")
                             out.flush()
                             records.append(line)
                             bar.update(1)
@@ -170,7 +177,7 @@ def run_in_process(worlds: Worlds, reqs: list[TrialRequest], out_file: Path) -> 
         with open(out_file, "a", encoding="utf-8") as out:
             for req in reqs:
                 line = record_line(mesh.run(req))
-                out.write(json.dumps(line) + "\n")
+                out.write(json.dumps(line, allow_nan=False) + "\n")
                 out.flush()
                 records.append(line)
     finally:
@@ -206,6 +213,12 @@ def main(argv: list[str] | None = None) -> int:
         "--homes", default="", help="folders of more homes a corpus may name (joined with ':')"
     )
     p.add_argument("--trial-timeout-s", type=float, default=120.0, help="wall time per trial")
+    p.add_argument(
+        "--retries",
+        type=int,
+        default=1,
+        help="runs again of a trial a fault aborted (default 1; its record says retried)",
+    )
     p.add_argument("--no-progress", action="store_true")
     p.add_argument(
         "--in-process",
@@ -215,6 +228,8 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.robots < 1:
         p.error("--robots must be at least 1")
+    if args.retries < 0:
+        p.error("--retries must be 0 or more")
     worlds = Worlds(args.world, args.homes or None)
     try:
         world = worlds.load_default()
@@ -253,7 +268,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
 
     args.out.mkdir(parents=True, exist_ok=True)
-    launcher, router = None, args.router
+    launcher, supervisor, router = None, None, args.router
     if router is None and not args.in_process:
         router = free_endpoint()
         launcher = Launcher(
@@ -262,11 +277,15 @@ def main(argv: list[str] | None = None) -> int:
             recordings=(args.out / "recordings").resolve(),
             world=args.world,
             homes=args.homes or None,
+            robots=str(args.robots),
         )
         launcher.start()
+        supervisor = Supervisor(launcher)
+        supervisor.start()
         expected = launcher.expected()
         alive = wait_alive(router, expected)
         if not set(expected) <= alive:
+            supervisor.stop()
             launcher.stop()
             print(
                 f"error: services did not come up: missing {sorted(set(expected) - alive)};"
@@ -297,6 +316,8 @@ def main(argv: list[str] | None = None) -> int:
                     out_file,
                     args.trial_timeout_s,
                     progress=bool(args.corpus) and not args.no_progress,
+                    worlds=worlds,
+                    retries=args.retries,
                 )
             wall = time.monotonic() - t0
             # a corpus run's failed fetches are its results; a stalled or lost trial (aborted)
@@ -331,6 +352,11 @@ def main(argv: list[str] | None = None) -> int:
                 f"report {out_dir / 'report.md'}"
             )
     finally:
+        if supervisor is not None:
+            restarted = {n: k for n, k in supervisor.restarts().items() if k}
+            if restarted or supervisor.aborted:
+                print(f"supervisor: restarts {restarted or 'none'}, aborted {supervisor.aborted}")
+            supervisor.stop()
         if launcher is not None:
             launcher.stop()
     return 0 if failures == 0 else 1

@@ -1,5 +1,10 @@
 """Run trials through a live mesh over Zenoh: send the instruction, follow the trial with a
-:class:`~services.experiment.watch.TrialWatch`, and publish its record."""
+:class:`~services.experiment.watch.TrialWatch`, and publish its record.
+
+A trial ended ``aborted`` without a snapshot (the perception service died with it) is
+recorded ``END_GRACE_S`` after its end; an instruction the parser refuses (``busy``, or a
+bad one) ends the wait at once with the parser's reason. :meth:`MeshClient.run_retrying`
+runs an aborted trial once more under a new trial id, once the mesh is whole again."""
 
 from __future__ import annotations
 
@@ -11,17 +16,31 @@ import zenoh
 
 from services.experiment.watch import WATCHED, TrialRequest, TrialWatch
 from shared import keys
-from shared.codec import encode
+from shared.codec import decode, encode
+from shared.errors import DecodeError
 from shared.graph import load_graph
-from shared.schema import Instruction, Status, TrialEnd, TrialRecord
+from shared.schema import ErrorEvent, Instruction, Status, TrialEnd, TrialRecord
+from shared.worlds import Worlds
+
+END_GRACE_S = 2.0  # an aborted end's snapshot may never come (perception died with it)
+WHOLE_WAIT_S = 20.0  # how long a retry waits for every service to be alive again
 
 
 class MeshClient:
     """Follows one robot's trials on the bus (one trial at a time per robot)."""
 
-    def __init__(self, session: zenoh.Session, robot: str, default_world: str) -> None:
+    def __init__(
+        self,
+        session: zenoh.Session,
+        robot: str,
+        default_world: str,
+        worlds: Worlds | None = None,
+    ) -> None:
         self.session, self.robot, self.default_world = session, robot, default_world
+        self.worlds = worlds
         self._watch: TrialWatch | None = None
+        self._end_at: float | None = None
+        self._refused = ""
         self._lock = threading.Lock()
         self._changed = threading.Condition(self._lock)
         # direct callbacks (on the network thread) keep the samples' order across keys:
@@ -32,6 +51,12 @@ class MeshClient:
             )
             for stream in WATCHED
         ]
+        self._subs.append(
+            session.declare_subscriber(
+                keys.error_key(robot, "parser"),
+                zenoh.handlers.Callback(self._on_error, indirect=False),
+            )
+        )
         block = zenoh.CongestionControl.BLOCK
         self._pubs = {
             stream: session.declare_publisher(keys.key(robot, stream), congestion_control=block)
@@ -48,7 +73,27 @@ class MeshClient:
         with self._changed:
             if self._watch is not None:
                 self._watch.on_sample(str(sample.key_expr), sample.payload.to_bytes())
+                if self._watch.end is not None and self._end_at is None:
+                    self._end_at = time.monotonic()
                 self._changed.notify_all()
+
+    def _on_error(self, sample: zenoh.Sample) -> None:
+        """The parser's refusal of this trial's instruction (a busy robot, say)."""
+        try:
+            ev = decode(sample.payload.to_bytes(), ErrorEvent, str(sample.key_expr))
+        except DecodeError:
+            return
+        with self._changed:
+            if self._watch is not None and ev.trial == self._watch.trial:
+                self._refused = f"the parser refused the instruction ({ev.error}): {ev.detail}"
+                self._changed.notify_all()
+
+    def _finished(self, watch: TrialWatch) -> bool:
+        if watch.done or self._refused:
+            return True
+        if watch.end is not None and watch.end.status == Status.ABORTED:
+            return self._end_at is not None and time.monotonic() - self._end_at > END_GRACE_S
+        return False
 
     def _wait(self, watch: TrialWatch, until, timeout_s: float, stall_s: float) -> str:
         """Wait until ``until()``; "" when it came, else why not: the wall-time budget ran
@@ -95,10 +140,14 @@ class MeshClient:
         recording_wait_s: float = 10.0,
         stall_s: float = 15.0,
     ) -> TrialRecord:
-        watch = TrialWatch(robot=self.robot, trial=req.trial_id)
-        with self._lock:
-            self._watch = watch
         world = req.world or self.default_world
+        watch = TrialWatch(
+            robot=self.robot,
+            trial=req.trial_id,
+            world=self.worlds.get(world) if self.worlds is not None else None,
+        )
+        with self._lock:
+            self._watch, self._end_at, self._refused = watch, None, ""
         t0 = time.monotonic()
         self._pubs[keys.INSTRUCTION].put(
             encode(
@@ -113,7 +162,8 @@ class MeshClient:
                 )
             )
         )
-        lost = self._wait(watch, lambda: watch.done, timeout_s, stall_s)
+        lost = self._wait(watch, lambda: self._finished(watch), timeout_s, stall_s)
+        lost = lost or self._refused
         if lost and watch.end is None:  # end it on the bus so the simulator stops ticking it
             last = watch.odom[-1] if watch.odom else None
             self._pubs[keys.TRIAL_END].put(
@@ -127,7 +177,7 @@ class MeshClient:
                     )
                 )
             )
-            self._wait(watch, lambda: watch.done, 2.0, stall_s)
+            self._wait(watch, lambda: self._finished(watch), 2.0, stall_s)
         if lost:
             lost += self._missing_nodes()
         record = watch.record(req, world, time.monotonic() - t0, lost)
@@ -137,4 +187,33 @@ class MeshClient:
             record = dataclasses.replace(record, recording=watch.recording.path)
         with self._lock:
             self._watch = None
+        return record
+
+    def alive(self) -> set[str]:
+        try:
+            replies = self.session.liveliness().get(keys.alive_all(), timeout=2.0)
+            return {str(r.ok.key_expr).rsplit("/", 1)[-1] for r in replies if r.ok is not None}
+        except Exception:  # noqa: BLE001 - a session between two routers
+            return set()
+
+    def wait_whole(self, timeout_s: float = WHOLE_WAIT_S) -> bool:
+        """Wait until every launched node of the graph holds its liveliness token."""
+        expected = {n.id for n in load_graph().launched}
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            if expected <= self.alive():
+                return True
+            time.sleep(0.2)
+        return False
+
+    def run_retrying(self, req: TrialRequest, retries: int = 1, **kw) -> TrialRecord:
+        """``run(req)``; while it ends ``aborted`` (a fault), run it again under a new trial
+        id, up to ``retries`` times, once the mesh is whole; the record says so."""
+        record = self.run(req, **kw)
+        for n in range(1, retries + 1):
+            if record.status != Status.ABORTED:
+                break
+            self.wait_whole()
+            again = dataclasses.replace(req, trial=f"{req.trial_id}-retry{n}", retried=True)
+            record = self.run(again, **kw)
         return record

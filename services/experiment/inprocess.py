@@ -73,8 +73,10 @@ class InMemoryMesh:
             self._watch.on_sample(key_expr, payload)
 
     def run(self, req: TrialRequest, robot: str = "robot1") -> TrialRecord:
-        watch = self._watch = TrialWatch(robot=robot, trial=req.trial_id)
         world = req.world or self.worlds.default
+        watch = self._watch = TrialWatch(
+            robot=robot, trial=req.trial_id, world=self.worlds.get(world)
+        )
         t0 = time.monotonic()
         ins = Instruction(
             robot=robot,

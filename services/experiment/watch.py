@@ -3,15 +3,25 @@
 The mesh client (Zenoh) and the in-memory runner both feed a :class:`TrialWatch` the samples
 they see and build the trial's record with :meth:`TrialWatch.record`, so a record means the
 same whichever bus ran the trial.
+
+What the watch keeps must mean something for this trial (the rest is noted in ``errors``):
+odometry on the map of the trial's home, one sample per tick (the first); the first end,
+with a trial status and not stamped after the last tick; the first snapshot, only after the
+end, stamped as the end and taken where the last odometry put the robot; a recording of
+this robot's trial (``<robot>-<trial>[-n].rrd``).
 """
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass, field
+from pathlib import PurePath
 
-from shared import keys, metrics
+from shared import bounds, keys, metrics
 from shared.codec import decode
-from shared.errors import DecodeError
+from shared.errors import DecodeError, OutOfBounds
+from shared.world import World
 from shared.schema import (
     Odometry,
     Pose,
@@ -22,6 +32,15 @@ from shared.schema import (
     TrialRecord,
 )
 
+_UNSAFE = re.compile(r"[^A-Za-z0-9_.-]+")  # as the recorder names its files
+
+
+def _safe(text: str, limit: int = 96) -> str:
+    return _UNSAFE.sub("_", text).lstrip(".")[:limit] or "_"
+
+
+STAMP_SLACK_S = 0.2
+POSE_SLACK_M = 1e-6
 WATCHED = {
     keys.ODOM: Odometry,
     keys.TRIAL_END: TrialEnd,
@@ -42,6 +61,7 @@ class TrialRequest:
     frame_ambiguous: bool = False
     trial: str = ""  # the bus trial id (unique per run); defaults to ``id``
     object: str = ""  # what the request asks for apart from the description ("" = none)
+    retried: bool = False  # a second run of a trial a fault aborted (its own trial id)
 
     @property
     def trial_id(self) -> str:
@@ -57,9 +77,12 @@ class TrialWatch:
     snapshot: SensorSnapshot | None = None
     recording: RecordingSaved | None = None
     errors: list[str] = field(default_factory=list)
+    world: World | None = None  # the trial's home (poses are checked against its map)
+    ticks: set[int] = field(default_factory=set)
 
     def on_sample(self, key_expr: str, payload: bytes) -> None:
-        """Keep what belongs to this trial (undecodable samples are noted, not fatal)."""
+        """Keep what belongs to this trial (undecodable or meaningless samples are noted in
+        ``errors``, never fatal)."""
         try:
             robot, stream = keys.parse(key_expr)
         except ValueError:
@@ -74,14 +97,61 @@ class TrialWatch:
             return
         if msg.trial != self.trial:
             return
+        why = self._refusal(msg)
+        if why:
+            self.errors.append(f"{key_expr}: {why}")
+            return
         if isinstance(msg, Odometry):
             self.odom.append(msg)
+            self.ticks.add(msg.tick)
         elif isinstance(msg, TrialEnd):
-            self.end = self.end or msg
+            self.end = msg
         elif isinstance(msg, SensorSnapshot):
             self.snapshot = msg
         else:
             self.recording = msg
+
+    def _last(self) -> Odometry | None:
+        return max(self.odom, key=lambda o: o.tick) if self.odom else None
+
+    def _refusal(self, msg) -> str:
+        """Why a sample of this trial is not kept ('' when it is)."""
+        last = self._last()
+        if isinstance(msg, Odometry):
+            if msg.tick in self.ticks:
+                return f"a second odometry sample for tick {msg.tick}"
+            if self.end is not None:
+                return "odometry after the trial's end"
+            if self.world is not None:
+                try:
+                    bounds.check_pose(self.world, msg.x_m, msg.y_m, "odometry pose")
+                except OutOfBounds as exc:
+                    return exc.reason
+            return ""
+        if isinstance(msg, TrialEnd):
+            if self.end is not None:
+                return "a second end"
+            if last is not None and msg.stamp_s > last.stamp_s + STAMP_SLACK_S:
+                return f"an end stamped {msg.stamp_s:g} s after the last tick ({last.stamp_s:g} s)"
+            return ""
+        if isinstance(msg, SensorSnapshot):
+            if self.snapshot is not None:
+                return "a second snapshot"
+            if self.end is None:
+                return "a snapshot before the trial's end"
+            if abs(msg.stamp_s - self.end.stamp_s) > 1e-9:
+                return f"a snapshot stamped {msg.stamp_s:g} s, the end {self.end.stamp_s:g} s"
+            if last is not None and math.hypot(msg.x_m - last.x_m, msg.y_m - last.y_m) > POSE_SLACK_M:
+                return "a snapshot taken away from the robot's last pose"
+            return ""
+        if isinstance(msg, RecordingSaved):
+            if self.recording is not None:
+                return "a second recording"
+            name = PurePath(msg.path).name
+            stem = re.escape(f"{_safe(self.robot)}-{_safe(self.trial)}")
+            if ".." in PurePath(msg.path).parts or not re.fullmatch(stem + r"(-\d+)?\.rrd", name):
+                return f"a recording path {msg.path!r} that is not this trial's"
+        return ""
 
     @property
     def done(self) -> bool:
@@ -103,7 +173,7 @@ class TrialWatch:
             pose = Pose(x_m=snap.x_m, y_m=snap.y_m, yaw_rad=snap.yaw_rad)
         else:
             status, success, in_view = Status.ABORTED, False, []
-            message = lost or "no outcome"
+            message = lost or (end.message if end is not None else "") or "no outcome"
             last = odom[-1] if odom else None
             pose = Pose(
                 x_m=last.x_m if last else 0.0,
@@ -136,4 +206,5 @@ class TrialWatch:
             landmark=req.landmark,
             frame_ambiguous=req.frame_ambiguous,
             local_grounding=bool(end and end.local_grounding),
+            retried=req.retried,
         )

@@ -11,6 +11,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from shared.bounds import robot_list
 from shared.graph import Graph, load_graph
 from shared.world import DEFAULT_WORLD
 
@@ -44,18 +45,23 @@ class Launcher:
         scenario: str = "",
         graph: Graph | None = None,
         with_router: bool = True,
+        robots: str = "",
     ) -> None:
         self.run_dir = Path(run_dir)
+        self.robots = robot_list(robots)
         self.values = {
             "router": router_endpoint,
             "recordings": str(recordings or self.run_dir / "recordings"),
             "world": str(world),
             "homes": str(homes or ""),
             "scenario": scenario,
+            "robots": ",".join(sorted(self.robots)) if self.robots else "",
         }
         self.router, self.services = mesh_processes(graph or load_graph(), **self.values)
         self.with_router = with_router
         self.procs: dict[str, subprocess.Popen] = {}
+        self.supervisor_pid: int | None = None  # the process supervising these, if any
+        self.restarts: dict[str, int] = {}  # restarts so far, by the supervisor
 
     @property
     def pid_file(self) -> Path:
@@ -64,11 +70,12 @@ class Launcher:
     def log_path(self, name: str) -> Path:
         return self.run_dir / "logs" / f"{name}.log"
 
-    def start(self, names: list[str] | None = None) -> None:
+    def start(self, names: list[str] | None = None, only: bool = False) -> None:
+        """Start the router (unless ``only``) and the services ``names`` (default all)."""
         (self.run_dir / "logs").mkdir(parents=True, exist_ok=True)
         specs = ([self.router] if self.with_router else []) + self.services
         for spec in specs:
-            if names is not None and spec.name not in names and spec.name != "router":
+            if names is not None and spec.name not in names and (only or spec.name != "router"):
                 continue
             with open(self.log_path(spec.name), "ab") as log:
                 self.procs[spec.name] = subprocess.Popen(
@@ -81,24 +88,38 @@ class Launcher:
                 )
             if spec.name == "router":
                 time.sleep(0.3)  # let it bind before the clients connect
-        self.pid_file.write_text(
+        self.write_pid_file()
+
+    def write_pid_file(self) -> None:
+        """The pid file, replaced whole (a reader never sees half of it)."""
+        tmp = self.pid_file.with_suffix(".tmp")
+        tmp.write_text(
             json.dumps(
                 {
                     "router": self.values["router"],
                     "world": self.values["world"],
                     "homes": self.values["homes"],
                     "scenario": self.values["scenario"],
+                    "robots": self.values["robots"],
+                    "supervisor": self.supervisor_pid,
+                    "restarts": self.restarts,
                     "pids": {name: p.pid for name, p in self.procs.items()},
                 },
                 indent=1,
             )
         )
+        os.replace(tmp, self.pid_file)
 
     def expected(self) -> list[str]:
         return [s.name for s in self.services]
 
     def dead(self) -> dict[str, int]:
         return {n: p.returncode for n, p in self.procs.items() if p.poll() is not None}
+
+    def kill(self, name: str) -> None:
+        """SIGKILL one process (a hung service the supervisor gives up on)."""
+        with contextlib.suppress(ProcessLookupError):
+            self.procs[name].kill()
 
     def stop(self, timeout: float = 10.0) -> None:
         stop_pids({n: p.pid for n, p in self.procs.items()}, timeout)

@@ -5,7 +5,10 @@ from the ``zenoh`` CLI), gives it a trial id when it has none, settles the trial
 scenario (an instruction that names none runs the ones the mesh was started with), announces
 the trial on ``trial/start`` and publishes the chunk tree (status ``unparseable`` when none
 is found, so the rest of the mesh ends the trial cleanly). An instruction naming a home or
-scenario the mesh does not have, or a bad mode, is refused with an error event.
+scenario the mesh does not have, or a bad mode, is refused with an error event, and so is
+an instruction for a robot that is busy with another trial (``busy``: the sender sees it on
+``fetch/<robot>/error/parser``; the running trial goes on) or one naming a trial that has
+already run.
 """
 
 from __future__ import annotations
@@ -18,7 +21,8 @@ from services.parser.vocabulary import Names
 from shared import keys
 from shared.errors import UnknownId, WorldFileError
 from shared.node import Node, Out
-from shared.schema import ChunkTree, Instruction, Status, TrialStart
+from shared.schema import ChunkTree, Instruction, Status, TrialEnd, TrialStart
+from shared.trial_guard import TrialGuard
 from shared.world import World
 from shared.worlds import Worlds
 
@@ -33,6 +37,7 @@ class ParserNode(Node):
         self.worlds, self.default_scenario = worlds, default_scenario
         self._names: dict[int, Names] = {}
         self._counter = itertools.count(1)
+        self.trials = TrialGuard()
 
     def names(self, world: World) -> Names:
         key = id(world)
@@ -73,6 +78,10 @@ class ParserNode(Node):
         except UnknownId as exc:
             return refuse(f"{exc} in the home {world_id!r}")
         trial = ins.trial or self._trial_id(robot)
+        busy = self.trials.refusal(robot, trial)
+        if busy:
+            return [self.error(robot, key_expr, "busy", busy, trial)]
+        self.trials.start(robot, trial)
         text = ins.text[: Instruction.MAX_TEXT_CHARS]
         result = chunk_text(ins.text, self.names(world))
         return [
@@ -101,3 +110,11 @@ class ParserNode(Node):
                 ),
             ),
         ]
+
+    def on_trial_end(self, msg: TrialEnd) -> list[Out]:
+        self.trials.end(msg.robot, msg.trial)
+        return []
+
+    def forget(self, robot: str) -> list[Out]:
+        self.trials.forget(robot)
+        return []

@@ -21,7 +21,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     setup_logging(args.log_level)
     worlds = worlds_or_exit(args, "perception")
-    Runtime([PerceptionNode(worlds)], args.router, args.zenoh_config).run()
+    Runtime([PerceptionNode(worlds)], args.router, args.zenoh_config, robots=args.robots).run()
     return 0
 
 

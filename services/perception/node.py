@@ -4,16 +4,27 @@
 On Zenoh a trial's first odometry can overtake its ``trial/start`` (they come from different
 publishers): odometry of a trial not started yet is held, a bounded number per robot, until
 the start names its home; what is still held after ``HOLD_S`` is dropped with an error event.
+
+A start for a robot that runs another trial, or of a trial that has already run, is refused.
+Odometry of the running trial must lie on the map of its home and move forward in ticks; an
+end must name the running trial and not be stamped after its last tick. Once a trial's
+snapshot is sent, the robot's state is freed; a trial whose robot touched a wall or furniture
+on the way is no success (``collision``), whatever it arrived at (and any robot's after the idle time).
 """
 
 from __future__ import annotations
 
+import dataclasses
+
 from services.perception.oracle import Oracle
-from shared import keys
-from shared.errors import UnknownId, WorldFileError
+from shared import bounds, keys
+from shared.errors import OutOfBounds, UnknownId, WorldFileError
 from shared.node import Node, Out
-from shared.schema import Odometry, TrialEnd, TrialStart
+from shared.schema import Odometry, Status, TrialEnd, TrialStart
+from shared.trial_guard import TrialGuard
 from shared.worlds import Worlds
+
+STAMP_SLACK_S = 0.2  # an end may be stamped this much after the trial's last odometry
 
 HOLD_S = 5.0  # wall time an early odometry waits for its trial's start (about)
 CHECK_S = 0.5  # how often held odometry is checked
@@ -28,15 +39,22 @@ class PerceptionNode(Node):
         self.oracle = Oracle(worlds)
         self.held: dict[str, list[tuple[int, Odometry]]] = {}
         self.checks = 0  # timer ticks so far (none on a lock-step bus)
+        self.trials = TrialGuard()
+        self.last_odom: dict[str, Odometry] = {}
 
     def on_trial_start(self, msg: TrialStart) -> list[Out]:
         robot = msg.robot
+        busy = self.trials.refusal(robot, msg.trial)
+        if busy:
+            return [self.error(robot, keys.key(robot, keys.TRIAL_START), "busy", busy, msg.trial)]
         try:
             self.oracle.start_trial(robot, msg)
         except (UnknownId, WorldFileError) as exc:
             self.held.pop(robot, None)
             key = keys.key(robot, keys.TRIAL_START)
             return [self.error(robot, key, "unknown_scenario", str(exc), msg.trial)]
+        self.trials.start(robot, msg.trial)
+        self.last_odom.pop(robot, None)
         self.log.info("%s: trial %s in %s, scenario %s", robot, msg.trial, msg.world, msg.scenario)
         held = [o for _, o in self.held.pop(robot, []) if o.trial == msg.trial]
         return [out for odom in held for out in self.on_odom(odom)]
@@ -44,21 +62,56 @@ class PerceptionNode(Node):
     def on_odom(self, msg: Odometry) -> list[Out]:
         st = self.oracle.state(msg.robot)
         if st is None or msg.trial != st.trial:
+            if msg.trial in self.trials.finished:
+                return []  # a late or replayed sample of a trial that is over
             held = self.held.setdefault(msg.robot, [])
             held.append((self.checks, msg))
             del held[:-MAX_HELD]
             return []
+        last = self.last_odom.get(msg.robot)
+        key = keys.key(msg.robot, keys.ODOM)
+        if last is not None and msg.tick <= last.tick:
+            why = f"tick {msg.tick} after tick {last.tick} of trial {msg.trial!r}"
+            return [self.error(msg.robot, key, "out_of_bounds", why, msg.trial)]
+        try:
+            bounds.check_pose(st.world, msg.x_m, msg.y_m, "odometry pose")
+        except OutOfBounds as exc:
+            return [self.error(msg.robot, key, "out_of_bounds", exc.reason, msg.trial)]
+        self.last_odom[msg.robot] = msg
         return [(keys.PERCEPTS, self.oracle.percepts(msg.robot, msg))]
 
     def on_trial_end(self, msg: TrialEnd) -> list[Out]:
         st = self.oracle.state(msg.robot)
-        if st is None or st.trial != msg.trial:
-            return []  # not this node's trial (or one refused at its start)
+        if st is None or st.trial != msg.trial or not self.trials.running(msg.robot, msg.trial):
+            self.trials.end(msg.robot, msg.trial)  # a start after this end is refused
+            return []  # not this node's running trial (or one refused at its start)
+        last = self.last_odom.get(msg.robot)
+        if last is not None and msg.stamp_s > last.stamp_s + STAMP_SLACK_S:
+            why = f"stamped {msg.stamp_s:g} s, but trial {msg.trial!r} has run {last.stamp_s:g} s"
+            key = keys.key(msg.robot, keys.TRIAL_END)
+            return [self.error(msg.robot, key, "out_of_bounds", why, msg.trial)]
+        self.trials.end(msg.robot, msg.trial)
         snap = self.oracle.snapshot(msg.robot, msg)
+        if snap.success and last is not None and last.contacts > 0:
+            snap = dataclasses.replace(
+                snap,
+                success=False,
+                status=Status.COLLISION,
+                message=f"{snap.message}, but the robot touched something {last.contacts} time(s)",
+            )
         self.log.info(
             "%s: trial %s ended: %s (%s)", msg.robot, msg.trial, snap.status, snap.message
         )
+        self.oracle.robots.pop(msg.robot, None)  # the trial is over: free its state
+        self.last_odom.pop(msg.robot, None)
         return [(keys.SNAPSHOT, snap)]
+
+    def forget(self, robot: str) -> list[Out]:
+        self.oracle.robots.pop(robot, None)
+        self.last_odom.pop(robot, None)
+        self.held.pop(robot, None)
+        self.trials.forget(robot)
+        return []
 
     def timers(self):
         return [(CHECK_S, self.drop_stale)]

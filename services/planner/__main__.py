@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.local_grounding:
         reasoner = load_graph().node("reasoner").node_class()(worlds)
         local = reasoner.answer_ground
-    Runtime([PlannerNode(worlds, local)], args.router, args.zenoh_config).run()
+    Runtime([PlannerNode(worlds, local)], args.router, args.zenoh_config, robots=args.robots).run()
     return 0
 
 

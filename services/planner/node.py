@@ -6,6 +6,11 @@ Grounding is asked of the reasoner's ``ground`` queryable. When it does not answ
 trial ends ``aborted`` saying so; only with an explicit ``local`` grounder (the planner's
 ``--local-grounding``) does the planner answer the same query in its own process, and the
 trial's end says it did (``TrialEnd.local_grounding``).
+
+A start for a robot that runs another trial, or of a trial that has already run, is refused;
+percepts of the running trial must place the robot and every item on the map of its home,
+no item larger than the home. A trial's state is freed when it ends (its own outcome or a
+``trial/end`` from elsewhere), and any robot's after the idle time.
 """
 
 from __future__ import annotations
@@ -15,8 +20,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from services.planner.behaviour import FetchBehaviour, GroundFn
-from shared import keys
-from shared.errors import GroundingRefused, QueryError, UnknownId, WorldFileError
+from shared import bounds, keys
+from shared.errors import GroundingRefused, OutOfBounds, QueryError, UnknownId, WorldFileError
 from shared.grounding import from_reply
 from shared.node import Node, Out
 from shared.schema import (
@@ -25,9 +30,11 @@ from shared.schema import (
     GroundingReply,
     Percepts,
     RdtChain,
+    TrialEnd,
     TrialStart,
     VelocityCommand,
 )
+from shared.trial_guard import TrialGuard
 from shared.world import World
 from shared.worlds import Worlds
 
@@ -58,9 +65,13 @@ class PlannerNode(Node):
         # On Zenoh, samples from different publishers may overtake each other: a trial's
         # chain or first percepts can arrive before its trial/start; keep them until then.
         self.early: dict[str, dict[str, RdtChain | Percepts]] = {}
+        self.trials = TrialGuard()
 
     def on_trial_start(self, msg: TrialStart) -> list[Out]:
         robot = msg.robot
+        busy = self.trials.refusal(robot, msg.trial)
+        if busy:
+            return [self.error(robot, keys.key(robot, keys.TRIAL_START), "busy", busy, msg.trial)]
         try:
             world = self.worlds.get(msg.world)
         except (UnknownId, WorldFileError) as exc:
@@ -73,6 +84,7 @@ class PlannerNode(Node):
         self.robots[robot] = RobotTrial(
             trial=msg.trial, mode=msg.mode, world=world, world_id=msg.world, requested=msg.object
         )
+        self.trials.start(robot, msg.trial)
         early = {k: m for k, m in self.early.pop(robot, {}).items() if m.trial == msg.trial}
         out: list[Out] = []
         if "rdt" in early:
@@ -82,7 +94,41 @@ class PlannerNode(Node):
         return out
 
     def _keep_early(self, kind: str, msg: RdtChain | Percepts) -> None:
+        if msg.trial in self.trials.finished:
+            return  # a late or replayed sample of a trial that is over
         self.early.setdefault(msg.robot, {})[kind] = msg
+
+    def on_trial_end(self, msg: TrialEnd) -> list[Out]:
+        rt = self.robots.get(msg.robot)
+        if rt is not None and rt.trial == msg.trial:
+            self._free(msg.robot, msg.trial)
+        else:
+            self.trials.end(msg.robot, msg.trial)  # a start after this end is refused
+        return []
+
+    def _free(self, robot: str, trial: str) -> None:
+        self.trials.end(robot, trial)
+        self.robots.pop(robot, None)
+        self.early.pop(robot, None)
+
+    def forget(self, robot: str) -> list[Out]:
+        self.robots.pop(robot, None)
+        self.early.pop(robot, None)
+        self.trials.forget(robot)
+        return []
+
+    def _out_of_bounds(self, rt: RobotTrial, p: Percepts) -> str:
+        try:
+            bounds.check_pose(rt.world, p.x_m, p.y_m, "percepts pose")
+            for i, f in enumerate(p.furniture):
+                bounds.check_footprint(
+                    rt.world, f.center_x_m, f.center_y_m, f.size_x_m, f.size_y_m, f"furniture[{i}]"
+                )
+            for i, o in enumerate(p.objects):
+                bounds.check_pose(rt.world, o.x_m, o.y_m, f"objects[{i}]")
+        except OutOfBounds as exc:
+            return f"{exc.field}: {exc.reason}"
+        return ""
 
     def on_rdt(self, chain: RdtChain) -> list[Out]:
         rt = self.robots.get(chain.robot)
@@ -135,6 +181,10 @@ class PlannerNode(Node):
             return []
         if rt.ended:
             return []
+        why = self._out_of_bounds(rt, p)
+        if why:
+            key = keys.key(robot, keys.PERCEPTS)
+            return [self.error(robot, key, "out_of_bounds", why, p.trial)]
         if rt.behaviour is None:
             rt.pending = p
             return []
@@ -164,6 +214,7 @@ class PlannerNode(Node):
             if rt.local_grounding:
                 end = dataclasses.replace(end, local_grounding=True)
             out.append((keys.TRIAL_END, end))
+            self._free(robot, p.trial)
             return out
         out.append(
             (

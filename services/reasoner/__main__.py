@@ -60,7 +60,7 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(out, indent=1))
         return 0 if t and t.status == Status.RUNNING else 1
     setup_logging(args.log_level)
-    Runtime([ReasonerNode(worlds)], args.router, args.zenoh_config).run()
+    Runtime([ReasonerNode(worlds)], args.router, args.zenoh_config, robots=args.robots).run()
     return 0
 
 

@@ -15,6 +15,7 @@ order and the wire form are the shared contract, :mod:`shared.grounding`.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 
 import numpy as np
@@ -29,6 +30,7 @@ from services.reasoner.relations import (
     room_degree,
 )
 from services.reasoner.sizes import size_degree
+from shared.errors import GroundingRefused
 from shared.geometry import Box
 from shared.grounding import FRAMES, Candidate, Grounding, matches
 from shared.schema import FurniturePercept, Pose, RdtNode
@@ -43,9 +45,12 @@ def ground(
     current: Pose | None = None,
     in_room: Callable[[FurniturePercept], bool] = lambda f: True,
     probes: np.ndarray | None = None,
+    deadline: float | None = None,
 ) -> Grounding:
     """Rank candidates for ``target`` among ``furniture`` in both frames; with ``probes``
-    (N x 2 points), also how promising each of those places is (:func:`potential`)."""
+    (N x 2 points), also how promising each of those places is (:func:`potential`).
+    ``deadline`` (``time.monotonic()`` seconds): past it, :class:`GroundingRefused` is
+    raised between candidates rather than a late answer given."""
     memory = {f.id: f for f in furniture}
     nodes = [n for n in nodes if n.reference != "NONE"]
     named = [f for f in furniture if matches(f, target) and in_room(f)]
@@ -58,6 +63,11 @@ def ground(
     )
     scored: dict[str, list[Candidate]] = {fr: [] for fr in FRAMES}
     for c in cands:
+        if deadline is not None and time.monotonic() > deadline:
+            done = len(scored[FRAMES[0]])
+            raise GroundingRefused(
+                f"grounding deadline passed after {done} of {len(cands)} candidates"
+            )
         per_frame: dict[str, tuple[float, list[str]]] = {}
         for frame in FRAMES:
             score, reasons = 1.0, []

@@ -2,21 +2,29 @@
 
 Both work in the trial's home, named by the message (``ChunkTree.world``,
 ``GroundingQuery.world``); a home or room the mesh does not know is answered as
-``ungrounded`` with its name, never guessed.
+``ungrounded`` with its name, never guessed. A query whose furniture or places lie off the
+home's map, or whose items are larger than the home, is refused (an error reply); grounding
+gives up after ``GROUND_DEADLINE_S`` of wall time rather than answer after the planner has
+stopped waiting.
 """
 
 from __future__ import annotations
+
+import time
 
 import numpy as np
 
 from services.reasoner.grounding import ground
 from services.reasoner.translator import Translation, Translator
-from shared import keys
+from shared import bounds, keys
 from shared.errors import UnknownId, WorldFileError
 from shared.grounding import to_reply
 from shared.node import Node, Out
 from shared.schema import ChunkTree, GroundingQuery, GroundingReply, Status
 from shared.worlds import Worlds
+
+GROUND_DEADLINE_S = 3.0  # the planner waits 5 s for an answer
+MAX_NODES = 64  # RDT nodes one query may carry
 
 
 class ReasonerNode(Node):
@@ -36,7 +44,8 @@ class ReasonerNode(Node):
     def answer_ground(self, q: GroundingQuery) -> GroundingReply:
         """Rank the candidate target furniture of a node chain, in both reference frames."""
         try:
-            room = self.worlds.get(q.world).room(q.room)
+            world = self.worlds.get(q.world)
+            room = world.room(q.room)
         except (UnknownId, WorldFileError) as exc:
             return GroundingReply(
                 robot=q.robot,
@@ -51,8 +60,7 @@ class ReasonerNode(Node):
                 frame_sensitive=False,
                 references_seen=False,
             )
-        if len(q.probe_x_m) != len(q.probe_y_m):
-            raise ValueError(f"{len(q.probe_x_m)} probe x values but {len(q.probe_y_m)} y values")
+        self._check_bounds(world, q)
         probes = np.column_stack([q.probe_x_m, q.probe_y_m]) if q.probe_x_m else None
         g = ground(
             q.target,
@@ -63,8 +71,24 @@ class ReasonerNode(Node):
             q.current,
             lambda f: room.contains(f.center_x_m, f.center_y_m),
             probes,
+            deadline=time.monotonic() + GROUND_DEADLINE_S,
         )
         return to_reply(g, q.robot, q.trial, q.stamp_s)
+
+    @staticmethod
+    def _check_bounds(world, q: GroundingQuery) -> None:
+        """Every place and footprint of the query on the home's map (OutOfBounds if not)."""
+        if len(q.nodes) > MAX_NODES:
+            raise bounds.OutOfBounds("nodes", f"{len(q.nodes)} nodes (at most {MAX_NODES})")
+        for i, f in enumerate(q.furniture):
+            bounds.check_footprint(
+                world, f.center_x_m, f.center_y_m, f.size_x_m, f.size_y_m, f"furniture[{i}]"
+            )
+        for name, pose in (("entry", q.entry), ("current", q.current)):
+            if pose is not None:
+                bounds.check_pose(world, pose.x_m, pose.y_m, name)
+        for i, (x, y) in enumerate(zip(q.probe_x_m, q.probe_y_m, strict=True)):
+            bounds.check_pose(world, x, y, f"probe[{i}]")
 
     def on_chunks(self, tree: ChunkTree) -> list[Out]:
         if tree.status != Status.RUNNING:

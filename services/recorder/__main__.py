@@ -42,7 +42,7 @@ def main(argv: list[str] | None = None) -> int:
     recorder = Recorder(
         args.out_dir, worlds.load_default(), sparse=not args.every_tick, worlds=worlds
     )
-    Runtime([RecorderNode(recorder)], args.router, args.zenoh_config).run()
+    Runtime([RecorderNode(recorder)], args.router, args.zenoh_config, robots=args.robots).run()
     return 0
 
 

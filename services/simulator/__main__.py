@@ -35,7 +35,7 @@ def main(argv: list[str] | None = None) -> int:
     node.log.info(
         "%s mode, budget %g s", "real-time" if args.realtime else "lock-step", args.max_sim_s
     )
-    Runtime([node], args.router, args.zenoh_config).run()
+    Runtime([node], args.router, args.zenoh_config, robots=args.robots).run()
     return 0
 
 

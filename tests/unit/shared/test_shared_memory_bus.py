@@ -80,6 +80,9 @@ class Plan(Node):
         self.got.append(msg)
         return []
 
+    def on_trial_end(self, msg):
+        return []
+
 
 def percepts(**kw) -> Percepts:
     base = dict(robot="r1", trial="t", tick=0, x_m=1.0, y_m=2.0, yaw_rad=0.0)

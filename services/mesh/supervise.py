@@ -1,0 +1,187 @@
+"""Supervision of the mesh's processes: restart what dies, end its trials ``aborted``.
+
+:class:`Supervisor` watches the processes a :class:`~services.mesh.processes.Launcher`
+started, by exit code (polled every ``POLL_S``) and by liveliness token (a service whose
+process runs but whose token stays gone for ``LIVELINESS_GRACE_S`` while the router is up is
+killed, then restarted like any other). A process that dies is started again at once; one
+that keeps dying soon after its start (a crash loop) waits ``BACKOFF_S`` doubled on each
+further quick death, up to ``BACKOFF_MAX_S``. Through a :class:`SupervisorNode` on the bus it
+ends every trial in flight ``aborted``, naming the service that died (after a router restart,
+once the services are back, so that the end reaches them).
+
+The mesh's own supervisor, not a general one (supervisord, circus): see docs/faults.md.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from dataclasses import dataclass, field
+
+from services.mesh.processes import Launcher
+from services.mesh.supervisor_node import SupervisorNode
+from shared import keys
+from shared.runtime import Runtime
+
+POLL_S = 0.1
+QUICK_DEATH_S = 10.0  # a death this soon after a start counts towards a crash loop
+BACKOFF_S = 0.5
+BACKOFF_MAX_S = 30.0
+LIVELINESS_GRACE_S = 5.0
+RECONNECT_WAIT_S = 15.0
+
+log = logging.getLogger("fetch.supervisor")
+
+
+@dataclass
+class Watched:
+    name: str
+    started: float = 0.0
+    quick_deaths: int = 0
+    restart_at: float | None = None  # a restart waiting for its back-off
+    token_missing_since: float | None = None
+    restarts: int = 0
+    exits: list[int] = field(default_factory=list)
+
+
+class Supervisor:
+    """Keeps a launched mesh alive; ``start()`` runs its watch in a thread."""
+
+    def __init__(self, launcher: Launcher) -> None:
+        self.launcher = launcher
+        self.node = SupervisorNode()
+        self.runtime = Runtime(
+            [self.node], launcher.values["router"], name="supervisor", robots=launcher.robots
+        )
+        now = time.monotonic()
+        self.watched = {n: Watched(n, started=now) for n in launcher.procs}
+        self._stop = threading.Event()
+        self._threads: list[threading.Thread] = []
+        self._lock = threading.Lock()
+
+    # --- figures ---------------------------------------------------------------------------
+    def restarts(self) -> dict[str, int]:
+        with self._lock:
+            return {n: w.restarts for n, w in self.watched.items()}
+
+    @property
+    def aborted(self) -> int:
+        return self.node.aborted
+
+    # --- running ---------------------------------------------------------------------------
+    def start(self) -> None:
+        for target in (self.runtime.run, self._watch):
+            t = threading.Thread(target=target, daemon=True, name=f"supervisor-{target.__name__}")
+            t.start()
+            self._threads.append(t)
+
+    def stop(self) -> None:
+        self._stop.set()
+        self.runtime.stop()
+        for t in self._threads:
+            t.join(10.0)
+
+    def run_forever(self) -> None:
+        """Supervise until ``stop()`` (the mesh's ``supervise`` command, in its main thread)."""
+        self.start()
+        while not self._stop.wait(0.5):
+            pass
+
+    def _watch(self) -> None:
+        while not self._stop.wait(POLL_S):
+            now = time.monotonic()
+            for name, code in self.launcher.dead().items():
+                w = self.watched[name]
+                if w.restart_at is None:
+                    self._died(w, code, now)
+            for w in self.watched.values():
+                if w.restart_at is not None and now >= w.restart_at:
+                    self._restart(w)
+            self._check_tokens(now)
+
+    def _died(self, w: Watched, code: int, now: float) -> None:
+        quick = now - w.started < QUICK_DEATH_S
+        w.quick_deaths = w.quick_deaths + 1 if quick else 0
+        delay = (
+            0.0
+            if w.quick_deaths <= 1
+            else min(BACKOFF_S * 2 ** (w.quick_deaths - 2), BACKOFF_MAX_S)
+        )
+        w.restart_at = now + delay
+        w.exits.append(code)
+        how = f"killed by signal {-code}" if code < 0 else f"exit code {code}"
+        log.warning(
+            "%s died (%s)%s",
+            w.name,
+            how,
+            f"; crash loop: restart in {delay:g} s" if delay else "; restarting",
+        )
+        if w.name == "router":
+            threading.Thread(target=self._abort_after_router, args=(how,), daemon=True).start()
+        else:
+            self.runtime.post(self.node, lambda: self.node.service_died(w.name, how))
+
+    def _abort_after_router(self, how: str) -> None:
+        """A router restart loses what was in flight: end the trials once the services and
+        this supervisor's own session are back, so that every node hears the end."""
+        self.runtime.post(self.node, lambda: self.node.mark_down("router", how))
+        deadline = time.monotonic() + RECONNECT_WAIT_S
+        while time.monotonic() < deadline and not self._stop.is_set():
+            if self.runtime.connected() and self._all_alive():
+                break
+            time.sleep(0.2)
+        self.runtime.post(self.node, lambda: self.node.service_died("router", how))
+        self.runtime.post(self.node, lambda: self.node.service_back("router"))
+
+    def _restart(self, w: Watched) -> None:
+        with self._lock:
+            w.restarts += 1
+            self.launcher.restarts[w.name] = w.restarts
+        self.launcher.start([w.name], only=True)
+        w.started, w.restart_at, w.token_missing_since = time.monotonic(), None, None
+        log.info("%s restarted (pid %d)", w.name, self.launcher.procs[w.name].pid)
+        if w.name != "router":
+            threading.Thread(target=self._back_when_alive, args=(w.name,), daemon=True).start()
+
+    def _back_when_alive(self, name: str) -> None:
+        deadline = time.monotonic() + RECONNECT_WAIT_S
+        while time.monotonic() < deadline and not self._stop.is_set():
+            if name in self._alive():
+                break
+            time.sleep(0.1)
+        self.runtime.post(self.node, lambda: self.node.service_back(name))
+
+    # --- liveliness --------------------------------------------------------------------------
+    def _alive(self) -> set[str]:
+        session = self.runtime.session
+        if session is None:
+            return set()
+        try:
+            replies = session.liveliness().get(keys.alive_all(), timeout=1.0)
+            return {str(r.ok.key_expr).rsplit("/", 1)[-1] for r in replies if r.ok is not None}
+        except Exception:  # noqa: BLE001 - a session closing under us
+            return set()
+
+    def _all_alive(self) -> bool:
+        return set(self.launcher.expected()) <= self._alive()
+
+    def _check_tokens(self, now: float) -> None:
+        router = self.watched.get("router")
+        if router is not None and (router.restart_at is not None or now - router.started < 5.0):
+            return  # the router is (re)starting: every token is gone for a while
+        if not self.runtime.connected() or int(now / 1.0) == int((now - POLL_S) / 1.0):
+            return  # once a second, and only with a router to ask
+        alive = self._alive()
+        if not alive:
+            return
+        for name in self.launcher.expected():
+            w = self.watched[name]
+            if name in alive or w.restart_at is not None or now - w.started < LIVELINESS_GRACE_S:
+                w.token_missing_since = None
+                continue
+            w.token_missing_since = w.token_missing_since or now
+            if now - w.token_missing_since >= LIVELINESS_GRACE_S:
+                log.warning("%s runs but holds no liveliness token: killing it", name)
+                self.launcher.kill(name)
+                w.token_missing_since = None
