@@ -51,7 +51,8 @@ class Bound:
         if not math.isfinite(value):
             return "number is not finite"
         if not self.lo <= value <= self.hi:
-            return f"{value:g} outside [{self.lo:g}, {self.hi:g}]{' ' + self.unit if self.unit else ''}"
+            unit = f" {self.unit}" if self.unit else ""
+            return f"{value:g} outside [{self.lo:g}, {self.hi:g}]{unit}"
         return ""
 
 

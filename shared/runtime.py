@@ -20,8 +20,10 @@ served: a sample of any other robot is refused with one error event per robot na
 from __future__ import annotations
 
 import logging
+import os
 import queue
 import signal
+import sys
 import threading
 import time
 from collections.abc import Callable
@@ -33,10 +35,35 @@ from shared.bus import open_client_waiting, router_endpoint
 from shared.codec import decode, encode
 from shared.errors import DecodeError, QueryError
 from shared.graph import ALL, Graph, NodeSpec, load_graph
-from shared.node import SWEEP_S, BusContext, Node, answer, call_handler, check_handlers, checked, dispatch
+from shared.node import (
+    SWEEP_S,
+    BusContext,
+    Node,
+    answer,
+    call_handler,
+    check_handlers,
+    checked,
+    dispatch,
+)
 from shared.schema import Message
 
 ROUTER_CHECK_S = 0.5  # how often the runtime looks whether its router is still there
+# A standby process (started by the supervisor ahead of need, with its imports done and its
+# node built) waits for one line on stdin before it opens its session: it replaces a
+# process that died without the seconds a cold start takes on a loaded machine.
+ENV_STANDBY = "FETCH_STANDBY"
+
+
+def wait_for_go(name: str) -> bool:
+    """Block until the supervisor says go (a line on stdin); False when stdin closes."""
+    logging.getLogger(f"fetch.{name}").info("%s ready on standby", name)
+    line = sys.stdin.readline()
+    if not line:
+        return False
+    os.environ.pop(ENV_STANDBY, None)
+    logging.getLogger(f"fetch.{name}").info("%s taking over", name)
+    return True
+
 
 Item = tuple[
     str, object
@@ -153,6 +180,8 @@ class Runtime:
 
     def run(self) -> None:
         """Open the session, declare everything, and serve until SIGTERM / SIGINT / stop()."""
+        if os.environ.get(ENV_STANDBY) == "1" and not wait_for_go(self.name):
+            return
         if threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGTERM, signal.SIGINT):
                 signal.signal(sig, lambda *_: self.stop())

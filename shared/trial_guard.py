@@ -24,11 +24,14 @@ class Running:
 class TrialGuard:
     def __init__(self) -> None:
         self.robots: dict[str, Running] = {}
-        self.finished: OrderedDict[str, None] = OrderedDict()
+        self.finished: OrderedDict[tuple[str, str], None] = OrderedDict()  # (robot, trial)
+
+    def has_run(self, robot: str, trial: str) -> bool:
+        return (robot, trial) in self.finished
 
     def refusal(self, robot: str, trial: str) -> str:
         """Why a start of ``trial`` for ``robot`` is refused now ('' when it is not)."""
-        if trial and trial in self.finished:
+        if trial and self.has_run(robot, trial):
             return f"trial {trial!r} has already run (a start replayed?)"
         run = self.robots.get(robot)
         if run is not None and not run.ended:
@@ -50,18 +53,19 @@ class TrialGuard:
         return run.trial if run is not None else ""
 
     def end(self, robot: str, trial: str) -> bool:
-        """End ``trial`` if it is the robot's running one; whether it was. Either way the
-        trial counts as run: a start of it that comes after its end is refused."""
-        was = self.running(robot, trial)
-        if was:
-            self.robots[robot].ended = True
-        self._finish(trial)
-        return was
+        """End ``trial`` if it is the robot's running one; whether it was (an end naming
+        any other trial changes nothing: trial ids that are not the running one's are not
+        believed, so a forged end cannot bar a trial that has not started)."""
+        if not self.running(robot, trial):
+            return False
+        self.robots[robot].ended = True
+        self._finish(robot, trial)
+        return True
 
-    def _finish(self, trial: str) -> None:
+    def _finish(self, robot: str, trial: str) -> None:
         if not trial:
             return
-        self.finished[trial] = None
+        self.finished[(robot, trial)] = None
         while len(self.finished) > FINISHED_KEPT:
             self.finished.popitem(last=False)
 
@@ -69,4 +73,4 @@ class TrialGuard:
         """Drop the robot (its trial counts as over; its id stays remembered as run)."""
         run = self.robots.pop(robot, None)
         if run is not None:
-            self._finish(run.trial)
+            self._finish(robot, run.trial)

@@ -15,6 +15,7 @@ recorded, or recorded twice) and succeeded. Exit status 0 when every service was
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import signal
@@ -69,10 +70,8 @@ class Killer:
         self.stop = threading.Event()
 
     def _on_odom(self, sample) -> None:
-        try:
+        with contextlib.suppress(DecodeError):
             self.tick = decode(sample.payload.to_bytes(), Odometry, str(sample.key_expr)).tick
-        except DecodeError:
-            pass
 
     def records(self) -> int:
         if not self.out_file.exists():
@@ -99,7 +98,8 @@ class Killer:
             while time.monotonic() - t0 < 30 and not self.stop.is_set():
                 info = self.mesh.info()
                 alive = self.alive()
-                whole = set(self.names) - {"router"} <= alive if name == "router" else name in alive
+                services = {n.id for n in load_graph().launched}
+                whole = services <= alive if name == "router" else name in alive
                 if info["pids"].get(name) != pid and whole:
                     back = time.monotonic() - t0
                     break
@@ -120,6 +120,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=Path("results/chaos"))
     p.add_argument("--corpus", type=Path, default=CORPUS)
     p.add_argument("--router-too", action="store_true", help="kill the router as well")
+    p.add_argument(
+        "--kill", default="", help="kill only these, joined with ',' (services or 'router')"
+    )
     p.add_argument("--back-within-s", type=float, default=2.0)
     p.add_argument("--trial-timeout-s", type=float, default=60.0)
     args = p.parse_args(argv)
@@ -127,7 +130,13 @@ def main(argv: list[str] | None = None) -> int:
     lines = [x for x in args.corpus.read_text().splitlines() if x.strip()][: args.trials]
     corpus = args.out / "corpus.jsonl"
     corpus.write_text("\n".join(lines) + "\n")
-    names = [n.id for n in load_graph().launched] + (["router"] if args.router_too else [])
+    services = [n.id for n in load_graph().launched]
+    names = services + (["router"] if args.router_too else [])
+    if args.kill:
+        names = [n.strip() for n in args.kill.split(",") if n.strip()]
+        unknown = sorted(set(names) - set(services) - {"router"})
+        if unknown:
+            p.error(f"--kill: no such process {unknown} (known: {services + ['router']})")
     mesh = Mesh(args.port, (args.out / "mesh").resolve(), "1")
     out_file = args.out / "verified" / "trials.jsonl"
     out_file.unlink(missing_ok=True)
@@ -157,6 +166,10 @@ def main(argv: list[str] | None = None) -> int:
     ok = sum(r["success"] for r in recs)
     slow = [n for n in names if killer.back.get(n) is None or killer.back[n] > args.back_within_s]
     print(run.stdout.strip())
+    for r in recs:
+        if not r["success"]:
+            retried_ = " (retried)" if r.get("retried") else ""
+            print(f"  {r['id']}: {r['status']}{retried_}: {r['message']}")
     if run.returncode not in (0, 1):
         print(run.stderr.strip()[-2000:])
     print(
@@ -164,8 +177,7 @@ def main(argv: list[str] | None = None) -> int:
         f"({', '.join(names)}); restarts {sum(restarts.values())} {restarts}; "
         f"aborted {aborted}; retried {retried}; lost {len(lost)}{' ' + str(lost) if lost else ''}; "
         f"succeeded {ok}/{len(lines)}; back within {args.back_within_s:g} s: "
-        f"{len(names) - len(slow)}/{len(names)}"
-        + (f" (not: {', '.join(slow)})" if slow else "")
+        f"{len(names) - len(slow)}/{len(names)}" + (f" (not: {', '.join(slow)})" if slow else "")
     )
     stop_pids({})  # nothing of ours is left running
     return 0 if not lost and not slow and ok == len(lines) else 1

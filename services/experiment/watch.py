@@ -21,7 +21,6 @@ from pathlib import PurePath
 from shared import bounds, keys, metrics
 from shared.codec import decode
 from shared.errors import DecodeError, OutOfBounds
-from shared.world import World
 from shared.schema import (
     Odometry,
     Pose,
@@ -31,6 +30,7 @@ from shared.schema import (
     TrialEnd,
     TrialRecord,
 )
+from shared.world import World
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.-]+")  # as the recorder names its files
 
@@ -131,8 +131,9 @@ class TrialWatch:
         if isinstance(msg, TrialEnd):
             if self.end is not None:
                 return "a second end"
-            if last is not None and msg.stamp_s > last.stamp_s + STAMP_SLACK_S:
-                return f"an end stamped {msg.stamp_s:g} s after the last tick ({last.stamp_s:g} s)"
+            ran = last.stamp_s if last is not None else 0.0
+            if msg.stamp_s > ran + STAMP_SLACK_S:
+                return f"an end stamped {msg.stamp_s:g} s, after the last tick ({ran:g} s)"
             return ""
         if isinstance(msg, SensorSnapshot):
             if self.snapshot is not None:
@@ -141,7 +142,10 @@ class TrialWatch:
                 return "a snapshot before the trial's end"
             if abs(msg.stamp_s - self.end.stamp_s) > 1e-9:
                 return f"a snapshot stamped {msg.stamp_s:g} s, the end {self.end.stamp_s:g} s"
-            if last is not None and math.hypot(msg.x_m - last.x_m, msg.y_m - last.y_m) > POSE_SLACK_M:
+            if (
+                last is not None
+                and math.hypot(msg.x_m - last.x_m, msg.y_m - last.y_m) > POSE_SLACK_M
+            ):
                 return "a snapshot taken away from the robot's last pose"
             return ""
         if isinstance(msg, RecordingSaved):

@@ -62,6 +62,7 @@ class Launcher:
         self.procs: dict[str, subprocess.Popen] = {}
         self.supervisor_pid: int | None = None  # the process supervising these, if any
         self.restarts: dict[str, int] = {}  # restarts so far, by the supervisor
+        self.standby: dict[str, subprocess.Popen] = {}  # ready to take over (supervised)
 
     @property
     def pid_file(self) -> Path:
@@ -77,18 +78,46 @@ class Launcher:
         for spec in specs:
             if names is not None and spec.name not in names and (only or spec.name != "router"):
                 continue
-            with open(self.log_path(spec.name), "ab") as log:
-                self.procs[spec.name] = subprocess.Popen(
-                    list(spec.command),
-                    cwd=REPO,
-                    stdout=log,
-                    stderr=subprocess.STDOUT,
-                    stdin=subprocess.DEVNULL,
-                    start_new_session=True,
-                )
+            self.procs[spec.name] = self._popen(spec, standby=False)
             if spec.name == "router":
                 time.sleep(0.3)  # let it bind before the clients connect
         self.write_pid_file()
+
+    def _popen(self, spec: ProcessSpec, standby: bool) -> subprocess.Popen:
+        env = dict(os.environ, FETCH_STANDBY="1") if standby else None
+        with open(self.log_path(spec.name), "ab") as log:
+            return subprocess.Popen(
+                list(spec.command),
+                cwd=REPO,
+                stdout=log,
+                stderr=subprocess.STDOUT,
+                stdin=subprocess.PIPE if standby else subprocess.DEVNULL,
+                start_new_session=True,
+                env=env,
+            )
+
+    def start_standby(self, name: str) -> None:
+        """A process of service ``name`` that builds its node and waits (see
+        ``shared.runtime.ENV_STANDBY``), unless one is already waiting."""
+        old = self.standby.get(name)
+        if old is not None and old.poll() is None:
+            return
+        spec = next(s for s in self.services if s.name == name)
+        self.standby[name] = self._popen(spec, standby=True)
+
+    def take_over(self, name: str) -> bool:
+        """Let the standby of ``name`` replace its process; False when there is none."""
+        proc = self.standby.pop(name, None)
+        if proc is None or proc.poll() is not None:
+            return False
+        try:
+            proc.stdin.write(b"go\n")
+            proc.stdin.flush()
+        except OSError:
+            return False
+        self.procs[name] = proc
+        self.write_pid_file()
+        return True
 
     def write_pid_file(self) -> None:
         """The pid file, replaced whole (a reader never sees half of it)."""
@@ -104,6 +133,7 @@ class Launcher:
                     "supervisor": self.supervisor_pid,
                     "restarts": self.restarts,
                     "pids": {name: p.pid for name, p in self.procs.items()},
+                    "standby": {name: p.pid for name, p in self.standby.items()},
                 },
                 indent=1,
             )
@@ -122,11 +152,13 @@ class Launcher:
             self.procs[name].kill()
 
     def stop(self, timeout: float = 10.0) -> None:
-        stop_pids({n: p.pid for n, p in self.procs.items()}, timeout)
-        for p in self.procs.values():
+        spare = {f"standby-{n}": p.pid for n, p in self.standby.items()}
+        stop_pids({**spare, **{n: p.pid for n, p in self.procs.items()}}, timeout)
+        for p in [*self.procs.values(), *self.standby.values()]:
             with contextlib.suppress(subprocess.TimeoutExpired):
                 p.wait(1.0)
         self.procs.clear()
+        self.standby.clear()
         self.pid_file.unlink(missing_ok=True)
 
 

@@ -3,7 +3,9 @@
 :class:`Supervisor` watches the processes a :class:`~services.mesh.processes.Launcher`
 started, by exit code (polled every ``POLL_S``) and by liveliness token (a service whose
 process runs but whose token stays gone for ``LIVELINESS_GRACE_S`` while the router is up is
-killed, then restarted like any other). A process that dies is started again at once; one
+killed, then restarted like any other). A process that dies is replaced at once by its
+standby (a process of the same service started ahead of need, its imports done and its node
+built, waiting for a word on stdin: see ``shared.runtime.ENV_STANDBY``), or started cold; one
 that keeps dying soon after its start (a crash loop) waits ``BACKOFF_S`` doubled on each
 further quick death, up to ``BACKOFF_MAX_S``. Through a :class:`SupervisorNode` on the bus it
 ends every trial in flight ``aborted``, naming the service that died (after a router restart,
@@ -19,6 +21,8 @@ import threading
 import time
 from dataclasses import dataclass, field
 
+import zenoh
+
 from services.mesh.processes import Launcher
 from services.mesh.supervisor_node import SupervisorNode
 from shared import keys
@@ -30,8 +34,17 @@ BACKOFF_S = 0.5
 BACKOFF_MAX_S = 30.0
 LIVELINESS_GRACE_S = 5.0
 RECONNECT_WAIT_S = 15.0
+STANDBY_AFTER_S = 5.0  # standbys are started this long after the mesh, not with it
 
 log = logging.getLogger("fetch.supervisor")
+
+
+def restart_delay(quick_deaths: int) -> float:
+    """Seconds before a restart: none after a first quick death (or one long after its start),
+    then ``BACKOFF_S`` doubled on each further quick death, at most ``BACKOFF_MAX_S``."""
+    if quick_deaths <= 1:
+        return 0.0
+    return min(BACKOFF_S * 2 ** (quick_deaths - 2), BACKOFF_MAX_S)
 
 
 @dataclass
@@ -59,6 +72,7 @@ class Supervisor:
         self._stop = threading.Event()
         self._threads: list[threading.Thread] = []
         self._lock = threading.Lock()
+        self._tokens = None  # the liveliness subscriber (_follow_tokens)
 
     # --- figures ---------------------------------------------------------------------------
     def restarts(self) -> dict[str, int]:
@@ -71,13 +85,18 @@ class Supervisor:
 
     # --- running ---------------------------------------------------------------------------
     def start(self) -> None:
-        for target in (self.runtime.run, self._watch):
+        for target in (self.runtime.run, self._watch, self._follow_tokens):
             t = threading.Thread(target=target, daemon=True, name=f"supervisor-{target.__name__}")
             t.start()
             self._threads.append(t)
 
     def stop(self) -> None:
         self._stop.set()
+        for t in self._threads[2:]:
+            t.join(5.0)
+        if self._tokens is not None:
+            self._tokens.undeclare()
+            self._tokens = None
         self.runtime.stop()
         for t in self._threads:
             t.join(10.0)
@@ -89,8 +108,14 @@ class Supervisor:
             pass
 
     def _watch(self) -> None:
+        spares_at = time.monotonic() + STANDBY_AFTER_S
         while not self._stop.wait(POLL_S):
             now = time.monotonic()
+            if now >= spares_at:  # keep one standby per service, once the mesh is up
+                spares_at = now + 1.0
+                for name in self.launcher.expected():
+                    if self.watched[name].restart_at is None:
+                        self.launcher.start_standby(name)
             for name, code in self.launcher.dead().items():
                 w = self.watched[name]
                 if w.restart_at is None:
@@ -103,11 +128,7 @@ class Supervisor:
     def _died(self, w: Watched, code: int, now: float) -> None:
         quick = now - w.started < QUICK_DEATH_S
         w.quick_deaths = w.quick_deaths + 1 if quick else 0
-        delay = (
-            0.0
-            if w.quick_deaths <= 1
-            else min(BACKOFF_S * 2 ** (w.quick_deaths - 2), BACKOFF_MAX_S)
-        )
+        delay = restart_delay(w.quick_deaths)
         w.restart_at = now + delay
         w.exits.append(code)
         how = f"killed by signal {-code}" if code < 0 else f"exit code {code}"
@@ -138,19 +159,28 @@ class Supervisor:
         with self._lock:
             w.restarts += 1
             self.launcher.restarts[w.name] = w.restarts
-        self.launcher.start([w.name], only=True)
+        if w.name == "router" or not self.launcher.take_over(w.name):
+            self.launcher.start([w.name], only=True)
         w.started, w.restart_at, w.token_missing_since = time.monotonic(), None, None
         log.info("%s restarted (pid %d)", w.name, self.launcher.procs[w.name].pid)
-        if w.name != "router":
-            threading.Thread(target=self._back_when_alive, args=(w.name,), daemon=True).start()
 
-    def _back_when_alive(self, name: str) -> None:
-        deadline = time.monotonic() + RECONNECT_WAIT_S
-        while time.monotonic() < deadline and not self._stop.is_set():
-            if name in self._alive():
-                break
-            time.sleep(0.1)
-        self.runtime.post(self.node, lambda: self.node.service_back(name))
+    def _follow_tokens(self) -> None:
+        """A service is back when its liveliness token is: a subscriber on the runtime's own
+        session marks it at once, ahead of any instruction sent once the token is seen."""
+        while self.runtime.session is None and not self._stop.wait(0.05):
+            pass
+        session = self.runtime.session
+        if session is None:
+            return
+
+        def on_token(sample: zenoh.Sample) -> None:
+            if sample.kind == zenoh.SampleKind.PUT:
+                name = str(sample.key_expr).rsplit("/", 1)[-1]
+                if name != "router":
+                    self.runtime.post(self.node, lambda: self.node.service_back(name))
+
+        cb = zenoh.handlers.Callback(on_token, indirect=False)
+        self._tokens = session.liveliness().declare_subscriber(keys.alive_all(), cb)
 
     # --- liveliness --------------------------------------------------------------------------
     def _alive(self) -> set[str]:

@@ -21,6 +21,7 @@ from shared.trial_guard import TrialGuard
 class InFlight:
     trial: str
     stamp_s: float = 0.0
+    started: bool = True  # its trial/start was seen (not only its instruction)
 
 
 class SupervisorNode(Node):
@@ -32,22 +33,36 @@ class SupervisorNode(Node):
         self.down: dict[str, str] = {}  # service -> why it is down (until it is back)
         self.aborted = 0
         self.guard = TrialGuard()  # trials over (a start after its end is not in flight)
+        self.ended_early: dict[str, set[str]] = {}  # aborted before their start was seen
 
     def on_instruction(self, msg: Instruction) -> list[Out]:
         if not msg.trial:  # the parser names it; its trial/start will tell
             return []
-        return self._begin(msg.robot, msg.trial)
+        return self._begin(msg.robot, msg.trial, started=False)
 
     def on_trial_start(self, msg: TrialStart) -> list[Out]:
         fl = self.flights.get(msg.robot)
         if fl is not None and fl.trial == msg.trial:
+            fl.started = True
             return []
+        if msg.trial in self.ended_early.get(msg.robot, ()):
+            # ended before its start was seen (aborted at its instruction): its end may have
+            # reached a node before this start did, so end it again now
+            self.ended_early[msg.robot].discard(msg.trial)
+            end = TrialEnd(
+                robot=msg.robot,
+                trial=msg.trial,
+                status=Status.ABORTED,
+                message="the trial started while a service was down",
+            )
+            return [(keys.TRIAL_END, end)]
         return self._begin(msg.robot, msg.trial)
 
-    def _begin(self, robot: str, trial: str) -> list[Out]:
-        if trial in self.guard.finished:
+    def _begin(self, robot: str, trial: str, started: bool = True) -> list[Out]:
+        if self.guard.has_run(robot, trial):
             return []
-        self.flights[robot] = InFlight(trial)
+        self.flights[robot] = InFlight(trial, started=started)
+        self.guard.start(robot, trial)
         if self.down:
             what = "; ".join(f"{name} {why}" for name, why in sorted(self.down.items()))
             return self._abort(robot, f"the trial started while a service was down: {what}")
@@ -88,6 +103,11 @@ class SupervisorNode(Node):
     def _abort(self, robot: str, message: str) -> list[Out]:
         fl = self.flights.pop(robot)
         self.guard.end(robot, fl.trial)
+        if not fl.started:
+            early = self.ended_early.setdefault(robot, set())
+            if len(early) > 64:
+                early.clear()
+            early.add(fl.trial)
         self.aborted += 1
         self.log.warning("%s: trial %s aborted: %s", robot, fl.trial, message)
         end = TrialEnd(
@@ -97,4 +117,6 @@ class SupervisorNode(Node):
 
     def forget(self, robot: str) -> list[Out]:
         self.flights.pop(robot, None)
+        self.ended_early.pop(robot, None)
+        self.guard.forget(robot)
         return []

@@ -66,7 +66,9 @@ def main(argv: list[str] | None = None) -> int:
             )
         return 0 if result.ok else 1
     setup_logging(args.log_level)
-    Runtime([ParserNode(worlds, args.scenario)], args.router, args.zenoh_config, robots=args.robots).run()
+    Runtime(
+        [ParserNode(worlds, args.scenario)], args.router, args.zenoh_config, robots=args.robots
+    ).run()
     return 0
 
 

@@ -8,8 +8,9 @@ the start names its home; what is still held after ``HOLD_S`` is dropped with an
 A start for a robot that runs another trial, or of a trial that has already run, is refused.
 Odometry of the running trial must lie on the map of its home and move forward in ticks; an
 end must name the running trial and not be stamped after its last tick. Once a trial's
-snapshot is sent, the robot's state is freed; a trial whose robot touched a wall or furniture
-on the way is no success (``collision``), whatever it arrived at (and any robot's after the idle time).
+snapshot is sent, the robot's state is freed (and any robot's after the idle time). A trial
+whose robot touched a wall or furniture on the way is no success (``collision``), whatever it
+arrived at.
 """
 
 from __future__ import annotations
@@ -62,7 +63,7 @@ class PerceptionNode(Node):
     def on_odom(self, msg: Odometry) -> list[Out]:
         st = self.oracle.state(msg.robot)
         if st is None or msg.trial != st.trial:
-            if msg.trial in self.trials.finished:
+            if self.trials.has_run(msg.robot, msg.trial):
                 return []  # a late or replayed sample of a trial that is over
             held = self.held.setdefault(msg.robot, [])
             held.append((self.checks, msg))
@@ -83,11 +84,11 @@ class PerceptionNode(Node):
     def on_trial_end(self, msg: TrialEnd) -> list[Out]:
         st = self.oracle.state(msg.robot)
         if st is None or st.trial != msg.trial or not self.trials.running(msg.robot, msg.trial):
-            self.trials.end(msg.robot, msg.trial)  # a start after this end is refused
             return []  # not this node's running trial (or one refused at its start)
         last = self.last_odom.get(msg.robot)
-        if last is not None and msg.stamp_s > last.stamp_s + STAMP_SLACK_S:
-            why = f"stamped {msg.stamp_s:g} s, but trial {msg.trial!r} has run {last.stamp_s:g} s"
+        ran = last.stamp_s if last is not None else 0.0
+        if msg.stamp_s > ran + STAMP_SLACK_S:
+            why = f"stamped {msg.stamp_s:g} s, but trial {msg.trial!r} has run {ran:g} s"
             key = keys.key(msg.robot, keys.TRIAL_END)
             return [self.error(msg.robot, key, "out_of_bounds", why, msg.trial)]
         self.trials.end(msg.robot, msg.trial)

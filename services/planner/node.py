@@ -39,6 +39,7 @@ from shared.world import World
 from shared.worlds import Worlds
 
 LocalGrounder = Callable[[GroundingQuery], GroundingReply]
+STAMP_SLACK_S = 0.2  # an end may be stamped this much after the trial's last percepts
 
 
 @dataclass
@@ -53,6 +54,7 @@ class RobotTrial:
     last_view: tuple = ()
     local_grounding: bool = False
     requested: str = ""  # the object the request names apart from the description
+    stamp_s: float = 0.0  # of the last percepts
 
 
 class PlannerNode(Node):
@@ -94,16 +96,18 @@ class PlannerNode(Node):
         return out
 
     def _keep_early(self, kind: str, msg: RdtChain | Percepts) -> None:
-        if msg.trial in self.trials.finished:
+        if self.trials.has_run(msg.robot, msg.trial):
             return  # a late or replayed sample of a trial that is over
         self.early.setdefault(msg.robot, {})[kind] = msg
 
     def on_trial_end(self, msg: TrialEnd) -> list[Out]:
         rt = self.robots.get(msg.robot)
         if rt is not None and rt.trial == msg.trial:
+            if msg.stamp_s > rt.stamp_s + STAMP_SLACK_S:
+                why = f"stamped {msg.stamp_s:g} s, but trial {msg.trial!r} has run {rt.stamp_s:g} s"
+                key = keys.key(msg.robot, keys.TRIAL_END)
+                return [self.error(msg.robot, key, "out_of_bounds", why, msg.trial)]
             self._free(msg.robot, msg.trial)
-        else:
-            self.trials.end(msg.robot, msg.trial)  # a start after this end is refused
         return []
 
     def _free(self, robot: str, trial: str) -> None:
@@ -185,6 +189,7 @@ class PlannerNode(Node):
         if why:
             key = keys.key(robot, keys.PERCEPTS)
             return [self.error(robot, key, "out_of_bounds", why, p.trial)]
+        rt.stamp_s = max(rt.stamp_s, p.stamp_s)
         if rt.behaviour is None:
             rt.pending = p
             return []

@@ -60,14 +60,14 @@ class SimulatorNode(Node):
 
     def on_trial_end(self, msg: TrialEnd) -> list[Out]:
         state = self.sim.robots.get(msg.robot)
-        if state is not None and state.trial == msg.trial and state.running:
-            if msg.stamp_s > self.sim.stamp(state.tick) + STAMP_SLACK_S:
-                key = keys.key(msg.robot, keys.TRIAL_END)
-                why = (
-                    f"stamped {msg.stamp_s:g} s, but trial {msg.trial!r} has run "
-                    f"{self.sim.stamp(state.tick):g} s"
-                )
-                return [self.error(msg.robot, key, "out_of_bounds", why, msg.trial)]
+        running = state is not None and state.trial == msg.trial and state.running
+        if running and msg.stamp_s > self.sim.stamp(state.tick) + STAMP_SLACK_S:
+            key = keys.key(msg.robot, keys.TRIAL_END)
+            why = (
+                f"stamped {msg.stamp_s:g} s, but trial {msg.trial!r} has run "
+                f"{self.sim.stamp(state.tick):g} s"
+            )
+            return [self.error(msg.robot, key, "out_of_bounds", why, msg.trial)]
         self.sim.end(msg.robot, msg)
         self.trials.end(msg.robot, msg.trial)
         return []

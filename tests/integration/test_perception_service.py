@@ -160,18 +160,29 @@ def put(session: zenoh.Session, robot: str, stream: str, payload: bytes | Messag
 def connect(session: zenoh.Session, robot: str, inbox: Inbox) -> None:
     """Publish odometry until percepts come back: routes exist both ways from here on."""
 
-    warmup = TrialStart(
-        robot=robot, trial="warmup", text="x", world="two_room_home", scenario="fork"
-    )
+    attempts = iter(range(1000))
 
     def answered() -> bool:
-        put(session, robot, keys.TRIAL_START, warmup)
-        put(session, robot, keys.ODOM, odom(robot, 0, START_POSE, trial="warmup"))
-        return wait_until(
-            lambda: bool(inbox.messages(keys.key(robot, keys.PERCEPTS), Percepts)), 0.3
+        # a warm-up trial of its own per attempt, ended: the robot is free afterwards
+        trial = f"warmup{next(attempts)}"
+        start = TrialStart(
+            robot=robot, trial=trial, text="x", world="two_room_home", scenario="fork"
         )
+        put(session, robot, keys.TRIAL_START, start)
+        put(session, robot, keys.ODOM, odom(robot, 0, START_POSE, trial=trial))
+        ok = wait_until(lambda: bool(inbox.messages(keys.key(robot, keys.PERCEPTS), Percepts)), 0.3)
+        put(
+            session,
+            robot,
+            keys.TRIAL_END,
+            TrialEnd(robot=robot, trial=trial, status=Status.ABORTED, message="warm-up"),
+        )
+        return ok
 
     assert wait_until(answered, 15.0), f"the service never answered odometry for {robot}"
+    time.sleep(0.3)  # the warm-up's snapshot and any late sample of it
+    with inbox._lock:
+        inbox._samples.clear()
 
 
 @pytest.fixture(scope="module")
@@ -349,8 +360,10 @@ def test_bad_payload_is_reported_and_the_service_keeps_going(
     elif stream == keys.TRIAL_START:
         # the service has a thread per subscription, so trial/start and a later odom or
         # trial/end are not ordered: wait until percepts show the mug scenario (no fork)
+        ticks = iter(range(10, 1000))
+
         def switched() -> bool:
-            put(client, robot, keys.ODOM, odom(robot, 10, FORK_POSE, trial="after"))
+            put(client, robot, keys.ODOM, odom(robot, next(ticks), FORK_POSE, trial="after"))
             return wait_until(
                 lambda: any(
                     not m.objects
