@@ -33,6 +33,9 @@ from functools import lru_cache
 
 import numpy as np
 
+from shared.errors import OutOfBounds
+
+MAX_RASTER_PX = 1_200 * 1_200  # 60 m x 60 m at 5 cm: two items of any home fit
 DIRECTIONS: dict[str, float] = {
     "right": 0.0,
     "above": math.pi / 2,
@@ -230,9 +233,16 @@ def footprint_raster(
     corner, so pixel (row, col) covers x in [ox + col p, ox + (col+1) p] and
     y in [oy + (rows-1-row) p, oy + (rows-row) p] (the reference's x = col p,
     y = (rows - row) p for origin (0, 0)).  A pixel is set when its centre lies in a box;
-    boxes are clipped to the raster.
+    boxes are clipped to the raster. A raster of more than ``MAX_RASTER_PX`` pixels is
+    refused (:class:`~shared.errors.OutOfBounds`).
     """
     rows, cols = shape_px
+    if rows * cols > MAX_RASTER_PX:  # a bound on the work of one histogram
+        raise OutOfBounds(
+            "furniture",
+            f"a raster of {cols} x {rows} px ({cols * pixel_m:.0f} x {rows * pixel_m:.0f} m) "
+            f"exceeds {MAX_RASTER_PX} px",
+        )
     out = np.zeros((rows, cols), dtype=bool)
     ox, oy = origin_m
     for xmin, ymin, xmax, ymax in boxes_m:

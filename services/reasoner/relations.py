@@ -30,7 +30,6 @@ from functools import lru_cache
 import numpy as np
 
 from services.reasoner.force_histogram import f2_histogram, footprint_raster
-from shared.errors import OutOfBounds
 from shared.geometry import Box
 from shared.grounding import box_of, matches
 from shared.schema import FurniturePercept, Pose, RdtNode
@@ -52,7 +51,6 @@ WALL_NEAR_M, WALL_FALLOFF_M = 0.6, 0.3  # "against the wall": within reach of it
 SOFT_FLOOR = 0.05  # a node's factor in a score: SOFT_FLOOR + (1 - SOFT_FLOOR) * degree
 AHEAD_NEAR_M = 4.0  # after a dynamic description's moves: distance scale of "ahead"
 PIXEL_M = 0.05
-MAX_RASTER_PX = 1_200 * 1_200  # 60 m x 60 m at PIXEL_M: any home's two items fit
 N_DIRECTIONS = 72
 PROBE_LINES = 8  # lines sampled across the overlap of two footprints, per direction
 FIT_GAP_M, MIN_PROBE_HALF_M = 0.1, 0.05  # a probe beside a reference: see fitted()
@@ -98,12 +96,6 @@ def _histogram(a: Box, b: Box) -> np.ndarray:
     xmin, ymin = min(a.xmin, b.xmin) - 0.1, min(a.ymin, b.ymin) - 0.1
     xmax, ymax = max(a.xmax, b.xmax) + 0.1, max(a.ymax, b.ymax) + 0.1
     shape = (int(math.ceil((ymax - ymin) / PIXEL_M)), int(math.ceil((xmax - xmin) / PIXEL_M)))
-    if shape[0] * shape[1] > MAX_RASTER_PX:  # a bound on the work of one histogram
-        raise OutOfBounds(
-            "furniture",
-            f"a histogram raster of {shape[1]} x {shape[0]} px (two items "
-            f"{xmax - xmin:.0f} x {ymax - ymin:.0f} m apart) exceeds {MAX_RASTER_PX} px",
-        )
     ra = footprint_raster([(a.xmin, a.ymin, a.xmax, a.ymax)], (xmin, ymin), shape, PIXEL_M)
     rb = footprint_raster([(b.xmin, b.ymin, b.xmax, b.ymax)], (xmin, ymin), shape, PIXEL_M)
     if (ra & rb).any():

@@ -96,3 +96,11 @@ def test_one_trial_per_robot_and_no_replayed_start():
     assert not g.end("r1", "c")  # an end of a trial not started bars nothing
     assert g.refusal("r1", "c") == ""
     assert g.refusal("r2", "a") == ""  # trial ids are per robot
+
+
+def test_a_histogram_raster_is_bounded():
+    from services.reasoner.force_histogram import MAX_RASTER_PX, footprint_raster
+
+    footprint_raster([(0, 0, 1, 1)], (0, 0), (100, 100), 0.05)
+    with pytest.raises(OutOfBounds, match="exceeds"):
+        footprint_raster([(0, 0, 1, 1)], (0, 0), (MAX_RASTER_PX // 100 + 1, 100), 0.05)
