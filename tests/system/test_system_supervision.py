@@ -5,6 +5,7 @@ figure is asserted (how fast they came back is printed by ``make chaos``)."""
 
 from __future__ import annotations
 
+import json
 import re
 import subprocess
 import sys
@@ -39,9 +40,9 @@ def test_every_service_killed_in_turn_comes_back_and_every_trial_is_recorded_onc
         assert re.search(rf"killed {name} \(pid \d+\) at record \d+: back in", out), out
     # a trial in flight when its service died was aborted, then run again and recorded once
     assert int(figures["retried"]) >= 1 and figures["aborted"] == figures["retried"], out
-    import json
-
-    recs = [json.loads(x) for x in (tmp_path / "chaos/verified/trials.jsonl").read_text().split()]
+    recs = [
+        json.loads(x) for x in (tmp_path / "chaos/verified/trials.jsonl").read_text().splitlines()
+    ]
     assert len({r["id"] for r in recs}) == len(recs) == 12
     assert all(r["status"] == "succeeded" for r in recs)
     assert sum(r["retried"] for r in recs) == int(figures["retried"])
