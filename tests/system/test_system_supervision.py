@@ -92,3 +92,28 @@ def test_a_crash_loop_backs_off():
     assert delays[0] == 0.0  # the first death: at once
     assert all(b >= a for a, b in zip(delays, delays[1:], strict=False))
     assert 0 < delays[1] < delays[3] and delays[-1] == BACKOFF_MAX_S
+
+
+@pytest.mark.timeout(120)
+def test_a_service_that_runs_without_its_liveliness_token_is_killed_and_restarted(
+    tmp_path, monkeypatch
+):
+    import services.mesh.supervise as supervise
+    from services.mesh.processes import Launcher, ProcessSpec
+
+    monkeypatch.setattr(supervise, "LIVELINESS_GRACE_S", 1.0)
+    monkeypatch.setattr(supervise, "STANDBY_AFTER_S", 600.0)  # cold starts only, here
+    launcher = Launcher(f"tcp/127.0.0.1:{free_port()}", run_dir=tmp_path)
+    hung = (sys.executable, "-c", "import time; time.sleep(600)")  # alive, never serving
+    launcher.services = [ProcessSpec(name="parser", command=hung)]
+    launcher.start()
+    sup = supervise.Supervisor(launcher)
+    sup.start()
+    try:
+        first = launcher.procs["parser"].pid
+        assert wait_for(lambda: sup.restarts()["parser"] >= 1, 60.0, step=0.1)
+        assert launcher.procs["parser"].pid != first
+        assert sup.watched["parser"].exits[0] == -9  # killed by the supervisor
+    finally:
+        sup.stop()
+        launcher.stop()

@@ -208,3 +208,15 @@ def test_the_far_end_of_the_couch_seen_from_the_door():
     )
     g = ground("table", [near], LIVING, ENTRY, ROOM.bounds)
     assert g.ranked("intrinsic")[0].id != "end_table" and not g.frame_sensitive
+
+
+def test_grounding_past_its_deadline_gives_up_rather_than_answer_late():
+    import time
+
+    from shared.errors import GroundingRefused
+
+    nodes = [RdtNode(reference="FURNITURE", direction="behind", target="table",
+                     reference_object="couch")]  # fmt: skip
+    assert ground("table", nodes, LIVING, ENTRY, ROOM.bounds, deadline=time.monotonic() + 60)
+    with pytest.raises(GroundingRefused, match="deadline"):
+        ground("table", nodes, LIVING, ENTRY, ROOM.bounds, deadline=time.monotonic() - 1.0)
