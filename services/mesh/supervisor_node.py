@@ -9,12 +9,15 @@ service is down is ended the same way at once (it could not have run whole).
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass
 
 from shared import keys
 from shared.node import Node, Out
 from shared.schema import Instruction, Odometry, Status, TrialEnd, TrialStart
-from shared.trial_guard import TrialGuard
+
+MAX_FLIGHTS = 4  # trials followed per robot
+MAX_OVER = 4096  # trials remembered as over
 
 
 @dataclass
@@ -29,11 +32,11 @@ class SupervisorNode(Node):
 
     def __init__(self) -> None:
         super().__init__()
-        self.flights: dict[str, InFlight] = {}  # robot -> its trial in flight
+        # robot -> its trials in flight, oldest first (a refused second instruction too)
+        self.flights: dict[str, OrderedDict[str, InFlight]] = {}
         self.down: dict[str, str] = {}  # service -> why it is down (until it is back)
         self.aborted = 0
-        self.guard = TrialGuard()  # trials over (a start after its end is not in flight)
-        self.ended_early: dict[str, set[str]] = {}  # aborted before their start was seen
+        self.over: OrderedDict[tuple[str, str], bool] = OrderedDict()  # -> ended before start
 
     def on_instruction(self, msg: Instruction) -> list[Out]:
         if not msg.trial:  # the parser names it; its trial/start will tell
@@ -41,14 +44,14 @@ class SupervisorNode(Node):
         return self._begin(msg.robot, msg.trial, started=False)
 
     def on_trial_start(self, msg: TrialStart) -> list[Out]:
-        fl = self.flights.get(msg.robot)
-        if fl is not None and fl.trial == msg.trial:
+        fl = self.flights.get(msg.robot, {}).get(msg.trial)
+        if fl is not None:
             fl.started = True
             return []
-        if msg.trial in self.ended_early.get(msg.robot, ()):
-            # ended before its start was seen (aborted at its instruction): its end may have
-            # reached a node before this start did, so end it again now
-            self.ended_early[msg.robot].discard(msg.trial)
+        if self.over.get((msg.robot, msg.trial)):
+            # aborted at its instruction, before its start: that end may have reached a
+            # node before this start did, so end it again now
+            self.over[(msg.robot, msg.trial)] = False
             end = TrialEnd(
                 robot=msg.robot,
                 trial=msg.trial,
@@ -59,36 +62,39 @@ class SupervisorNode(Node):
         return self._begin(msg.robot, msg.trial)
 
     def _begin(self, robot: str, trial: str, started: bool = True) -> list[Out]:
-        if self.guard.has_run(robot, trial):
+        if (robot, trial) in self.over:
             return []
-        self.flights[robot] = InFlight(trial, started=started)
-        self.guard.start(robot, trial)
+        flights = self.flights.setdefault(robot, OrderedDict())
+        flights[trial] = InFlight(trial, started=started)
+        while len(flights) > MAX_FLIGHTS:
+            flights.popitem(last=False)
         if self.down:
             what = "; ".join(f"{name} {why}" for name, why in sorted(self.down.items()))
-            return self._abort(robot, f"the trial started while a service was down: {what}")
+            return self._abort(robot, trial, f"the trial started while a service was down: {what}")
         return []
 
     def on_odom(self, msg: Odometry) -> list[Out]:
-        fl = self.flights.get(msg.robot)
-        if fl is not None and fl.trial == msg.trial:
+        fl = self.flights.get(msg.robot, {}).get(msg.trial)
+        if fl is not None:
             fl.stamp_s = max(fl.stamp_s, msg.stamp_s)
         return []
 
     def on_trial_end(self, msg: TrialEnd) -> list[Out]:
-        fl = self.flights.get(msg.robot)
-        if fl is not None and fl.trial == msg.trial:
-            del self.flights[msg.robot]
-        self.guard.end(msg.robot, msg.trial)
+        if self.flights.get(msg.robot, {}).pop(msg.trial, None) is not None:
+            self._over(msg.robot, msg.trial, False)
         return []
 
     def service_died(self, service: str, detail: str) -> list[Out]:
         """End every trial in flight ``aborted``, naming ``service``; it stays marked down
         until :meth:`service_back`."""
         self.down[service] = detail
-        out: list[Out] = []
-        for robot in list(self.flights):
-            out += self._abort(robot, f"the {service} service died ({detail}) during the trial")
-        return out
+        why = f"the {service} service died ({detail}) during the trial"
+        return [
+            out
+            for robot, flights in self.flights.items()
+            for trial in list(flights)
+            for out in self._abort(robot, trial, why)
+        ]
 
     def mark_down(self, service: str, detail: str) -> list[Out]:
         """Mark ``service`` down (trials that start now are aborted) without ending the
@@ -100,23 +106,21 @@ class SupervisorNode(Node):
         self.down.pop(service, None)
         return []
 
-    def _abort(self, robot: str, message: str) -> list[Out]:
-        fl = self.flights.pop(robot)
-        self.guard.end(robot, fl.trial)
-        if not fl.started:
-            early = self.ended_early.setdefault(robot, set())
-            if len(early) > 64:
-                early.clear()
-            early.add(fl.trial)
+    def _over(self, robot: str, trial: str, before_start: bool) -> None:
+        self.over[(robot, trial)] = before_start
+        while len(self.over) > MAX_OVER:
+            self.over.popitem(last=False)
+
+    def _abort(self, robot: str, trial: str, message: str) -> list[Out]:
+        fl = self.flights[robot].pop(trial)
+        self._over(robot, trial, not fl.started)
         self.aborted += 1
-        self.log.warning("%s: trial %s aborted: %s", robot, fl.trial, message)
+        self.log.warning("%s: trial %s aborted: %s", robot, trial, message)
         end = TrialEnd(
-            robot=robot, trial=fl.trial, stamp_s=fl.stamp_s, status=Status.ABORTED, message=message
+            robot=robot, trial=trial, stamp_s=fl.stamp_s, status=Status.ABORTED, message=message
         )
         return [(keys.TRIAL_END, end)]
 
     def forget(self, robot: str) -> list[Out]:
         self.flights.pop(robot, None)
-        self.ended_early.pop(robot, None)
-        self.guard.forget(robot)
         return []
