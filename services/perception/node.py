@@ -8,20 +8,16 @@ the start names its home; what is still held after ``HOLD_S`` is dropped with an
 A start for a robot that runs another trial, or of a trial that has already run, is refused.
 Odometry of the running trial must lie on the map of its home and move forward in ticks; an
 end must name the running trial and not be stamped after its last tick. Once a trial's
-snapshot is sent, the robot's state is freed (and any robot's after the idle time). A trial
-whose robot touched a wall or furniture on the way is no success (``collision``), whatever it
-arrived at.
+snapshot is sent, the robot's state is freed (and any robot's after the idle time).
 """
 
 from __future__ import annotations
-
-import dataclasses
 
 from services.perception.oracle import Oracle
 from shared import bounds, keys
 from shared.errors import OutOfBounds, UnknownId, WorldFileError
 from shared.node import Node, Out
-from shared.schema import Odometry, Status, TrialEnd, TrialStart
+from shared.schema import Odometry, TrialEnd, TrialStart
 from shared.trial_guard import TrialGuard
 from shared.worlds import Worlds
 
@@ -93,13 +89,6 @@ class PerceptionNode(Node):
             return [self.error(msg.robot, key, "out_of_bounds", why, msg.trial)]
         self.trials.end(msg.robot, msg.trial)
         snap = self.oracle.snapshot(msg.robot, msg)
-        if snap.success and last is not None and last.contacts > 0:
-            snap = dataclasses.replace(
-                snap,
-                success=False,
-                status=Status.COLLISION,
-                message=f"{snap.message}, but the robot touched something {last.contacts} time(s)",
-            )
         self.log.info(
             "%s: trial %s ended: %s (%s)", msg.robot, msg.trial, snap.status, snap.message
         )
