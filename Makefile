@@ -7,6 +7,7 @@ STAMP := $(VENV)/.installed
 PORT ?= 7447
 ROUTER ?= tcp/127.0.0.1:$(PORT)
 ROBOT ?= robot1
+ROBOTS ?= 1
 SCENARIO ?= fork
 WORLD ?= scenarios/two_room_home.yaml
 HOMES ?= scenarios/homes:scenarios/homes/generated
@@ -52,7 +53,7 @@ BUS = $(if $(ZENOH_CONFIG),--zenoh-config $(ZENOH_CONFIG),--router $(ROUTER))
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client $(if $(ZENOH_CONFIG),--config $(ZENOH_CONFIG),$(ZENOH_CLI_CONFIG) --cfg 'connect/endpoints:["$(ROUTER)"]') --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: help setup test lint format up down status logs fetch put replay ros2 rosbag demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs
+.PHONY: help setup test lint format up down status logs fetch put replay ros2 rosbag demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs chaos
 
 ## setup: create .venv from the locks (runtime + development) and install the package in it
 setup: $(STAMP)
@@ -92,11 +93,11 @@ format: $(STAMP)
 # ROS2_NAMESPACE=<ns>, ROS_DOMAIN_ID=<id>, ROS2_ROBOT=<robot id>.
 ROS2_UP = $(if $(filter robot,$(ROS2)),--with ros2_robot --without simulator,$(if $(ROS2),--with ros2))
 ## up: start the mesh in the background (PORT=7447 WORLD=... HOMES=... SCENARIO=fork;
-##     SERVICES=, ROUTER_CONFIG=, ZENOH_CONFIG= (docs/hosts.md), SECURE=1, ROS2=1|robot)
+##     ROBOTS=N|names, SERVICES=, ROUTER_CONFIG=, ZENOH_CONFIG= (docs/hosts.md), SECURE=1, ROS2=1|robot)
 up: $(STAMP) $(UP_NEEDS)
 	$(CLI) mesh up $(BUS) --port $(PORT) $(if $(SERVICES),--only "$(SERVICES)") \
 	  $(if $(ROUTER_CONFIG),--router-config $(ROUTER_CONFIG)) \
-	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) $(UP_SECURE) $(ROS2_UP)
+	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) --robots $(ROBOTS) $(UP_SECURE) $(ROS2_UP)
 
 ## down: stop the mesh
 down: $(STAMP)
@@ -145,7 +146,6 @@ rosbag: $(STAMP)
 	$(PY) -m services.ros2.bag "$(FILE)" "$(OUT)" --storage $(STORAGE)
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
-ROBOTS ?= 1
 ## experiment: the paper's experiment through the mesh, both modes (ROBOTS=1) -> results/experiment
 experiment: $(STAMP) $(UP_NEEDS)
 	$(CLI) experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment $(EXP_SECURE)
@@ -157,6 +157,13 @@ demo: $(STAMP) $(UP_NEEDS)
 ## bench: timing figures (not a test)
 bench: $(STAMP)
 	$(PY) -m bench
+
+## chaos: kill -9 of every service in turn during a 40-trial run against a supervised mesh
+##        (make up's): restarts, aborted, retried and lost records (docs/faults.md)
+CHAOS_PORT ?= 7450
+TRIALS ?= 40
+chaos: $(STAMP)
+	$(PY) -m services.experiment.chaos --trials $(TRIALS) --port $(CHAOS_PORT) --out results/chaos
 
 ## clean: remove .run, results and caches
 clean:

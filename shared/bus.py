@@ -16,6 +16,8 @@ import argparse
 import json
 import logging
 import os
+import threading
+import time
 
 import zenoh
 
@@ -102,6 +104,44 @@ def client_config(
     return make_config("client", connect=connect, config_file=config_file, namespace=namespace)
 
 
+RETRY_S = 0.5  # how often a service tries a router that is not up yet
+
+
+def open_client_waiting(
+    router: str | None = None,
+    config_file: str | None = None,
+    stop: threading.Event | None = None,
+    name: str = "",
+    namespace: str | None = None,
+) -> zenoh.Session | None:
+    """A client session, waiting for a router that is not up yet (one log line when it is
+    not, one when it is); None when ``stop`` is set first. Once open, Zenoh reconnects the
+    session by itself after a router restart, declarations included."""
+    endpoint = router_endpoint(router)
+    waited = 0.0
+    while True:
+        try:
+            session = open_client(router, config_file, namespace)
+        except zenoh.ZError as exc:
+            if waited == 0.0:
+                log.warning(
+                    "%s: router %s is not up yet (%s); waiting for it, retrying every %g s",
+                    name or "client",
+                    endpoint,
+                    str(exc).split(" at ")[0],
+                    RETRY_S,
+                )
+            waited += RETRY_S
+            if stop is not None and stop.wait(RETRY_S):
+                return None
+            if stop is None:
+                time.sleep(RETRY_S)
+            continue
+        if waited:
+            log.info("%s: router %s is up after %.1f s", name or "client", endpoint, waited)
+        return session
+
+
 def add_bus_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument(
         "--router",
@@ -114,7 +154,23 @@ def add_bus_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParse
         help=f"JSON5 Zenoh client configuration (default ${ENV_ZENOH_CONFIG})",
     )
     parser.add_argument("--log-level", default=os.environ.get("FETCH_LOG_LEVEL", "INFO"))
+    parser.add_argument(
+        "--robots",
+        type=_robots,
+        default=None,
+        help="the robots this mesh serves: names joined with ',', or N for robot1..robotN "
+        "(default: any robot); samples of any other robot are refused with an error event",
+    )
     return parser
+
+
+def _robots(spec: str) -> frozenset[str] | None:
+    from shared.bounds import robot_list  # bounds needs no Zenoh; keep the import light
+
+    try:
+        return robot_list(spec)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def setup_logging(level: str = "INFO") -> None:

@@ -13,13 +13,20 @@ from that one queue in arrival order and calls :func:`shared.node.dispatch`, so 
 handlers never run concurrently. A bad payload becomes an error event on
 ``fetch/<robot>/error/<node id>`` and the node keeps running. Every publisher uses BLOCK
 congestion control: in lock-step one lost sample would stall a trial.
+
+A process started before its router waits for it (one log line saying so); after a router
+restart Zenoh reconnects the session and restores its declarations, and the runtime logs
+the loss and the return. ``robots`` (the mesh's configured robot list) restricts the robots
+served: a sample of any other robot is refused with one error event per robot name.
 """
 
 from __future__ import annotations
 
 import logging
+import os
 import queue
 import signal
+import sys
 import threading
 import time
 from collections.abc import Callable
@@ -27,14 +34,16 @@ from collections.abc import Callable
 import zenoh
 
 from shared import keys
-from shared.bus import describe_links, open_client, router_endpoint
+from shared.bus import describe_links, open_client_waiting, router_endpoint
 from shared.codec import decode, encode
 from shared.errors import DecodeError, QueryError
 from shared.graph import ALL, Graph, NodeSpec, load_graph
 from shared.node import (
+    SWEEP_S,
     BusContext,
     Node,
     answer,
+    call_handler,
     check_handlers,
     checked,
     dispatch,
@@ -42,6 +51,24 @@ from shared.node import (
     ros2_ready,
 )
 from shared.schema import Message
+
+ROUTER_CHECK_S = 0.5  # how often the runtime looks whether its router is still there
+# A standby process (started by the supervisor ahead of need, with its imports done and its
+# node built) waits for one line on stdin before it opens its session: it replaces a
+# process that died without the seconds a cold start takes on a loaded machine.
+ENV_STANDBY = "FETCH_STANDBY"
+
+
+def wait_for_go(name: str) -> bool:
+    """Block until the supervisor says go (a line on stdin); False when stdin closes."""
+    logging.getLogger(f"fetch.{name}").info("%s ready on standby", name)
+    line = sys.stdin.readline()
+    if not line:
+        return False
+    os.environ.pop(ENV_STANDBY, None)
+    logging.getLogger(f"fetch.{name}").info("%s taking over", name)
+    return True
+
 
 Item = tuple[
     str, object
@@ -57,6 +84,7 @@ class Runtime:
         graph: Graph | None = None,
         name: str | None = None,
         namespace: str | None = None,
+        robots: frozenset[str] | None = None,
     ) -> None:
         graph = graph or load_graph()
         self.nodes: list[tuple[NodeSpec, Node]] = []
@@ -64,6 +92,8 @@ class Runtime:
             spec = graph.node(node.id)
             check_handlers(spec, node)
             node.attach(BusContext(spec, self.query))
+            if robots is not None:
+                node.served = robots
             self.nodes.append((spec, node))
         self.name = name or self.nodes[0][0].id
         self._router, self._config_file = router, config_file
@@ -148,23 +178,46 @@ class Runtime:
         self._stop.set()
         self._inbox.put(("stop", None))
 
+    def post(self, node: Node, fn: Callable[[], list]) -> None:
+        """Run ``fn()`` on the runtime's own thread, as a handler of ``node`` (another
+        thread's event, such as a supervisor's), and send what it returns."""
+        spec = next(s for s, n in self.nodes if n is node)
+        self._inbox.put(("call", (spec, node, fn)))
+
+    def connected(self) -> bool:
+        session = self.session
+        return session is not None and bool(list(session.info.routers_zid()))
+
+    def _watch_router(self, was: bool) -> bool:
+        now = self.connected()
+        if was and not now:
+            self.log.warning("lost the router %s; reconnecting", router_endpoint(self._router))
+        elif now and not was:
+            self.log.info("reconnected to the router %s", router_endpoint(self._router))
+        return now
+
     def run(self) -> None:
         """Open the session, declare everything, and serve until SIGTERM / SIGINT / stop()."""
+        if os.environ.get(ENV_STANDBY) == "1" and not wait_for_go(self.name):
+            return
         if threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGTERM, signal.SIGINT):
                 signal.signal(sig, lambda *_: self.stop())
-        try:
-            self.session = open_client(self._router, self._config_file, self._namespace)
-        except zenoh.ZError as exc:  # no router there, or it refused this node's credentials
-            raise SystemExit(
-                f"{self.name}: no session on {router_endpoint(self._router)}: {exc} (is the "
-                "router up, and, on a secure mesh, are this node's credentials right?)"
-            ) from None
+        # a router not up yet is waited for (one log line); on a secure mesh, credentials the
+        # router refuses are waited on the same way, with the router's reason in that line
+        self.session = open_client_waiting(
+            self._router, self._config_file, self._stop, self.name, self._namespace
+        )
+        if self.session is None:  # stopped while waiting for the router
+            return
         declared: list = []
         timers = [
             [period, time.monotonic() + period, fn, spec, node]
             for spec, node in self.nodes
-            for period, fn in node.timers()
+            for period, fn in [
+                *node.timers(),
+                *([(SWEEP_S, node.sweep)] if node.keeps_robot_state() else []),
+            ]
         ]
         try:
             for spec, node in self.nodes:
@@ -193,10 +246,13 @@ class Runtime:
                 f" in namespace {self._namespace}" if self._namespace else "",
                 describe_links(self.session),
             )
+            linked, next_check = True, time.monotonic() + ROUTER_CHECK_S
             while not self._stop.is_set():
                 wait = self._run_timers(timers) if timers else 0.5
+                if time.monotonic() >= next_check:
+                    linked, next_check = self._watch_router(linked), time.monotonic() + 1.0
                 try:
-                    kind, item = self._inbox.get(timeout=wait)
+                    kind, item = self._inbox.get(timeout=min(wait, ROUTER_CHECK_S))
                 except queue.Empty:
                     continue
                 if kind == "sample":
@@ -207,6 +263,9 @@ class Runtime:
                     self._send(spec, node, dispatch_ros2(spec, node, topic, key_expr, payload))
                 elif kind == "query":
                     self._answer(*item)
+                elif kind == "call":
+                    spec, node, fn = item
+                    self._send(spec, node, call_handler(node, f"call/{spec.id}", "", fn))
             for spec, node in self.nodes:
                 self._send(spec, node, node.close())
         finally:

@@ -4,19 +4,35 @@
 ``--router EP`` is the router the services connect to (and a started router listens on);
 ``--zenoh-config FILE`` gives the services a client file and ``--router-config FILE`` the
 router a file of its own, every endpoint of which holds (deploy/README.md, docs/hosts.md).
+``up`` starts ``supervise`` detached, with the same options: the supervisor process starts
+the router and the services, restarts any that dies and ends its trials ``aborted``
+(docs/faults.md); ``down`` stops the supervisor, which stops the rest.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
+import signal
+import subprocess
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
-from services.mesh.processes import DEFAULT_RUN_DIR, Launcher, stop_pids
-from shared.bus import client_config, config_endpoints, make_config, open_client, router_endpoint
+from services.mesh.processes import DEFAULT_RUN_DIR, REPO, Launcher, stop_pids
+from services.mesh.supervise import Supervisor
+from shared.bounds import robot_list
+from shared.bus import (
+    client_config,
+    config_endpoints,
+    make_config,
+    open_client,
+    router_endpoint,
+    setup_logging,
+)
 from shared.errors import GraphFileError, SecureProfileError, UnknownNode
 from shared.graph import load_graph
 from shared.secure import SecureProfile, tls_endpoint
@@ -93,13 +109,79 @@ def secure_mesh(
     return endpoint, env, str(profile.client_file("runner"))
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m services.mesh", description=__doc__)
-    parser.add_argument(
-        "--run-dir", type=Path, default=DEFAULT_RUN_DIR, help="pid file and logs (default .run)"
+@dataclass(frozen=True, kw_only=True)
+class Plan:
+    """What ``up`` starts, as its options say: checked before anything is started."""
+
+    endpoint: str  # the router the services connect to ({router} of the graph file)
+    served: str  # what a started router listens on
+    used: str  # what the services connect to
+    with_router: bool
+    services: list[str]
+    env: dict[str, dict[str, str]] | None  # per process (the secure profile)
+    config: str | None  # this process's own client file, if any
+
+
+def plan(args: argparse.Namespace, expected: list[str]) -> Plan:
+    """The plan of ``up``'s options; ValueError, SecureProfileError naming the mistake."""
+    robot_list(args.robots)
+    with_router, services = chosen(args.only, [*expected, *args.extra])
+    endpoint = args.router or f"tcp/127.0.0.1:{args.port}"
+    served, used = endpoints_of(endpoint, args.zenoh_config, args.router_config)
+    if args.zenoh_config and not args.router and used:
+        endpoint = used.split(", ")[0]  # what {router} of the graph file stands for
+    env, config = None, args.zenoh_config or None
+    if args.secure:
+        endpoint, env, config = secure_mesh(
+            SecureProfile(args.secure), args.port, [*services, "supervisor"]
+        )
+        served = used = endpoint
+    return Plan(
+        endpoint=endpoint,
+        served=served,
+        used=used,
+        with_router=with_router,
+        services=services,
+        env=env,
+        config=config,
     )
-    sub = parser.add_subparsers(dest="cmd", required=True)
-    up = sub.add_parser("up", help="start the router and the services in the background")
+
+
+def supervise(args: argparse.Namespace, p: Plan) -> int:
+    """Start the mesh of plan ``p`` and keep it alive until SIGTERM / SIGINT (make down)."""
+    setup_logging("INFO")
+    if p.env and "supervisor" in p.env:  # its own credentials on a secure mesh
+        os.environ.update(p.env["supervisor"])
+    elif args.zenoh_config:
+        os.environ["FETCH_ZENOH_CONFIG"] = str(Path(args.zenoh_config).resolve())
+    launcher = Launcher(
+        p.endpoint,
+        run_dir=args.run_dir,
+        world=args.world,
+        homes=args.homes or None,
+        scenario=args.scenario,
+        with_router=p.with_router,
+        zenoh_config=args.zenoh_config,
+        router_config=args.router_config,
+        env=p.env,
+        extra=tuple(args.extra),
+        without=tuple(args.without),
+        robots=args.robots,
+    )
+    launcher.supervisor_pid = os.getpid()
+    launcher.start([s for s in launcher.expected() if s in p.services])
+    supervisor = Supervisor(launcher)
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: supervisor.stop())
+    try:
+        supervisor.run_forever()
+    finally:
+        supervisor.stop()
+        launcher.stop()
+    return 0
+
+
+def _up_options(up: argparse.ArgumentParser) -> None:
     up.add_argument("--port", type=int, default=7447)
     up.add_argument("--router", default=None, help="router endpoint (default tcp/127.0.0.1:PORT)")
     up.add_argument("--only", default=None, help='start only these, e.g. "router parser reasoner"')
@@ -129,6 +211,24 @@ def main(argv: list[str] | None = None) -> int:
         default=[],
         help="leave out this node (simulator, when a ROS 2 robot replaces it); may repeat",
     )
+    up.add_argument(
+        "--robots",
+        default="1",
+        help="the robots the mesh serves: N (robot1..robotN, default 1) or names joined "
+        "with ','; '' for any robot",
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m services.mesh", description=__doc__)
+    parser.add_argument(
+        "--run-dir", type=Path, default=DEFAULT_RUN_DIR, help="pid file and logs (default .run)"
+    )
+    sub = parser.add_subparsers(dest="cmd", required=True)
+    up = sub.add_parser("up", help="start the router and the services in the background")
+    _up_options(up)
+    sv = sub.add_parser("supervise", help="start and supervise the mesh in the foreground")
+    _up_options(sv)
     sub.add_parser("down", help="stop what 'up' started")
     st = sub.add_parser("status", help="which services are alive (liveliness tokens)")
     st.add_argument("--router", default=None)
@@ -141,53 +241,42 @@ def main(argv: list[str] | None = None) -> int:
     graph = load_graph()
     expected = [n.id for n in graph.launched]
 
-    if args.cmd == "up":
-        if pid_file.exists():
+    if args.cmd in ("up", "supervise"):
+        if args.cmd == "up" and pid_file.exists():
             print(f"mesh already up ({pid_file}); run 'make down' first", file=sys.stderr)
             return 1
         try:
-            with_router, services = chosen(args.only, [*expected, *args.extra])
-            endpoint = args.router or f"tcp/127.0.0.1:{args.port}"
-            served, used = endpoints_of(endpoint, args.zenoh_config, args.router_config)
-            if args.zenoh_config and not args.router and used:
-                endpoint = used.split(", ")[0]  # what {router} of the graph file stands for
-        except ValueError as exc:  # a bad --only, a missing or broken configuration file
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
-        env, config = None, args.zenoh_config or None
-        if args.secure:
-            try:
-                endpoint, env, config = secure_mesh(SecureProfile(args.secure), args.port, services)
-            except SecureProfileError as exc:
-                print(f"error: {exc}", file=sys.stderr)
-                return 2
-            served = used = endpoint
-        try:
-            launcher = Launcher(
-                endpoint,
-                run_dir=run_dir,
-                world=args.world,
-                homes=args.homes or None,
-                scenario=args.scenario,
-                with_router=with_router,
-                zenoh_config=args.zenoh_config,
-                router_config=args.router_config,
-                env=env,
-                extra=tuple(args.extra),
-                without=tuple(args.without),
+            p = plan(args, expected)
+            Launcher(  # the graph's nodes and options checked before anything starts
+                p.endpoint, graph=graph, extra=tuple(args.extra), without=tuple(args.without)
             )
-        except (UnknownNode, GraphFileError) as exc:
-            print(f"python -m services.mesh up: {exc}", file=sys.stderr)
+        except (ValueError, SecureProfileError, UnknownNode, GraphFileError) as exc:
+            print(f"python -m services.mesh {args.cmd}: {exc}", file=sys.stderr)
             return 2
-        services = [s for s in launcher.expected() if s in services]
-        launcher.start(services)
+        if args.cmd == "supervise":
+            return supervise(args, p)
+        (run_dir / "logs").mkdir(parents=True, exist_ok=True)
+        forwarded = list(argv if argv is not None else sys.argv[1:])
+        at = forwarded.index("up")
+        cmd = [sys.executable, "-m", "services.mesh", *forwarded[:at], "supervise"]
+        cmd += forwarded[at + 1 :]
+        with open(run_dir / "logs" / "supervisor.log", "ab") as log:
+            subprocess.Popen(
+                cmd,
+                cwd=REPO,
+                stdout=log,
+                stderr=subprocess.STDOUT,
+                stdin=subprocess.DEVNULL,
+                start_new_session=True,
+            )
+        services = [s for s in p.services if s not in args.without]
         alive = wait_alive(
-            None if config and not args.secure else endpoint, services, config_file=config
+            None if p.config and not args.secure else p.endpoint, services, config_file=p.config
         )
         missing = sorted(set(services) - alive)
         print(
-            (f"router listening on {served}; " if with_router else "")
-            + f"services connect to {used}: alive {sorted(alive)}"
+            (f"router listening on {p.served}; " if p.with_router else "")
+            + f"services connect to {p.used}: alive {sorted(alive)}"
             + (f", MISSING {missing}" if missing else "")
         )
         print(f"logs in {run_dir / 'logs'}; stop with 'make down'")
@@ -197,8 +286,11 @@ def main(argv: list[str] | None = None) -> int:
             print("mesh is not up")
             return 0
         info = json.loads(pid_file.read_text())
+        sup = info.get("supervisor")
+        if sup:  # it stops the rest; whatever is left is stopped below
+            stop_pids({"supervisor": sup}, timeout=20.0)
         killed = stop_pids(info["pids"])
-        pid_file.unlink()
+        pid_file.unlink(missing_ok=True)
         print("mesh stopped" + (f" (killed {killed})" if killed else ""))
         return 0
     if args.cmd == "status":

@@ -11,6 +11,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from shared.bounds import robot_list
 from shared.errors import GraphFileError
 from shared.graph import Graph, load_graph
 from shared.paths import run_dir
@@ -88,17 +89,20 @@ class Launcher:
         env: dict[str, dict[str, str]] | None = None,
         extra: tuple[str, ...] = (),
         without: tuple[str, ...] = (),
+        robots: str = "",
     ) -> None:
         self.run_dir = Path(run_dir)
         # per process name, variables added to its environment (the secure profile gives
         # each process its own $FETCH_ZENOH_CONFIG: see shared.secure)
         self.env = env or {}
+        self.robots = robot_list(robots)
         self.values = {
             "router": router_endpoint,
             "recordings": str(recordings or self.run_dir / "recordings"),
             "world": str(world),
             "homes": str(homes or ""),
             "scenario": scenario,
+            "robots": ",".join(sorted(self.robots)) if self.robots else "",
         }
         self.configs = {"zenoh_config": zenoh_config, "router_config": router_config}
         self.router, self.services = mesh_processes(
@@ -106,6 +110,9 @@ class Launcher:
         )
         self.with_router = with_router
         self.procs: dict[str, subprocess.Popen] = {}
+        self.supervisor_pid: int | None = None  # the process supervising these, if any
+        self.restarts: dict[str, int] = {}  # restarts so far, by the supervisor
+        self.standby: dict[str, subprocess.Popen] = {}  # ready to take over (supervised)
 
     @property
     def pid_file(self) -> Path:
@@ -114,25 +121,60 @@ class Launcher:
     def log_path(self, name: str) -> Path:
         return self.run_dir / "logs" / f"{name}.log"
 
-    def start(self, names: list[str] | None = None) -> None:
+    def start(self, names: list[str] | None = None, only: bool = False) -> None:
+        """Start the router (unless ``only``) and the services ``names`` (default all)."""
         (self.run_dir / "logs").mkdir(parents=True, exist_ok=True)
         specs = ([self.router] if self.with_router else []) + self.services
         for spec in specs:
-            if names is not None and spec.name not in names and spec.name != "router":
+            if names is not None and spec.name not in names and (only or spec.name != "router"):
                 continue
-            with open(self.log_path(spec.name), "ab") as log:
-                self.procs[spec.name] = subprocess.Popen(
-                    list(spec.command),
-                    cwd=REPO,
-                    stdout=log,
-                    stderr=subprocess.STDOUT,
-                    stdin=subprocess.DEVNULL,
-                    start_new_session=True,
-                    env={**os.environ, **self.env[spec.name]} if spec.name in self.env else None,
-                )
+            self.procs[spec.name] = self._popen(spec, standby=False)
             if spec.name == "router":
                 time.sleep(0.3)  # let it bind before the clients connect
-        self.pid_file.write_text(
+        self.write_pid_file()
+
+    def _popen(self, spec: ProcessSpec, standby: bool) -> subprocess.Popen:
+        own = self.env.get(spec.name, {})
+        env = dict(os.environ, **own, **({"FETCH_STANDBY": "1"} if standby else {}))
+        env = env if (own or standby) else None
+        with open(self.log_path(spec.name), "ab") as log:
+            return subprocess.Popen(
+                list(spec.command),
+                cwd=REPO,
+                stdout=log,
+                stderr=subprocess.STDOUT,
+                stdin=subprocess.PIPE if standby else subprocess.DEVNULL,
+                start_new_session=True,
+                env=env,
+            )
+
+    def start_standby(self, name: str) -> None:
+        """A process of service ``name`` that builds its node and waits (see
+        ``shared.runtime.ENV_STANDBY``), unless one is already waiting."""
+        old = self.standby.get(name)
+        if old is not None and old.poll() is None:
+            return
+        spec = next(s for s in self.services if s.name == name)
+        self.standby[name] = self._popen(spec, standby=True)
+
+    def take_over(self, name: str) -> bool:
+        """Let the standby of ``name`` replace its process; False when there is none."""
+        proc = self.standby.pop(name, None)
+        if proc is None or proc.poll() is not None:
+            return False
+        try:
+            proc.stdin.write(b"go\n")
+            proc.stdin.flush()
+        except OSError:
+            return False
+        self.procs[name] = proc
+        self.write_pid_file()
+        return True
+
+    def write_pid_file(self) -> None:
+        """The pid file, replaced whole (a reader never sees half of it)."""
+        tmp = self.pid_file.with_suffix(".tmp")
+        tmp.write_text(
             json.dumps(
                 {
                     "router": self.values["router"],
@@ -140,11 +182,16 @@ class Launcher:
                     "homes": self.values["homes"],
                     "scenario": self.values["scenario"],
                     **self.configs,
+                    "robots": self.values["robots"],
+                    "supervisor": self.supervisor_pid,
+                    "restarts": self.restarts,
                     "pids": {name: p.pid for name, p in self.procs.items()},
+                    "standby": {name: p.pid for name, p in self.standby.items()},
                 },
                 indent=1,
             )
         )
+        os.replace(tmp, self.pid_file)
 
     def expected(self) -> list[str]:
         return [s.name for s in self.services]
@@ -152,12 +199,19 @@ class Launcher:
     def dead(self) -> dict[str, int]:
         return {n: p.returncode for n, p in self.procs.items() if p.poll() is not None}
 
+    def kill(self, name: str) -> None:
+        """SIGKILL one process (a hung service the supervisor gives up on)."""
+        with contextlib.suppress(ProcessLookupError):
+            self.procs[name].kill()
+
     def stop(self, timeout: float = 10.0) -> None:
-        stop_pids({n: p.pid for n, p in self.procs.items()}, timeout)
-        for p in self.procs.values():
+        spare = {f"standby-{n}": p.pid for n, p in self.standby.items()}
+        stop_pids({**spare, **{n: p.pid for n, p in self.procs.items()}}, timeout)
+        for p in [*self.procs.values(), *self.standby.values()]:
             with contextlib.suppress(subprocess.TimeoutExpired):
                 p.wait(1.0)
         self.procs.clear()
+        self.standby.clear()
         self.pid_file.unlink(missing_ok=True)
 
 

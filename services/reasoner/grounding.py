@@ -15,6 +15,7 @@ order and the wire form are the shared contract, :mod:`shared.grounding`.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable, Mapping
 
 import numpy as np
@@ -30,6 +31,7 @@ from services.reasoner.relations import (
 )
 from services.reasoner.room_walls import shared_wall_degree
 from services.reasoner.sizes import size_degree
+from shared.errors import GroundingRefused
 from shared.geometry import Box
 from shared.grounding import FRAMES, UNNAMED_TARGET, Candidate, Grounding, matches
 from shared.schema import FurniturePercept, Pose, RdtNode
@@ -46,12 +48,15 @@ def ground(
     probes: np.ndarray | None = None,
     rooms: Mapping[str, Box] | None = None,
     sensor_height_m: float = math.inf,
+    deadline: float | None = None,
 ) -> Grounding:
     """Rank candidates for ``target`` among ``furniture`` in both frames; with ``probes``
     (N x 2 points), also how promising each of those places is (:func:`potential`).
     ``rooms``: every room's outline by id, for a side named by another room (``room_walls``).
     A support the words do not name (:data:`UNNAMED_TARGET`) is any item with a top the
-    sensor, at ``sensor_height_m``, looks down on (not the top of a tall bookcase)."""
+    sensor, at ``sensor_height_m``, looks down on (not the top of a tall bookcase).
+    ``deadline`` (``time.monotonic()`` seconds): past it, :class:`GroundingRefused` is
+    raised between candidates rather than a late answer given."""
     rooms = rooms or {}
     memory = {f.id: f for f in furniture}
     nodes = [n for n in nodes if n.reference != "NONE"]
@@ -67,6 +72,11 @@ def ground(
     )
     scored: dict[str, list[Candidate]] = {fr: [] for fr in FRAMES}
     for c in cands:
+        if deadline is not None and time.monotonic() > deadline:
+            done = len(scored[FRAMES[0]])
+            raise GroundingRefused(
+                f"grounding deadline passed after {done} of {len(cands)} candidates"
+            )
         per_frame: dict[str, tuple[float, list[str]]] = {}
         for frame in FRAMES:
             score, reasons = 1.0, []

@@ -55,7 +55,13 @@ def main(argv: list[str] | None = None) -> int:
     recorder = Recorder(
         args.out_dir, worlds.load_default(), sparse=not args.every_tick, worlds=worlds
     )
-    Runtime([RecorderNode(recorder)], args.router, args.zenoh_config, namespace=namespace).run()
+    Runtime(
+        [RecorderNode(recorder)],
+        args.router,
+        args.zenoh_config,
+        namespace=namespace,
+        robots=args.robots,
+    ).run()
     return 0
 
 
