@@ -1,15 +1,20 @@
-"""``python -m services.recorder [--out-dir results/recordings] [--world FILE]``.
+"""``python -m services.recorder [--out-dir results/recordings] [--world FILE] [--connect [URL]]``.
 
 Records every ``fetch/**`` sample into one Rerun ``.rrd`` file per trial (see
-``services/recorder/README.md``) until SIGTERM / SIGINT.
+``services/recorder/README.md``) until SIGTERM / SIGINT. On start it first finishes the
+recordings a killed recorder left without a footer in ``--out-dir``.
 """
 
 from __future__ import annotations
 
 import argparse
 
+from pathlib import Path
+
+from services.recorder.finalise import finalise_unfinished
+from services.recorder.live import DEFAULT_VIEWER_URL
 from services.recorder.node import RecorderNode
-from services.recorder.rerun_log import Recorder
+from services.recorder.rerun_log import DEFAULT_IDLE_S, Recorder
 from shared.bus import add_bus_arguments, setup_logging
 from shared.runtime import Runtime
 from shared.worlds import add_world_arguments, worlds_or_exit
@@ -35,12 +40,35 @@ def main(argv: list[str] | None = None) -> int:
         help="log the trajectory strip and percepts on every tick (default: the trajectory "
         "every 10 ticks and at the end, percepts when what is in view changes)",
     )
+    parser.add_argument(
+        "--connect",
+        nargs="?",
+        const=DEFAULT_VIEWER_URL,
+        default=None,
+        metavar="URL",
+        help=f"also stream each recording to a Rerun viewer (default URL {DEFAULT_VIEWER_URL})",
+    )
+    parser.add_argument(
+        "--idle-s",
+        type=float,
+        default=DEFAULT_IDLE_S,
+        help="close a robot's files and forget it after this many seconds without a sample "
+        f"(default {DEFAULT_IDLE_S:g})",
+    )
     add_bus_arguments(parser)
     args = parser.parse_args(argv)
+    if args.idle_s <= 0:
+        parser.error("--idle-s must be > 0")
     worlds = worlds_or_exit(args, "recorder")
     setup_logging(args.log_level)
+    finalise_unfinished(Path(args.out_dir))
     recorder = Recorder(
-        args.out_dir, worlds.load_default(), sparse=not args.every_tick, worlds=worlds
+        args.out_dir,
+        worlds.load_default(),
+        sparse=not args.every_tick,
+        worlds=worlds,
+        idle_s=args.idle_s,
+        live_url=args.connect,
     )
     Runtime([RecorderNode(recorder)], args.router, args.zenoh_config).run()
     return 0

@@ -6,15 +6,15 @@ The caller has already positioned the ``sim_time`` and ``seq`` timelines.
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 import rerun as rr
 
-from services.recorder.map_log import Display, view_cone
+from services.recorder.map_log import Display
 from services.recorder.recording_file import RecordingFile
+from services.recorder.tick_columns import trajectory_strip
 from shared.codec import to_dict
 from shared.schema import (
     BehaviourState,
@@ -35,14 +35,12 @@ from shared.schema import (
     VelocityCommand,
 )
 
-ROBOT_COLOR = (40, 110, 230)
-CONE_COLOR = (250, 200, 40)
 PERCEIVED_COLOR = (230, 80, 60)
 GOOD = {Status.SUCCEEDED, Status.ARRIVED, Status.RUNNING}
 
 
 def _log(f: RecordingFile, entity: str, *archetypes: Any) -> None:
-    f.rec.log(entity, *archetypes, strict=True)
+    f.log(entity, *archetypes)
 
 
 def _text(f: RecordingFile, entity: str, text: str, level: str = rr.TextLogLevel.INFO) -> None:
@@ -53,39 +51,10 @@ def _status_level(status: str) -> str:
     return rr.TextLogLevel.INFO if status in GOOD else rr.TextLogLevel.WARN
 
 
-def _trajectory(f: RecordingFile) -> None:
-    _log(
-        f,
-        "world/robot/trajectory",
-        rr.LineStrips2D(
-            [np.asarray(f.trajectory, dtype=np.float64)], radii=0.03, colors=ROBOT_COLOR
-        ),
+def _odometry(f: RecordingFile, m: Odometry, _d: Display) -> None:
+    f.ticks.odometry(
+        f.seq, f.last_sim_s, m.x_m, m.y_m, m.yaw_rad, m.v_mps, m.w_radps, int(m.contacts)
     )
-
-
-def _odometry(f: RecordingFile, m: Odometry, d: Display) -> None:
-    f.trajectory.append((m.x_m, m.y_m))
-    heading = [d.heading_m * math.cos(m.yaw_rad), d.heading_m * math.sin(m.yaw_rad)]
-    _log(
-        f,
-        "world/robot",
-        rr.Points2D([[m.x_m, m.y_m]], radii=d.robot_radius_m, colors=ROBOT_COLOR, labels=[f.robot]),
-        rr.Arrows2D(origins=[[m.x_m, m.y_m]], vectors=[heading], colors=ROBOT_COLOR),
-    )
-    if (len(f.trajectory) - 1) % max(d.trajectory_every, 1) == 0:
-        _trajectory(f)
-    _log(
-        f,
-        "world/robot/cone",
-        rr.LineStrips2D(
-            [view_cone(m.x_m, m.y_m, m.yaw_rad, d.fov_deg, d.range_m, d.arc_points)],
-            radii=0.02,
-            colors=CONE_COLOR,
-        ),
-    )
-    _log(f, "plots/odom/v_mps", rr.Scalars([m.v_mps]))
-    _log(f, "plots/odom/w_radps", rr.Scalars([m.w_radps]))
-    _log(f, "plots/odom/contacts", rr.Scalars([float(m.contacts)]))
 
 
 def _percepts(f: RecordingFile, m: Percepts, d: Display) -> None:
@@ -157,8 +126,7 @@ def _instruction(f: RecordingFile, m: Instruction, _d: Display) -> None:
 
 
 def _cmd_vel(f: RecordingFile, m: VelocityCommand, _d: Display) -> None:
-    _log(f, "plots/cmd_vel/v_mps", rr.Scalars([m.v_mps]))
-    _log(f, "plots/cmd_vel/w_radps", rr.Scalars([m.w_radps]))
+    f.ticks.command(f.seq, f.last_sim_s, m.v_mps, m.w_radps)
 
 
 def _behaviour(f: RecordingFile, m: BehaviourState, _d: Display) -> None:
@@ -171,8 +139,8 @@ def _trial_start(f: RecordingFile, m: TrialStart, _d: Display) -> None:
 
 
 def _trial_end(f: RecordingFile, m: TrialEnd, _d: Display) -> None:
-    if f.trajectory:
-        _trajectory(f)  # the whole way, however sparsely it was logged on the way
+    if f.trajectory:  # the whole way at once, however it was logged on the way
+        _log(f, "world/robot/trajectory", trajectory_strip(f.trajectory))
     target = f" -> {m.target_room}/{m.target_furniture}" if m.target_furniture else ""
     _text(f, "trial/end", f"{m.status}: {m.message}{target}", _status_level(m.status))
 

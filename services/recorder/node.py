@@ -1,8 +1,9 @@
 """The recorder node: every ``fetch/**`` sample in (undecoded); ``recording`` out.
 
 Samples arrive on the bus's one dispatch thread, so the Rerun streams are only ever touched
-from one thread. Files are flushed every second (on a wall-clock bus) and all closed
-(footers written) when the bus stops. Problems become error events, except about error
+from one thread. Every 0.1 s (on a wall-clock bus) what is queued goes to the files and idle
+robots' files are closed (a trial closed so is announced); all are closed (footers written)
+when the bus stops. Problems become error events, except about error
 events themselves (an error about an error would echo forever).
 """
 
@@ -12,7 +13,7 @@ from services.recorder.rerun_log import Outcome, Recorder
 from shared import keys
 from shared.node import Node, Out
 
-FLUSH_PERIOD_S = 1.0
+FLUSH_PERIOD_S = 0.1
 
 
 class RecorderNode(Node):
@@ -39,9 +40,8 @@ class RecorderNode(Node):
     def timers(self):
         return [(FLUSH_PERIOD_S, self._flush)]
 
-    def _flush(self, _now_s: float) -> list[Out]:
-        self.recorder.flush()
-        return []
+    def _flush(self, now_s: float) -> list[Out]:
+        return self._outs(self.recorder.tick(now_s))
 
     def close(self) -> list[Out]:
         for saved in self.recorder.close_all():

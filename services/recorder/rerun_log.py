@@ -1,38 +1,66 @@
 """The recorder's logic: every ``(key, payload)`` sample into the right ``.rrd`` file.
 
 No Zenoh here. :meth:`Recorder.handle` never raises; it returns what the wiring must do
-(errors to report, ``RecordingSaved`` messages to publish).
+(errors to report, ``RecordingSaved`` messages to publish). :meth:`Recorder.tick`, every
+0.1 s of wall time, sends what is queued to the files and frees what has gone idle.
 
-Routing: a ``TrialStart`` opens ``<out_dir>/<robot>-<trial>.rrd`` (closing that robot's
-previous trial file first); every sample of a robot goes to its open trial file, else to
-``<out_dir>/<robot>-untracked.rrd`` (opened lazily, closed on shutdown). The trial's
-``TrialRecord`` is logged, then the file is closed (footer written) and a ``RecordingSaved``
-is returned. Keys that are not ``fetch/<robot>/<stream>`` count as robot ``unknown``.
+Routing, per robot (``fetch/<robot>/...``; keys that are not count as robot ``unknown``):
+
+- An ``Instruction`` or ``TrialStart`` carrying a trial id opens that trial's file,
+  ``<robot>-<trial>-<scenario>.rrd``, closing the robot's previous trial file first; the
+  same trial again changes nothing (the trial start may name the scenario and home the
+  instruction left open: the file is renamed and the map drawn).
+- Every sample of the robot goes to its open trial file. With none open, a sample carrying
+  a trial id opens that trial's file (a trial the recorder joined midway, after a restart)
+  unless it is of the trial just closed; a plain-text instruction (no trial id yet) is held
+  up to ``PENDING_S`` for the trial start it brings. The rest (late for its trial, or of
+  no trial: garbage, a refusal) goes to ``<robot>-outside_trials.rrd``.
+- The trial's ``TrialRecord`` is logged, the announcement is logged as ``trial/recording``,
+  the file is closed (footer written) and a ``RecordingSaved`` is returned; its echo from
+  the bus is not recorded again.
+- A robot that sent nothing for ``idle_s`` has its files closed (an open trial is
+  announced) and its state freed, so fake robot names cost nothing for long.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import logging
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import rerun as rr
+
 from services.recorder.map_log import Display
 from services.recorder.message_log import log_message
 from services.recorder.raw_samples import RAW_MAX_BYTES
-from services.recorder.recording_file import RecordingFile
+from services.recorder.recording_file import RecordingFile, recording_path
 from services.recorder.streams import decoder_for, is_error_stream
 from shared import keys
+from shared.codec import encode
 from shared.errors import DecodeError, UnknownId, WorldFileError
-from shared.schema import ErrorEvent, Message, RecordingSaved, TrialRecord, TrialStart
+from shared.schema import (
+    ErrorEvent,
+    Instruction,
+    Message,
+    RecordingSaved,
+    TrialRecord,
+    TrialStart,
+)
 from shared.world import World
 from shared.worlds import Worlds
 
 UNKNOWN_ROBOT = "unknown"
+DEFAULT_IDLE_S = 60.0
+PENDING_S = 0.2  # how long a sample with no trial waits for the trial it starts
+MAX_SIM_S = 1e9  # |stamp_s| beyond this (or not finite) cannot be a timeline position
 
 log = logging.getLogger("fetch.recorder")
+
+Held = tuple[int, float, str, bytes, Message | None]  # seq, wall_s, key, payload, message
 
 
 @dataclass(frozen=True)
@@ -52,6 +80,19 @@ class Outcome:
     saved: list[RecordingSaved] = field(default_factory=list)
 
 
+@dataclass
+class RobotFiles:
+    """What the recorder holds for one robot; dropped when the robot goes idle."""
+
+    trial: RecordingFile | None = None
+    outside: RecordingFile | None = None
+    pending: list[Held] = field(default_factory=list)
+    pending_since: float = 0.0
+    last_seen: float = 0.0
+    last_closed: str = ""  # the trial id of the file closed last
+    announced: list[bytes] = field(default_factory=list)  # RecordingSaved payloads sent
+
+
 class Recorder:
     def __init__(
         self,
@@ -60,6 +101,9 @@ class Recorder:
         clock: Callable[[], float] = time.time,
         sparse: bool = False,
         worlds: Worlds | None = None,
+        idle_s: float = DEFAULT_IDLE_S,
+        monotonic: Callable[[], float] = time.monotonic,
+        live_url: str | None = None,
     ) -> None:
         self.out_dir = Path(out_dir)
         self.world = world
@@ -69,10 +113,15 @@ class Recorder:
             self.display = dataclasses.replace(
                 self.display, trajectory_every=10, percepts_on_change=True
             )
-        self.clock = clock
-        self.trials: dict[str, RecordingFile] = {}  # robot -> open trial file
-        self.untracked: dict[str, RecordingFile] = {}  # robot -> open untracked file
+        self.clock, self.monotonic = clock, monotonic
+        self.idle_s, self.live_url = idle_s, live_url
+        self.robots: dict[str, RobotFiles] = {}
         self.next_seq = 0
+
+    @property
+    def trials(self) -> dict[str, RecordingFile]:
+        """robot -> its open trial file."""
+        return {r: s.trial for r, s in self.robots.items() if s.trial is not None}
 
     # --- samples ------------------------------------------------------------------------
     def handle(self, key_expr: str, payload: bytes, wall_s: float | None = None) -> Outcome:
@@ -89,7 +138,7 @@ class Recorder:
         quiet = is_error_stream(stream)  # never answer an error event with an error event
         msg = self._decode(key_expr, payload, robot, stream, out, quiet)
         try:
-            self._record(seq, wall_s, key_expr, payload, robot, msg, out, quiet)
+            self._route((seq, wall_s, key_expr, payload, msg), robot, stream, out, quiet)
         except Exception as exc:  # a file or logging fault must not stop the recorder
             log.exception("could not record %s", key_expr)
             if not quiet:
@@ -105,8 +154,8 @@ class Recorder:
         return out
 
     def _trial(self, robot: str) -> str:
-        f = self.trials.get(robot)
-        return f.trial if f else ""
+        state = self.robots.get(robot)
+        return state.trial.trial if state and state.trial else ""
 
     def _decode(
         self, key_expr: str, payload: bytes, robot: str, stream: str, out: Outcome, quiet: bool
@@ -136,27 +185,73 @@ class Recorder:
                 )
         return None
 
-    def _record(
-        self,
-        seq: int,
-        wall_s: float,
-        key_expr: str,
-        payload: bytes,
-        robot: str,
-        msg: Message | None,
-        out: Outcome,
-        quiet: bool,
+    def _route(self, held: Held, robot: str, stream: str, out: Outcome, quiet: bool) -> None:
+        state = self.robots.get(robot)
+        if state is None:
+            state = self.robots[robot] = RobotFiles()
+        state.last_seen = self.monotonic()
+        _seq, _wall, key_expr, payload, msg = held
+        if stream == keys.RECORDING and payload in state.announced:
+            state.announced.remove(payload)  # our own announcement: already in its file
+            return
+        target = self._target(robot, state, msg, out)
+        if target is None:
+            if not state.pending:
+                state.pending_since = state.last_seen
+            state.pending.append(held)
+            return
+        self._write(target, held, robot, out, quiet)
+        if isinstance(msg, TrialRecord) and not target.outside and msg.trial == target.trial:
+            self._close_trial(robot, state, out, stamp_s=msg.stamp_s)
+
+    def _target(
+        self, robot: str, state: RobotFiles, msg: Message | None, out: Outcome
+    ) -> RecordingFile | None:
+        trial = msg.trial if msg is not None else ""
+        current = state.trial
+        if isinstance(msg, (Instruction, TrialStart)) and trial:
+            if current is None or current.trial != trial:
+                self._close_trial(robot, state, out)
+                return self._open_trial(robot, state, msg, out)
+            if isinstance(msg, TrialStart):
+                self._complete(current, msg)
+            return current
+        if current is not None:
+            return current
+        if trial and trial != state.last_closed:
+            return self._open_trial(robot, state, msg, out)  # joined midway
+        if isinstance(msg, Instruction) and not state.pending:
+            return None  # plain text: held for the trial start it brings
+        return self._outside(robot, state)  # late for its trial, or of no trial
+
+    def _open_trial(
+        self, robot: str, state: RobotFiles, msg: Message, out: Outcome
+    ) -> RecordingFile:
+        scenario = getattr(msg, "scenario", "")
+        world = self._world_of(getattr(msg, "world", ""))
+        f = RecordingFile.open(
+            self.out_dir, robot, msg.trial, world, self.display, scenario, self.live_url
+        )
+        state.trial = f
+        held, state.pending = state.pending, []
+        for sample in held:  # what came before the trial's first message (e.g. plain text)
+            self._write(f, sample, robot, out, quiet=True)
+        return f
+
+    def _complete(self, f: RecordingFile, start: TrialStart) -> None:
+        """The trial start of a file its instruction opened: scenario and home settled."""
+        if start.scenario and not f.scenario:
+            f.scenario = start.scenario
+            f.rename(recording_path(self.out_dir, f.robot, f.trial, start.scenario))
+        if start.world:
+            f.show_world(self._world_of(start.world))
+
+    def _write(
+        self, f: RecordingFile, held: Held, robot: str, out: Outcome, quiet: bool
     ) -> None:
-        current = self.trials.get(robot)
-        if isinstance(msg, TrialStart) and (current is None or current.trial != msg.trial):
-            self._close_trial(robot, out)
-            self.trials[robot] = RecordingFile.open(
-                self.out_dir, robot, msg.trial, self._world_of(msg.world)
-            )
-        target = self.trials.get(robot) or self._untracked(robot)
-        has_stamp = msg is not None and not isinstance(msg, ErrorEvent)
-        target.set_time(seq, msg.stamp_s if has_stamp else None)
-        target.log_raw(seq, wall_s, key_expr, payload)
+        seq, wall_s, key_expr, payload, msg = held
+        f.set_time(seq, self._sim_time(msg, robot, key_expr, f, out, quiet))
+        f.log_raw(seq, wall_s, key_expr, payload)
         if len(payload) > RAW_MAX_BYTES and not quiet:
             out.problems.append(
                 Problem(
@@ -164,81 +259,141 @@ class Recorder:
                     key_expr,
                     "raw_truncated",
                     f"payload of {len(payload)} bytes stored as its first {RAW_MAX_BYTES}",
-                    target.trial,
+                    f.trial,
                 )
             )
-        if msg is not None:
-            try:
-                log_message(target, msg, self.display)
-            except Exception as exc:
-                log.exception("could not log %s", key_expr)
-                if not quiet:
-                    out.problems.append(
-                        Problem(
-                            robot,
-                            key_expr,
-                            "log_error",
-                            f"{type(exc).__name__}: {exc}",
-                            target.trial,
-                        )
-                    )
-        if isinstance(msg, TrialRecord) and not target.untracked and msg.trial == target.trial:
-            self._close_trial(robot, out, stamp_s=msg.stamp_s)
+        if msg is None:
+            return
+        try:
+            log_message(f, msg, self.display)
+        except Exception as exc:
+            log.exception("could not log %s", key_expr)
+            if not quiet:
+                out.problems.append(
+                    Problem(robot, key_expr, "log_error", f"{type(exc).__name__}: {exc}", f.trial)
+                )
+
+    def _sim_time(
+        self,
+        msg: Message | None,
+        robot: str,
+        key_expr: str,
+        f: RecordingFile,
+        out: Outcome,
+        quiet: bool,
+    ) -> float | None:
+        """The sample's ``sim_time``: its ``stamp_s``; ``None`` (keep the last one) for error
+        events, undecodable samples and stamps no timeline can hold (reported)."""
+        if msg is None or isinstance(msg, ErrorEvent):
+            return None
+        stamp = msg.stamp_s
+        if math.isfinite(stamp) and abs(stamp) <= MAX_SIM_S:
+            return stamp
+        if not quiet:
+            out.problems.append(
+                Problem(
+                    robot,
+                    key_expr,
+                    "bad_stamp",
+                    f"stamp_s {stamp!r} is out of range (|stamp_s| <= {MAX_SIM_S:g}): "
+                    f"recorded at sim_time {f.last_sim_s:g} s",
+                    f.trial,
+                )
+            )
+        return None
 
     def _world_of(self, world_id: str) -> World | None:
         """The trial's home, drawn as the recording's map (the default when unknown)."""
-        if self.worlds is None:
+        if self.worlds is None or not world_id:
             return self.world
         try:
             return self.worlds.get(world_id)
         except (UnknownId, WorldFileError):
             return self.world
 
-    def _untracked(self, robot: str) -> RecordingFile:
-        f = self.untracked.get(robot)
-        if f is None:
-            f = self.untracked[robot] = RecordingFile.open(self.out_dir, robot, None, self.world)
-        return f
+    def _outside(self, robot: str, state: RobotFiles) -> RecordingFile:
+        if state.outside is None:
+            state.outside = RecordingFile.open(
+                self.out_dir, robot, None, self.world, self.display, live_url=self.live_url
+            )
+        return state.outside
+
+    def _release_pending(self, robot: str, state: RobotFiles, out: Outcome) -> None:
+        held, state.pending = state.pending, []
+        if held:
+            f = state.trial or self._outside(robot, state)
+            for sample in held:
+                self._write(f, sample, robot, out, quiet=True)
 
     # --- files --------------------------------------------------------------------------
-    def _close_trial(self, robot: str, out: Outcome, stamp_s: float | None = None) -> None:
-        f = self.trials.pop(robot, None)
+    def _close_trial(
+        self, robot: str, state: RobotFiles, out: Outcome, stamp_s: float | None = None
+    ) -> None:
+        f, state.trial = state.trial, None
         if f is None:
             return
-        f.close()
-        out.saved.append(
-            RecordingSaved(
-                robot=robot,
-                trial=f.trial,
-                stamp_s=f.last_sim_s if stamp_s is None else stamp_s,
-                path=str(f.path),
-                samples=f.samples,
-            )
+        state.last_closed = f.trial
+        saved = RecordingSaved(
+            robot=robot,
+            trial=f.trial,
+            stamp_s=f.last_sim_s if stamp_s is None else stamp_s,
+            path=str(f.path),
+            samples=f.samples,
         )
+        try:
+            f.log("trial/recording", _saved_line(saved))
+        finally:
+            f.close()
+        state.announced = [*state.announced[-3:], encode(saved)]
+        out.saved.append(saved)
 
     def open_files(self) -> list[RecordingFile]:
-        return [*self.trials.values(), *self.untracked.values()]
+        return [f for s in self.robots.values() for f in (s.trial, s.outside) if f is not None]
+
+    def tick(self, now: float | None = None) -> Outcome:
+        """Every 0.1 s: held samples past ``PENDING_S`` to the outside-trials file, idle
+        robots closed and forgotten, queued data sent to every open file."""
+        out = Outcome()
+        now = self.monotonic() if now is None else now
+        for robot, state in list(self.robots.items()):
+            try:
+                if state.pending and now - state.pending_since >= PENDING_S:
+                    self._release_pending(robot, state, out)
+                if now - state.last_seen >= self.idle_s:
+                    self._forget(robot, state, out)
+            except Exception:
+                log.exception("could not tidy the files of %s", robot)
+        self.flush()
+        return out
+
+    def _forget(self, robot: str, state: RobotFiles, out: Outcome) -> None:
+        self._release_pending(robot, state, out)
+        try:
+            self._close_trial(robot, state, out)
+        finally:
+            if state.outside is not None:
+                state.outside.close()
+            del self.robots[robot]
 
     def flush(self) -> None:
-        """Push buffered data into every open file (the service calls this every second)."""
+        """Send what is queued to every open file (the service does this every 0.1 s)."""
         for f in self.open_files():
             try:
-                f.flush()
+                f.send()
             except Exception:
                 log.exception("could not flush %s", f.path)
 
     def close_all(self) -> list[RecordingSaved]:
         """Close every file (footers written); the trial files closed are returned."""
         out = Outcome()
-        for robot in list(self.trials):
+        for robot, state in list(self.robots.items()):
             try:
-                self._close_trial(robot, out)
+                self._forget(robot, state, out)
             except Exception:
-                log.exception("could not close the trial file of %s", robot)
-        for f in self.untracked.values():
-            try:
-                f.close()
-            except Exception:
-                log.exception("could not close %s", f.path)
-        self.untracked.clear()
+                log.exception("could not close the files of %s", robot)
+        self.robots.clear()
         return out.saved
+
+
+def _saved_line(saved: RecordingSaved) -> rr.TextLog:
+    return rr.TextLog(f"trial {saved.trial} saved to {saved.path} ({saved.samples} samples)")

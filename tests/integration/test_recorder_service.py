@@ -127,7 +127,7 @@ def test_recorder_records_trials_and_survives_bad_input(recorder, client: zenoh.
 
         (saved,) = saved_messages(collector)
         path = Path(saved.path)
-        assert path == out_dir / f"{ROBOT}-it1.rrd" and saved.trial == "it1"
+        assert path == out_dir / f"{ROBOT}-it1-fork.rrd" and saved.trial == "it1"
         assert len(RrdReader(path).store()) > 0  # footer written before the announcement
         raw = read_raw_samples(path)
         assert saved.samples == len(raw)
@@ -169,8 +169,15 @@ def test_recorder_records_trials_and_survives_bad_input(recorder, client: zenoh.
 
     proc.send_signal(signal.SIGTERM)
     assert proc.wait(15) == 0, log.read_text()
-    untracked = out_dir / f"{ROBOT}-untracked.rrd"  # e.g. the RecordingSaved echoes
-    assert len(RrdReader(untracked).store()) > 0  # closed with a footer on SIGTERM
+    # late error reports aside, every sample went to its trial's file; the announcements
+    # are logged in their trial's file and their echoes not recorded again
+    names = sorted(p.name for p in out_dir.iterdir())
+    assert names[:2] == [f"{ROBOT}-it1-fork.rrd", f"{ROBOT}-it2-fork.rrd"]
+    assert set(names[2:]) <= {f"{ROBOT}-outside_trials.rrd", "rec_probe-outside_trials.rrd"}
+    for name in names:
+        assert len(RrdReader(out_dir / name).store()) > 0  # closed with a footer
+        raw = read_raw_samples(out_dir / name)
+        assert all(keys.parse(s.key)[1] != keys.RECORDING for s in raw), name
     assert "Traceback" not in log.read_text()
 
 
@@ -183,7 +190,7 @@ def recording(tmp_path: Path) -> tuple[Path, list[tuple[str, bytes]]]:
     for i, (k, p) in enumerate(samples):
         recorder.handle(k, p, wall_s=2000.0 + 0.001 * i)
     recorder.close_all()
-    return tmp_path / f"{ROBOT}-rp1.rrd", samples
+    return tmp_path / f"{ROBOT}-rp1-fork.rrd", samples
 
 
 def run_replay(router: str, path: Path, tmp_path: Path, *extra: str) -> int:

@@ -64,7 +64,7 @@ def recorded(tmp_path: Path):
     samples = trial_samples("t1")
     recorder = Recorder(tmp_path, WORLD)
     problems, saved = feed(recorder, samples)
-    return tmp_path / f"{ROBOT}-t1.rrd", samples, problems, saved, recorder
+    return tmp_path / f"{ROBOT}-t1-fork.rrd", samples, problems, saved, recorder
 
 
 def test_trial_file_is_complete_and_announced(recorded):
@@ -83,7 +83,7 @@ def test_trial_file_is_complete_and_announced(recorded):
     assert len(store) > 0
     (entry,) = RrdReader(path).recordings()
     assert (entry.application_id, entry.recording_id) == ("fetch_robot", "t1")
-    assert not (path.parent / f"{ROBOT}-untracked.rrd").exists()
+    assert sorted(p.name for p in path.parent.iterdir()) == [path.name]  # nothing else
 
 
 def test_footer_is_written_when_the_record_arrives_not_on_garbage_collection(tmp_path: Path):
@@ -124,9 +124,10 @@ def test_static_map(recorded):
 def test_trajectory_follows_odometry_over_sim_time(recorded):
     path = recorded[0]
     expected = [(x, y) for x, y, _ in poses()]
-    traj = rows(path, "/world/robot/trajectory", "LineStrips2D:strips")
-    # one strip per tick, then the whole way again when the trial ends
-    *per_tick, final = traj
+    # one strip per tick on the trajectory's first part, the whole way when the trial ends
+    per_tick = rows(path, "/world/robot/trajectory/part_0", "LineStrips2D:strips")
+    (final,) = rows(path, "/world/robot/trajectory", "LineStrips2D:strips")
+    traj = [*per_tick, final]
     assert [sim for _, sim, _ in per_tick] == [round(0.1 * i * 1e9) for i in range(len(expected))]
     for i, (_, _, strips) in enumerate(per_tick):
         (strip,) = strips
@@ -205,7 +206,7 @@ def test_raw_samples_round_trip_byte_exact(recorded):
     assert all(s.complete for s in raw)
 
 
-def test_samples_without_a_trial_go_to_the_untracked_file(tmp_path: Path):
+def test_samples_outside_any_trial_go_to_the_outside_trials_file(tmp_path: Path):
     recorder = Recorder(tmp_path, WORLD)
     odom = keys.key(ROBOT, keys.ODOM)
     samples = [
@@ -231,10 +232,10 @@ def test_samples_without_a_trial_go_to_the_untracked_file(tmp_path: Path):
     ]
     assert "schema" in problems[1].detail and "exceeds" in problems[2].detail
     assert recorder.close_all() == []
-    untracked = tmp_path / f"{ROBOT}-untracked.rrd"
+    untracked = tmp_path / f"{ROBOT}-outside_trials.rrd"
     assert [(s.key, s.payload) for s in read_raw_samples(untracked)] == samples[:-1]
     assert [
-        (s.key, s.payload) for s in read_raw_samples(tmp_path / "unknown-untracked.rrd")
+        (s.key, s.payload) for s in read_raw_samples(tmp_path / "unknown-outside_trials.rrd")
     ] == samples[-1:]
     ((_, _, [text]),) = rows(untracked, "/errors", "TextLog:text")
     assert text.startswith("[planner]") and "boom" in text
@@ -254,12 +255,12 @@ def test_a_new_trial_closes_the_previous_one(tmp_path: Path):
     )
     out = recorder.handle(*start2)
     assert [(s.trial, s.samples) for s in out.saved] == [("t1", 5)]
-    assert len(RrdReader(tmp_path / f"{ROBOT}-t1.rrd").store()) > 0  # footer written
+    assert len(RrdReader(tmp_path / f"{ROBOT}-t1-fork.rrd").store()) > 0  # footer written
     again = recorder.handle(*start2)  # a repeated TrialStart does not restart the file
     assert again.saved == [] and recorder.trials[ROBOT].samples == 2
     closed = recorder.close_all()
     assert [(s.trial, s.samples) for s in closed] == [("t2", 2)]
-    assert [s.payload for s in read_raw_samples(tmp_path / f"{ROBOT}-t2.rrd")] == [start2[1]] * 2
+    assert [s.payload for s in read_raw_samples(tmp_path / f"{ROBOT}-t2-fork.rrd")] == [start2[1]] * 2
 
 
 def test_robots_are_recorded_separately(tmp_path: Path):
@@ -268,16 +269,16 @@ def test_robots_are_recorded_separately(tmp_path: Path):
     mixed = [s for pair in zip(a, b, strict=True) for s in pair]
     _problems, saved = feed(recorder, mixed)
     assert sorted(s.trial for s in saved) == ["ta", "tb"]
-    assert [(s.key, s.payload) for s in read_raw_samples(tmp_path / "robot_a-ta.rrd")] == a
-    assert [(s.key, s.payload) for s in read_raw_samples(tmp_path / "robot_b-tb.rrd")] == b
+    assert [(s.key, s.payload) for s in read_raw_samples(tmp_path / "robot_a-ta-fork.rrd")] == a
+    assert [(s.key, s.payload) for s in read_raw_samples(tmp_path / "robot_b-tb-fork.rrd")] == b
 
 
 def test_existing_files_are_never_overwritten(tmp_path: Path):
-    (tmp_path / f"{ROBOT}-t1.rrd").write_bytes(b"older recording")
+    (tmp_path / f"{ROBOT}-t1-fork.rrd").write_bytes(b"older recording")
     recorder = Recorder(tmp_path, WORLD)
     _problems, saved = feed(recorder, trial_samples("t1"))
-    assert [s.path for s in saved] == [str(tmp_path / f"{ROBOT}-t1-1.rrd")]
-    assert (tmp_path / f"{ROBOT}-t1.rrd").read_bytes() == b"older recording"
+    assert [s.path for s in saved] == [str(tmp_path / f"{ROBOT}-t1-fork-1.rrd")]
+    assert (tmp_path / f"{ROBOT}-t1-fork.rrd").read_bytes() == b"older recording"
 
 
 def test_hostile_trial_ids_stay_in_the_out_dir(tmp_path: Path):
@@ -287,8 +288,8 @@ def test_hostile_trial_ids_stay_in_the_out_dir(tmp_path: Path):
     start = encode(trial_start("t", robot=ROBOT, trial="../x y"))
     recorder.handle(keys.key(ROBOT, keys.TRIAL_START), start)
     recorder.close_all()
-    assert [p.name for p in (tmp_path / "out").iterdir()] == [f"{ROBOT}-_x_y.rrd"]
-    (entry,) = RrdReader(tmp_path / "out" / f"{ROBOT}-_x_y.rrd").recordings()
+    assert [p.name for p in (tmp_path / "out").iterdir()] == [f"{ROBOT}-_x_y-fork.rrd"]
+    (entry,) = RrdReader(tmp_path / "out" / f"{ROBOT}-_x_y-fork.rrd").recordings()
     assert entry.recording_id == "../x y"
 
 
@@ -299,7 +300,7 @@ def test_flushed_data_is_readable_while_the_file_is_open(tmp_path: Path):
     recorder.flush()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # "no footer": the file is still being written
-        raw = read_raw_samples(tmp_path / f"{ROBOT}-t1.rrd")
+        raw = read_raw_samples(tmp_path / f"{ROBOT}-t1-fork.rrd")
     assert [(s.key, s.payload) for s in raw] == samples
     recorder.close_all()
 

@@ -1,0 +1,77 @@
+"""The layout a recording opens with in the Rerun viewer (its default blueprint).
+
+One view per kind of data, so metres and pixels never share a view:
+
+- ``map (m)``: the 2D map in world metres (``world/**``: walls, doors, rooms, furniture, the
+  robot with its heading, trajectory and viewing cone, what it perceives), zoomed to the home;
+- ``sensor snapshot``: the final sensor image (``sensor/**``), in pixels;
+- ``chunks`` and ``RDT chain``: the parser's and the reasoner's text documents;
+- ``behaviour and trial``: the planner's behaviour states, the trial's lifecycle lines, the
+  instruction and error events, as a log;
+- ``speed (m/s)`` and ``turn rate (rad/s)``: commanded and measured, as plots.
+"""
+
+from __future__ import annotations
+
+import rerun.blueprint as rrb
+
+from shared.world import World
+
+MARGIN_M = 0.5
+
+
+def map_bounds(world: World) -> tuple[list[float], list[float]]:
+    """The home's extent in metres (rooms and walls), with a margin: (x range, y range)."""
+    points = [p for room in world.rooms for p in room.polygon_m]
+    points += [p for wall in world.walls for p in wall]
+    if not points:
+        return [-5.0, 5.0], [-5.0, 5.0]
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    return (
+        [min(xs) - MARGIN_M, max(xs) + MARGIN_M],
+        [min(ys) - MARGIN_M, max(ys) + MARGIN_M],
+    )
+
+
+def recording_blueprint(world: World | None) -> rrb.Blueprint:
+    """The default blueprint of a trial recording in ``world`` (``None``: no map bounds)."""
+    bounds = None
+    if world is not None:
+        x_range, y_range = map_bounds(world)
+        bounds = rrb.VisualBounds2D(x_range=x_range, y_range=y_range)
+    the_map = rrb.Spatial2DView(
+        origin="world", contents="$origin/**", name="map (m)", visual_bounds=bounds
+    )
+    snapshot = rrb.Spatial2DView(origin="sensor", name="sensor snapshot")
+    texts = rrb.Tabs(
+        rrb.TextDocumentView(origin="language/chunks", name="chunks"),
+        rrb.TextDocumentView(origin="language/rdt", name="RDT chain"),
+    )
+    log = rrb.TextLogView(
+        origin="/",
+        contents=["planner/**", "trial/**", "language/instruction", "errors"],
+        name="behaviour and trial",
+    )
+    speed = rrb.TimeSeriesView(
+        origin="plots",
+        contents=["plots/odom/v_mps", "plots/cmd_vel/v_mps"],
+        name="speed (m/s)",
+    )
+    turn = rrb.TimeSeriesView(
+        origin="plots",
+        contents=["plots/odom/w_radps", "plots/cmd_vel/w_radps"],
+        name="turn rate (rad/s)",
+    )
+    right = rrb.Vertical(
+        rrb.Horizontal(snapshot, texts),
+        log,
+        rrb.Horizontal(speed, turn),
+        row_shares=[2, 1, 1],
+    )
+    return rrb.Blueprint(
+        rrb.Horizontal(the_map, right, column_shares=[3, 2]),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(state="collapsed"),
+        auto_views=False,
+    )

@@ -1,0 +1,78 @@
+"""Finishing the recordings a killed recorder left open (no footer), when it starts again.
+
+A recorder killed mid-trial leaves ``.rrd`` files whose data is all there up to about the
+last 0.2 s but that have no footer, and perhaps a last message cut short. ``rerun rrd
+verify`` refuses such a file. On start the recorder runs rerun's own ``rerun rrd migrate``
+(the CLI bundled in rerun-sdk) on each of them: it reads every whole message, drops a cut
+one, and writes the file again with its footer (recording and blueprint kept). Migrate
+keeps the original as ``<name>.backup.rrd``; once the new file is complete it is removed.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import subprocess
+from pathlib import Path
+
+import rerun_cli
+from rerun import bindings
+
+log = logging.getLogger("fetch.recorder")
+
+MIGRATE_TIMEOUT_S = 120.0
+
+
+def rerun_cli_path() -> str:
+    """The ``rerun`` binary shipped in the rerun-sdk wheel (the one the venv's CLI runs)."""
+    return os.environ.get("RERUN_CLI_PATH") or str(Path(rerun_cli.__file__).parent / "rerun")
+
+
+def has_footer(path: Path) -> bool:
+    try:
+        return bool(bindings.check_for_rrd_footer(str(path)))
+    except Exception:  # noqa: BLE001 - unreadable: not ours to finish
+        return True
+
+
+def unfinished(out_dir: Path) -> list[Path]:
+    """The recordings of ``out_dir`` without a footer (migrate's backups aside)."""
+    if not out_dir.is_dir():
+        return []
+    return sorted(
+        p
+        for p in out_dir.glob("*.rrd")
+        if not p.name.endswith(".backup.rrd") and p.stat().st_size > 0 and not has_footer(p)
+    )
+
+
+def finalise(path: Path) -> bool:
+    """Rewrite ``path`` with its footer; False (the file left as it was) when that fails."""
+    backup = path.with_name(path.name[: -len(".rrd")] + ".backup.rrd")
+    if backup.exists():
+        log.warning("not finishing %s: %s exists", path, backup)
+        return False
+    try:
+        done = subprocess.run(
+            [rerun_cli_path(), "rrd", "migrate", str(path)],
+            capture_output=True,
+            text=True,
+            timeout=MIGRATE_TIMEOUT_S,
+            stdin=subprocess.DEVNULL,
+        )
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        log.warning("could not finish %s: %s", path, exc)
+        return False
+    if done.returncode != 0 or not has_footer(path):
+        log.warning("could not finish %s: %s", path, (done.stderr or done.stdout).strip()[-300:])
+        if backup.exists() and not path.exists():
+            os.replace(backup, path)
+        return False
+    backup.unlink(missing_ok=True)
+    log.info("finished %s (its recorder had stopped without closing it)", path)
+    return True
+
+
+def finalise_unfinished(out_dir: Path) -> list[Path]:
+    """Finish every unfinished recording of ``out_dir``; the ones finished."""
+    return [p for p in unfinished(out_dir) if finalise(p)]
