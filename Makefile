@@ -16,7 +16,7 @@ export FETCH_ROUTER := $(ROUTER)
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client --cfg 'connect/endpoints:["$(ROUTER)"]' --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: setup test lint format up down status logs fetch replay demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
+.PHONY: setup test lint format up down status logs fetch replay view demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs
 
 setup: $(STAMP)
 
@@ -60,6 +60,15 @@ fetch: $(STAMP)
 replay: $(STAMP)
 	@test -n "$(FILE)" || (echo "usage: make replay FILE=recording.rrd [SPEED=1.0]" && false)
 	$(PY) -m services.recorder.replay "$(FILE)" --speed $(SPEED) --router $(ROUTER)
+
+# Serve Rerun's web viewer (bundled in rerun-sdk, works offline) with one recording, on
+# 127.0.0.1 only; open the printed address in a browser.
+VIEW_PORT ?= 9090
+VIEW_GRPC_PORT ?= 9876
+view: $(STAMP)
+	@test -n "$(FILE)" || (echo "usage: make view FILE=recording.rrd [VIEW_PORT=9090]" && false)
+	@echo "viewer: http://127.0.0.1:$(VIEW_PORT)/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A$(VIEW_GRPC_PORT)%2Fproxy"
+	$(VENV)/bin/rerun --web-viewer --bind 127.0.0.1 --web-viewer-port $(VIEW_PORT) --port $(VIEW_GRPC_PORT) "$(FILE)"
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
 ROBOTS ?= 1
