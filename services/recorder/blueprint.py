@@ -13,7 +13,13 @@ One view per kind of data, so metres and pixels never share a view:
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from pathlib import Path
+
+import rerun as rr
 import rerun.blueprint as rrb
+from rerun import bindings
+from rerun.recording_stream import RecordingStream
 
 from shared.world import World
 
@@ -74,4 +80,63 @@ def recording_blueprint(world: World | None) -> rrb.Blueprint:
         rrb.SelectionPanel(state="collapsed"),
         rrb.TimePanel(state="collapsed"),
         auto_views=False,
+    )
+
+
+def _with_blueprint(
+    rec: rr.RecordingStream, blueprint: rrb.Blueprint, use: Callable[[object], None]
+) -> None:
+    """Call ``use(storage)`` with ``blueprint`` encoded for ``rec``'s application.
+
+    rerun's own ``save(default_blueprint=...)`` and ``send_blueprint`` encode a blueprint
+    through a stream they never disconnect, which then keeps two threads and its buffers
+    for the life of the process (one per file, here); this does the same encoding and
+    disconnects that stream once the blueprint is handed over.
+    """
+    app = rec.get_application_id() or ""
+    stream = RecordingStream._from_native(
+        bindings.new_blueprint(
+            application_id=app, make_default=False, make_thread_default=False
+        )
+    )
+    try:
+        stream.set_time("blueprint", sequence=0)
+        blueprint.to_blueprint()._log_to_stream(stream)
+        use(stream.memory_recording().storage)
+    finally:
+        stream.disconnect()
+        del stream
+        bindings.flush_and_cleanup_orphaned_recordings()
+
+
+def save_with_blueprint(rec: rr.RecordingStream, path: Path, blueprint: rrb.Blueprint) -> None:
+    """``rec.save(path, default_blueprint=blueprint)``, without rerun's leak."""
+    _with_blueprint(
+        rec,
+        blueprint,
+        lambda storage: bindings.save(
+            path=str(path), default_blueprint=storage, recording=rec.to_native()
+        ),
+    )
+
+
+def send_blueprint(rec: rr.RecordingStream, blueprint: rrb.Blueprint) -> None:
+    """``rec.send_blueprint(blueprint)`` (made the active one), without rerun's leak."""
+    _with_blueprint(
+        rec,
+        blueprint,
+        lambda storage: bindings.send_blueprint(
+            storage, make_active=True, make_default=True, recording=rec.to_native()
+        ),
+    )
+
+
+def connect_with_blueprint(rec: rr.RecordingStream, url: str, blueprint: rrb.Blueprint) -> None:
+    """``rec.connect_grpc(url, default_blueprint=blueprint)``, without rerun's leak."""
+    _with_blueprint(
+        rec,
+        blueprint,
+        lambda storage: bindings.connect_grpc(
+            url, default_blueprint=storage, recording=rec.to_native()
+        ),
     )

@@ -17,6 +17,8 @@ import rerun as rr
 import rerun.blueprint as rrb
 from rerun import bindings
 
+from services.recorder.blueprint import connect_with_blueprint
+
 DEFAULT_VIEWER_URL = "rerun+http://127.0.0.1:9876/proxy"
 
 log = logging.getLogger("fetch.recorder")
@@ -41,7 +43,7 @@ class LiveStream:
 
     def _connect(self, blueprint: rrb.Blueprint) -> None:
         try:
-            self.rec.connect_grpc(self.url, default_blueprint=blueprint)
+            connect_with_blueprint(self.rec, self.url, blueprint)
         except Exception as exc:  # a viewer that is not there must not stop the recorder
             log.warning("live viewer at %s: %s", self.url, exc)
         finally:

@@ -18,7 +18,7 @@ from pathlib import Path
 import rerun as rr
 from rerun import bindings
 
-from services.recorder.blueprint import recording_blueprint
+from services.recorder.blueprint import recording_blueprint, save_with_blueprint, send_blueprint
 from services.recorder.live import LiveStream
 from services.recorder.map_log import Display, log_map
 from services.recorder.raw_samples import send_raw_batch
@@ -108,7 +108,7 @@ class RecordingFile:
         title = f"{robot} {name}" + (f" {scenario}" if scenario else "")
         blueprint = recording_blueprint(world)
         rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
-        rec.save(path, default_blueprint=blueprint)
+        save_with_blueprint(rec, path, blueprint)
         rec.send_recording_name(title)
         live = LiveStream.open(live_url, APPLICATION_ID, recording_id, title, blueprint) if live_url else None
         f = cls(path, robot, trial or "", scenario, rec, display, trial is None, live)
@@ -128,9 +128,8 @@ class RecordingFile:
             return
         if self.world_name:  # the file was opened before its home was known
             blueprint = recording_blueprint(world)
-            self.rec.send_blueprint(blueprint)
-            if self.live is not None:
-                self.live.rec.send_blueprint(blueprint)
+            for stream in self.streams():
+                send_blueprint(stream, blueprint)
         self.world_name = world.name
         for stream in self.streams():
             log_map(stream, world)

@@ -40,7 +40,7 @@ def png(width: int = 16, height: int = 12) -> bytes:
 
 
 def trial_samples(
-    trial: str = "t1", robot: str = ROBOT, garbage: bool = True
+    trial: str = "t1", robot: str = ROBOT, garbage: bool = True, ticks: int = 6
 ) -> list[tuple[str, bytes]]:
     """TrialStart, chunks, rdt, odometry/percepts/behaviour ticks, end, snapshot, record."""
     k = lambda stream: keys.key(robot, stream)  # noqa: E731
@@ -80,7 +80,7 @@ def trial_samples(
         range_m=3.9,
     )
     fork = ObjectPercept(name="fork", x_m=10.1, y_m=3.65, z_m=0.78, bearing_rad=0.2, range_m=3.5)
-    for tick, (x, y, yaw) in enumerate(poses()):
+    for tick, (x, y, yaw) in enumerate(poses(ticks)):
         stamp = 0.1 * tick
         odom = odometry(
             tick, x, y, yaw, v_mps=0.3, w_radps=-0.1, robot=robot, trial=trial, stamp_s=stamp
@@ -114,7 +114,7 @@ def trial_samples(
                 ),
             )
         )
-    end_s = 0.1 * len(poses())
+    end_s = 0.1 * ticks
     out.append(
         (
             k(keys.TRIAL_END),
@@ -131,7 +131,7 @@ def trial_samples(
             ),
         )
     )
-    x, y, yaw = poses()[-1]
+    x, y, yaw = poses(ticks)[-1]
     out.append(
         (
             k(keys.SNAPSHOT),
