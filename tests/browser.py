@@ -11,6 +11,7 @@ only literal loopback addresses can be reached (a page's web fonts are not fetch
 from __future__ import annotations
 
 import base64
+import contextlib
 import json
 import os
 import select
@@ -146,8 +147,6 @@ class Chromium:
                 self.proc.kill()
                 self.proc.wait(10)
         for fd in (self._to_browser, self._from_browser):
-            try:
+            with contextlib.suppress(OSError):
                 os.close(fd)
-            except OSError:
-                pass
         shutil.rmtree(self._profile, ignore_errors=True)

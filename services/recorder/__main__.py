@@ -8,7 +8,6 @@ recordings a killed recorder left without a footer in ``--out-dir``.
 from __future__ import annotations
 
 import argparse
-
 from pathlib import Path
 
 from services.recorder.finalise import finalise_unfinished

@@ -95,9 +95,7 @@ def _with_blueprint(
     """
     app = rec.get_application_id() or ""
     stream = RecordingStream._from_native(
-        bindings.new_blueprint(
-            application_id=app, make_default=False, make_thread_default=False
-        )
+        bindings.new_blueprint(application_id=app, make_default=False, make_thread_default=False)
     )
     try:
         stream.set_time("blueprint", sequence=0)

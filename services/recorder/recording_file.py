@@ -110,7 +110,11 @@ class RecordingFile:
         rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         save_with_blueprint(rec, path, blueprint)
         rec.send_recording_name(title)
-        live = LiveStream.open(live_url, APPLICATION_ID, recording_id, title, blueprint) if live_url else None
+        live = (
+            LiveStream.open(live_url, APPLICATION_ID, recording_id, title, blueprint)
+            if live_url
+            else None
+        )
         f = cls(path, robot, trial or "", scenario, rec, display, trial is None, live)
         f.show_world(world)
         for stream in f.streams():

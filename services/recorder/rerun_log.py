@@ -28,6 +28,7 @@ import dataclasses
 import logging
 import math
 import time
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,6 +37,7 @@ import rerun as rr
 
 from services.recorder.map_log import Display
 from services.recorder.message_log import log_message
+from services.recorder.outcome import Outcome, Problem
 from services.recorder.raw_samples import RAW_MAX_BYTES
 from services.recorder.recording_file import RecordingFile, recording_path
 from services.recorder.streams import decoder_for, is_error_stream
@@ -56,28 +58,12 @@ from shared.worlds import Worlds
 UNKNOWN_ROBOT = "unknown"
 DEFAULT_IDLE_S = 60.0
 PENDING_S = 0.2  # how long a sample with no trial waits for the trial it starts
+MAX_ANNOUNCED = 1024  # announcements whose echo is still expected
 MAX_SIM_S = 1e9  # |stamp_s| beyond this (or not finite) cannot be a timeline position
 
 log = logging.getLogger("fetch.recorder")
 
 Held = tuple[int, float, str, bytes, Message | None]  # seq, wall_s, key, payload, message
-
-
-@dataclass(frozen=True)
-class Problem:
-    """An error the wiring reports as an ``ErrorEvent`` on ``fetch/<robot>/error/recorder``."""
-
-    robot: str
-    key: str
-    error: str
-    detail: str
-    trial: str = ""
-
-
-@dataclass
-class Outcome:
-    problems: list[Problem] = field(default_factory=list)
-    saved: list[RecordingSaved] = field(default_factory=list)
 
 
 @dataclass
@@ -90,7 +76,6 @@ class RobotFiles:
     pending_since: float = 0.0
     last_seen: float = 0.0
     last_closed: str = ""  # the trial id of the file closed last
-    announced: list[bytes] = field(default_factory=list)  # RecordingSaved payloads sent
 
 
 class Recorder:
@@ -116,6 +101,7 @@ class Recorder:
         self.clock, self.monotonic = clock, monotonic
         self.idle_s, self.live_url = idle_s, live_url
         self.robots: dict[str, RobotFiles] = {}
+        self.announced: OrderedDict[tuple[str, bytes], None] = OrderedDict()  # echoes to skip
         self.next_seq = 0
 
     @property
@@ -186,14 +172,14 @@ class Recorder:
         return None
 
     def _route(self, held: Held, robot: str, stream: str, out: Outcome, quiet: bool) -> None:
+        _seq, _wall, key_expr, payload, msg = held
+        if stream == keys.RECORDING and (key_expr, payload) in self.announced:
+            del self.announced[(key_expr, payload)]  # our own announcement: in its file
+            return
         state = self.robots.get(robot)
         if state is None:
             state = self.robots[robot] = RobotFiles()
         state.last_seen = self.monotonic()
-        _seq, _wall, key_expr, payload, msg = held
-        if stream == keys.RECORDING and payload in state.announced:
-            state.announced.remove(payload)  # our own announcement: already in its file
-            return
         target = self._target(robot, state, msg, out)
         if target is None:
             if not state.pending:
@@ -246,9 +232,7 @@ class Recorder:
         if start.world:
             f.show_world(self._world_of(start.world))
 
-    def _write(
-        self, f: RecordingFile, held: Held, robot: str, out: Outcome, quiet: bool
-    ) -> None:
+    def _write(self, f: RecordingFile, held: Held, robot: str, out: Outcome, quiet: bool) -> None:
         seq, wall_s, key_expr, payload, msg = held
         f.set_time(seq, self._sim_time(msg, robot, key_expr, f, out, quiet))
         f.log_raw(seq, wall_s, key_expr, payload)
@@ -344,7 +328,9 @@ class Recorder:
             f.log("trial/recording", _saved_line(saved))
         finally:
             f.close()
-        state.announced = [*state.announced[-3:], encode(saved)]
+        self.announced[(keys.key(robot, keys.RECORDING), encode(saved))] = None
+        while len(self.announced) > MAX_ANNOUNCED:
+            self.announced.popitem(last=False)
         out.saved.append(saved)
 
     def open_files(self) -> list[RecordingFile]:

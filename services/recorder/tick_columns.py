@@ -56,9 +56,7 @@ def log_tick_styles(rec: rr.RecordingStream, robot: str, d: Display) -> None:
 
 
 def trajectory_strip(poses: list[tuple[float, float]]) -> rr.LineStrips2D:
-    return rr.LineStrips2D(
-        [np.asarray(poses, dtype=np.float64)], radii=0.03, colors=ROBOT_COLOR
-    )
+    return rr.LineStrips2D([np.asarray(poses, dtype=np.float64)], radii=0.03, colors=ROBOT_COLOR)
 
 
 @dataclass

@@ -99,7 +99,14 @@ def test_demo_recording_opens_in_the_web_viewer_with_the_map_readable(
     log = tmp_path / "view.log"
     env = {**os.environ, "BROWSER": "true"}  # the viewer must not try to open a browser
     server = subprocess.Popen(
-        ["make", "-s", "view", f"FILE={demo_recording}", f"VIEW_PORT={web}", f"VIEW_GRPC_PORT={grpc}"],
+        [
+            "make",
+            "-s",
+            "view",
+            f"FILE={demo_recording}",
+            f"VIEW_PORT={web}",
+            f"VIEW_GRPC_PORT={grpc}",
+        ],
         cwd=REPO,
         env=env,
         stdout=open(log, "wb"),  # noqa: SIM115 - closed with the process

@@ -260,7 +260,9 @@ def test_a_new_trial_closes_the_previous_one(tmp_path: Path):
     assert again.saved == [] and recorder.trials[ROBOT].samples == 2
     closed = recorder.close_all()
     assert [(s.trial, s.samples) for s in closed] == [("t2", 2)]
-    assert [s.payload for s in read_raw_samples(tmp_path / f"{ROBOT}-t2-fork.rrd")] == [start2[1]] * 2
+    assert [s.payload for s in read_raw_samples(tmp_path / f"{ROBOT}-t2-fork.rrd")] == [
+        start2[1]
+    ] * 2
 
 
 def test_robots_are_recorded_separately(tmp_path: Path):

@@ -1,0 +1,24 @@
+"""What the recorder's logic asks its wiring to do after a sample or a tick."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from shared.schema import RecordingSaved
+
+
+@dataclass(frozen=True)
+class Problem:
+    """An error the wiring reports as an ``ErrorEvent`` on ``fetch/<robot>/error/recorder``."""
+
+    robot: str
+    key: str
+    error: str
+    detail: str
+    trial: str = ""
+
+
+@dataclass
+class Outcome:
+    problems: list[Problem] = field(default_factory=list)
+    saved: list[RecordingSaved] = field(default_factory=list)

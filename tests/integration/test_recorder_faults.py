@@ -1,0 +1,158 @@
+"""The recorder under faults: killed mid-trial (SIGKILL), and many fake robot names.
+
+- A recorder killed with SIGKILL while a trial streams in leaves a file whose samples are
+  the trial's, in order, up to about the last 0.2 s before the kill; ``rerun rrd verify``
+  refuses it (no footer) until the recorder, started again, finishes it; then it verifies
+  and keeps its blueprint. The rest of the trial goes to a file of its own.
+- 200 fake robot names open 200 files; once the idle time (``--idle-s``) has passed they
+  are closed and forgotten: file descriptors, threads and memory back where they were.
+"""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import time
+import warnings
+from pathlib import Path
+
+import zenoh
+from conftest import alive_services, start_process, stop_process, wait_for
+from rerun.chunk import RrdReader
+
+from services.recorder.finalise import rerun_cli_path
+from services.recorder.raw_samples import read_raw_samples
+from shared import keys
+from shared.codec import encode
+from tests.recorder_load import TrialLoad, process_stats, trial_stream
+from tests.unit.recorder.recorder_samples import GARBAGE
+
+BLOCK = zenoh.CongestionControl.BLOCK
+KILL_LAG_S = 0.2  # what a killed recorder may lose at most, of what it had received
+TRANSIT_S = 0.1  # publication to the recorder's queue, on a loaded machine
+
+
+def start_recorder(router: str, out_dir: Path, log: Path, *extra: str) -> subprocess.Popen:
+    args = ["-m", "services.recorder", "--router", router, "--out-dir", str(out_dir), *extra]
+    return start_process(args, log)
+
+
+def verify(path: Path) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [rerun_cli_path(), "rrd", "verify", str(path)], capture_output=True, text=True
+    )
+
+
+def test_a_killed_recorder_leaves_a_recording_that_is_finished_on_restart(
+    router: str, client: zenoh.Session, tmp_path: Path
+):
+    out_dir, log = tmp_path / "recordings", tmp_path / "recorder.log"
+    robot, trial = "killed", "k1"
+    samples = trial_stream(robot, trial, ticks=600)
+    proc = start_recorder(router, out_dir, log)
+    published: list[float] = []
+    try:
+        assert wait_for(lambda: "recorder" in alive_services(client), timeout=20)
+        head = 4 + 4 * 300  # instruction ... rdt, then 300 of the 600 ticks
+        for key_expr, payload in samples[:head]:  # paced: about 150 samples per second
+            client.put(key_expr, payload, congestion_control=BLOCK)
+            published.append(time.monotonic())
+            time.sleep(0.006)
+        proc.send_signal(signal.SIGKILL)
+        killed_at = time.monotonic()
+        proc.wait(10)
+    finally:
+        stop_process(proc)
+    (path,) = out_dir.glob("*.rrd")
+    assert path.name == f"{robot}-{trial}-fork.rrd"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # no footer yet
+        kept = read_raw_samples(path)
+    got = [(s.key, s.payload) for s in kept]
+    assert got == samples[: len(got)]  # the trial's samples, in order, none missing
+    lost = published[len(got) :]
+    assert not lost or killed_at - lost[0] <= KILL_LAG_S + TRANSIT_S, (
+        f"kept {len(got)} of {len(published)}; the first lost was published "
+        f"{killed_at - lost[0]:.3f} s before the kill"
+    )
+    assert verify(path).returncode != 0  # no footer: refused
+
+    proc = start_recorder(router, out_dir, tmp_path / "restarted.log")
+    load = TrialLoad(client, robot)
+    try:
+        assert wait_for(lambda: "recorder" in alive_services(client), timeout=60)
+        done = verify(path)
+        assert done.returncode == 0, done.stdout + done.stderr
+        assert [(s.key, s.payload) for s in read_raw_samples(path)] == got
+        assert RrdReader(path).blueprints()  # the layout is kept
+        assert not list(out_dir.glob("*.backup.rrd"))
+        load.publish(samples[len(got) :])  # the rest of the trial, to the new recorder
+        assert wait_for(lambda: load.saved, timeout=30)
+        (saved,) = load.saved
+        assert saved.trial == trial and Path(saved.path) != path
+        rest = [(s.key, s.payload) for s in read_raw_samples(saved.path)]
+        assert rest == samples[len(got) :]
+    finally:
+        load.close()
+        stop_process(proc)
+
+
+def fake_robot_samples(n: int, tag: str) -> list[tuple[str, bytes]]:
+    from tests.factories import odometry
+
+    out = []
+    for i in range(n):
+        robot = f"fake_{tag}_{i}"
+        odom = odometry(1, 1.0, 2.0, 0.0, robot=robot, trial=f"forged-{i}", stamp_s=0.1)
+        out += [(keys.key(robot, keys.ODOM), encode(odom)), (keys.key(robot, keys.ODOM), GARBAGE)]
+    return out
+
+
+def test_fake_robots_are_forgotten_after_the_idle_time(
+    router: str, client: zenoh.Session, tmp_path: Path
+):
+    out_dir, log = tmp_path / "recordings", tmp_path / "recorder.log"
+    idle_s = 3.0
+    proc = start_recorder(router, out_dir, log, "--idle-s", str(idle_s))
+    try:
+        assert wait_for(lambda: "recorder" in alive_services(client), timeout=20)
+
+        start = process_stats(proc.pid)
+
+        def publish(tag: str) -> int:
+            """200 fake robots' samples; the most file descriptors seen open meanwhile."""
+            for key_expr, payload in fake_robot_samples(200, tag):
+                client.put(key_expr, payload, congestion_control=BLOCK)
+            peak = [0]
+
+            def robots_seen() -> int:
+                peak[0] = max(peak[0], process_stats(proc.pid).fds)
+                return len({p.name.split("-")[0] for p in out_dir.glob(f"fake_{tag}_*.rrd")})
+
+            assert wait_for(lambda: robots_seen() == 200, 60)
+            return peak[0]
+
+        publish("warm")  # what the first files cost once (imports, caches)
+        assert wait_for(lambda: process_stats(proc.pid).fds <= start.fds, timeout=60)
+        time.sleep(idle_s)
+        before = process_stats(proc.pid)
+        peak = publish("again")
+        assert peak >= before.fds + 100  # the files were open: the check below means something
+        assert wait_for(lambda: process_stats(proc.pid).fds <= before.fds, timeout=60), (
+            before.fds,
+            process_stats(proc.pid).fds,
+        )
+        time.sleep(idle_s)
+        after = process_stats(proc.pid)
+        assert after.fds == before.fds
+        assert after.threads == before.threads, (before.threads, after.threads)
+        # freed memory goes back to the system within the allocator's decay time (10 s)
+        assert wait_for(
+            lambda: process_stats(proc.pid).rss_mb <= before.rss_mb * 1.10, timeout=30
+        ), (before.rss_mb, process_stats(proc.pid).rss_mb)
+        for path in out_dir.glob("fake_again_*.rrd"):  # each closed with its footer
+            assert len(RrdReader(path).store()) > 0, path
+        assert proc.poll() is None
+    finally:
+        stop_process(proc)
+    assert "Traceback" not in log.read_text()
