@@ -279,7 +279,7 @@ class Recorder:
                     robot,
                     key_expr,
                     "bad_stamp",
-                    f"stamp_s {stamp!r} is out of range (|stamp_s| <= {MAX_SIM_S:g}): "
+                    f"stamp_s {stamp:g} is out of range (|stamp_s| <= {MAX_SIM_S:g}): "
                     f"recorded at sim_time {f.last_sim_s:g} s",
                     f.trial,
                 )

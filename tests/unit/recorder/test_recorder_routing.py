@@ -1,0 +1,134 @@
+"""Which file each sample goes to, idle robots, bad stamps, blueprints, unfinished files."""
+
+from __future__ import annotations
+
+import shutil
+import warnings
+from pathlib import Path
+
+from rerun.chunk import RrdReader
+
+from services.recorder.finalise import finalise_unfinished, has_footer
+from services.recorder.raw_samples import read_raw_samples
+from services.recorder.rerun_log import PENDING_S, Recorder
+from shared import keys
+from shared.codec import encode
+from shared.schema import Instruction
+from shared.world import load_world
+from tests.factories import odometry
+from tests.unit.recorder.recorder_samples import ROBOT, TEXT, trial_samples
+
+WORLD = load_world()
+
+
+class Clock:
+    def __init__(self) -> None:
+        self.now = 100.0
+
+    def __call__(self) -> float:
+        return self.now
+
+
+def instruction(trial: str, scenario: str = "fork") -> tuple[str, bytes]:
+    ins = Instruction(robot=ROBOT, trial=trial, text=TEXT, scenario=scenario)
+    return keys.key(ROBOT, keys.INSTRUCTION), encode(ins)
+
+
+def feed(recorder: Recorder, samples):
+    out = [recorder.handle(k, p) for k, p in samples]
+    return [p for o in out for p in o.problems], [s for o in out for s in o.saved]
+
+
+def test_instruction_record_and_announcement_are_in_the_trial_file(tmp_path: Path):
+    recorder = Recorder(tmp_path, WORLD)
+    samples = [instruction("t1"), *trial_samples("t1", garbage=False)]
+    _problems, (saved,) = feed(recorder, samples)
+    path = tmp_path / f"{ROBOT}-t1-fork.rrd"
+    assert saved.path == str(path) and saved.samples == len(samples)
+    assert [(s.key, s.payload) for s in read_raw_samples(path)] == samples
+    echo = (keys.key(ROBOT, keys.RECORDING), encode(saved))
+    assert feed(recorder, [echo]) == ([], [])  # its own announcement is not recorded again
+    recorder.close_all()
+    assert [p.name for p in tmp_path.iterdir()] == [path.name]  # no other file
+    assert RrdReader(path).blueprints()  # the file opens with its layout
+    entities = {c.entity_path for c in RrdReader(path).stream()}
+    assert {"/trial/recording", "/language/instruction", "/trial/record"} <= entities
+
+
+def test_a_plain_text_instruction_joins_the_trial_it_starts(tmp_path: Path):
+    recorder = Recorder(tmp_path, WORLD)
+    text = (keys.key(ROBOT, keys.INSTRUCTION), b"bring me the fork")
+    samples = [text, *trial_samples("t1", garbage=False)]
+    feed(recorder, samples)
+    assert [(s.key, s.payload) for s in read_raw_samples(tmp_path / f"{ROBOT}-t1-fork.rrd")] == (
+        samples
+    )
+    assert len(list(tmp_path.iterdir())) == 1
+
+
+def test_a_refused_plain_text_instruction_goes_to_the_outside_file(tmp_path: Path):
+    clock = Clock()
+    recorder = Recorder(tmp_path, WORLD, monotonic=clock)
+    text = (keys.key(ROBOT, keys.INSTRUCTION), b"bring me the fork")
+    feed(recorder, [text])
+    recorder.tick(clock.now)
+    assert not list(tmp_path.iterdir())  # held for its trial start
+    clock.now += PENDING_S
+    recorder.tick(clock.now)
+    recorder.close_all()
+    outside = tmp_path / f"{ROBOT}-outside_trials.rrd"
+    assert [(s.key, s.payload) for s in read_raw_samples(outside)] == [text]
+
+
+def test_a_trial_start_names_the_file_an_instruction_without_scenario_opened(tmp_path: Path):
+    recorder = Recorder(tmp_path, WORLD)
+    samples = [instruction("t1", scenario=""), *trial_samples("t1", garbage=False)]
+    _problems, (saved,) = feed(recorder, samples)
+    assert Path(saved.path).name == f"{ROBOT}-t1-fork.rrd"
+    assert [p.name for p in tmp_path.iterdir()] == [f"{ROBOT}-t1-fork.rrd"]
+    assert len(read_raw_samples(saved.path)) == len(samples)
+
+
+def test_an_absurd_stamp_is_reported_and_the_trial_still_recorded(tmp_path: Path):
+    recorder = Recorder(tmp_path, WORLD)
+    samples = trial_samples("t1", garbage=False)
+    bad = odometry(3, 6.0, 1.0, 0.0, robot=ROBOT, trial="t1", stamp_s=1e12)
+    samples.insert(5, (keys.key(ROBOT, keys.ODOM), encode(bad)))
+    problems, (saved,) = feed(recorder, samples)
+    assert [(p.error, p.trial) for p in problems] == [("bad_stamp", "t1")]
+    assert "1e+12" in problems[0].detail
+    assert [(s.key, s.payload) for s in read_raw_samples(saved.path)] == samples
+    assert len(RrdReader(saved.path).store()) > 0
+
+
+def test_an_idle_robot_is_closed_announced_and_forgotten(tmp_path: Path):
+    clock = Clock()
+    recorder = Recorder(tmp_path, WORLD, idle_s=5.0, monotonic=clock)
+    feed(recorder, trial_samples("t1", garbage=False)[:6])  # no end, no record
+    clock.now += 4.9
+    assert recorder.tick(clock.now).saved == [] and ROBOT in recorder.robots
+    clock.now += 0.2
+    (saved,) = recorder.tick(clock.now).saved
+    assert saved.trial == "t1" and recorder.robots == {}
+    assert len(RrdReader(saved.path).store()) > 0  # footer written
+
+
+def test_an_unfinished_file_is_finished(tmp_path: Path):
+    recorder = Recorder(tmp_path / "live", WORLD)
+    samples = trial_samples("t1", garbage=False)[:10]
+    feed(recorder, samples)
+    recorder.flush()
+    recorder.trials[ROBOT].rec.flush(timeout_sec=5.0)
+    out = tmp_path / "killed"
+    out.mkdir()
+    copy = out / f"{ROBOT}-t1-fork.rrd"
+    shutil.copy(tmp_path / "live" / copy.name, copy)  # what a killed recorder leaves
+    recorder.close_all()
+    assert not has_footer(copy)
+    assert finalise_unfinished(out) == [copy]
+    assert has_footer(copy) and [p.name for p in out.iterdir()] == [copy.name]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a footer now: no warning
+        assert [(s.key, s.payload) for s in read_raw_samples(copy)] == samples
+    assert RrdReader(copy).blueprints()
+    assert finalise_unfinished(out) == []  # nothing left to do
