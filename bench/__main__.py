@@ -7,7 +7,9 @@
 - the whole template corpus in verified mode through the mesh (one robot): wall time,
   speed-up over real time, and the ratio against the same trials on the in-memory bus
   (the same nodes in one process), with how many records the two buses agree on;
-- time per pair of the histogram of forces at 5 cm per pixel.
+- time per pair of the histogram of forces at 5 cm per pixel;
+- the recorder process under many trials: samples per second, CPU per sample, and its
+  memory, threads and file descriptors batch after batch (``bench/bench_recorder.py``).
 Benchmarks print figures; they assert nothing. ``--quick`` skips the corpus run.
 """
 
@@ -20,7 +22,7 @@ import threading
 import time
 from pathlib import Path
 
-from bench import bench_force_histogram
+from bench import bench_force_histogram, bench_recorder
 from scenarios.corpus.records import read_jsonl
 from services import experiment as _experiment_pkg  # noqa: F401
 from services.experiment import __main__ as experiment
@@ -197,6 +199,8 @@ def main(argv: list[str] | None = None) -> int:
         bench_corpus()
     print("\n== histogram of forces, 5 cm per pixel, 200 x 200 raster ==")
     bench_force_histogram.main([])
+    print("\n== the recorder under load (30 synthetic trials, 3 batches) ==")
+    bench_recorder.main([])
     return 0
 
 
