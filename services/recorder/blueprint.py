@@ -21,6 +21,7 @@ import rerun.blueprint as rrb
 from rerun import bindings
 from rerun.recording_stream import RecordingStream
 
+from services.recorder.rerun_streams import free_closed_streams
 from shared.world import World
 
 MARGIN_M = 0.5
@@ -104,7 +105,7 @@ def _with_blueprint(
     finally:
         stream.disconnect()
         del stream
-        bindings.flush_and_cleanup_orphaned_recordings()
+        free_closed_streams()
 
 
 def save_with_blueprint(rec: rr.RecordingStream, path: Path, blueprint: rrb.Blueprint) -> None:

@@ -16,12 +16,12 @@ import re
 from pathlib import Path
 
 import rerun as rr
-from rerun import bindings
 
 from services.recorder.blueprint import recording_blueprint, save_with_blueprint, send_blueprint
-from services.recorder.live import LiveStream
+from services.recorder.live import LiveStream, ViewerProbe
 from services.recorder.map_log import Display, log_map
 from services.recorder.raw_samples import send_raw_batch
+from services.recorder.rerun_streams import free_closed_streams
 from services.recorder.tick_columns import SEQ, SIM_TIME, TickColumns, log_tick_styles
 from shared.world import World
 
@@ -98,9 +98,10 @@ class RecordingFile:
         world: World | None,
         display: Display,
         scenario: str = "",
-        live_url: str | None = None,
+        live: ViewerProbe | None = None,
     ) -> RecordingFile:
-        """``trial=None`` opens the robot's outside-trials file."""
+        """``trial=None`` opens the robot's outside-trials file; ``live``: also stream it to
+        that viewer, if it is there."""
         out_dir.mkdir(parents=True, exist_ok=True)
         name = trial if trial is not None else OUTSIDE
         path = recording_path(out_dir, robot, name, scenario)
@@ -110,12 +111,10 @@ class RecordingFile:
         rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         save_with_blueprint(rec, path, blueprint)
         rec.send_recording_name(title)
-        live = (
-            LiveStream.open(live_url, APPLICATION_ID, recording_id, title, blueprint)
-            if live_url
-            else None
-        )
-        f = cls(path, robot, trial or "", scenario, rec, display, trial is None, live)
+        stream = None
+        if live is not None and live.there():
+            stream = LiveStream.open(live.url, APPLICATION_ID, recording_id, title, blueprint)
+        f = cls(path, robot, trial or "", scenario, rec, display, trial is None, stream)
         f.show_world(world)
         for stream in f.streams():
             log_tick_styles(stream, robot, display)
@@ -207,5 +206,5 @@ class RecordingFile:
                 self.live.close()
                 self.live = None
             del self.rec
-            bindings.flush_and_cleanup_orphaned_recordings()
+            free_closed_streams()
         log.info("closed %s (%d samples)", self.path, self.samples)

@@ -35,6 +35,7 @@ from pathlib import Path
 
 import rerun as rr
 
+from services.recorder.live import ViewerProbe
 from services.recorder.map_log import Display
 from services.recorder.message_log import log_message
 from services.recorder.outcome import Outcome, Problem
@@ -99,7 +100,8 @@ class Recorder:
                 self.display, trajectory_every=10, percepts_on_change=True
             )
         self.clock, self.monotonic = clock, monotonic
-        self.idle_s, self.live_url = idle_s, live_url
+        self.idle_s = idle_s
+        self.live = ViewerProbe(live_url) if live_url else None
         self.robots: dict[str, RobotFiles] = {}
         self.announced: OrderedDict[tuple[str, bytes], None] = OrderedDict()  # echoes to skip
         self.next_seq = 0
@@ -216,7 +218,7 @@ class Recorder:
         scenario = getattr(msg, "scenario", "")
         world = self._world_of(getattr(msg, "world", ""))
         f = RecordingFile.open(
-            self.out_dir, robot, msg.trial, world, self.display, scenario, self.live_url
+            self.out_dir, robot, msg.trial, world, self.display, scenario, self.live
         )
         state.trial = f
         held, state.pending = state.pending, []
@@ -298,7 +300,7 @@ class Recorder:
     def _outside(self, robot: str, state: RobotFiles) -> RecordingFile:
         if state.outside is None:
             state.outside = RecordingFile.open(
-                self.out_dir, robot, None, self.world, self.display, live_url=self.live_url
+                self.out_dir, robot, None, self.world, self.display, live=self.live
             )
         return state.outside
 
