@@ -73,7 +73,7 @@ def test_figure_1_fetch_end_to_end_with_recording(session):
     assert (rec.target_room, rec.target_furniture) == ("living_room", "sofa_table")
     assert "fork" in rec.objects_in_view and rec.contacts == 0
     assert 3.0 < rec.path_length_m < 12.0 and rec.sim_duration_s > 1.0
-    assert rec.recording.endswith("sysrobot-fig1-system.rrd")
+    assert rec.recording.endswith("sysrobot-fig1-system-fork.rrd")
 
     path = Path(rec.recording)
     assert len(RrdReader(path).store()) > 0  # the footer is written: the file is complete
