@@ -2,18 +2,22 @@
 
 Records every ``fetch/**`` sample into one Rerun ``.rrd`` file per trial (see
 ``services/recorder/README.md``) until SIGTERM / SIGINT. On start it first finishes the
-recordings a killed recorder left without a footer in ``--out-dir``.
+recordings a killed recorder left without a footer in ``--out-dir``. ``--namespace replay``
+records the keys of that namespace only (``replay/fetch/**`` on the wire), as replay
+publishes them.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from services.recorder.finalise import finalise_unfinished
 from services.recorder.live import DEFAULT_VIEWER_URL
 from services.recorder.node import RecorderNode
 from services.recorder.rerun_log import DEFAULT_IDLE_S, Recorder
+from shared import keys
 from shared.bus import add_bus_arguments, setup_logging
 from shared.runtime import Runtime
 from shared.worlds import add_world_arguments, worlds_or_exit
@@ -54,10 +58,20 @@ def main(argv: list[str] | None = None) -> int:
         help="close a robot's files and forget it after this many seconds without a sample "
         f"(default {DEFAULT_IDLE_S:g})",
     )
+    parser.add_argument(
+        "--namespace",
+        default="",
+        help="record this Zenoh namespace instead of the live keys (e.g. replay)",
+    )
     add_bus_arguments(parser)
     args = parser.parse_args(argv)
     if args.idle_s <= 0:
         parser.error("--idle-s must be > 0")
+    try:
+        namespace = keys.namespace(args.namespace) if args.namespace else None
+    except ValueError as exc:
+        print(f"recorder: error: {exc}", file=sys.stderr)
+        return 2
     worlds = worlds_or_exit(args, "recorder")
     setup_logging(args.log_level)
     finalise_unfinished(Path(args.out_dir))
@@ -69,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
         idle_s=args.idle_s,
         live_url=args.connect,
     )
-    Runtime([RecorderNode(recorder)], args.router, args.zenoh_config).run()
+    Runtime([RecorderNode(recorder)], args.router, args.zenoh_config, namespace=namespace).run()
     return 0
 
 
