@@ -177,8 +177,9 @@ class RecordingFile:
         self._queued = 0
         self._dirty = True
 
-    def send(self) -> None:
-        """Send what is queued and start a flush to the file (not waited for)."""
+    def send(self, wait: bool = False) -> None:
+        """Send what is queued and start a flush to the file (``wait``: until it is written,
+        at most ``FLUSH_TIMEOUT_S``)."""
         if self.closed:
             return
         if self._queued:
@@ -188,11 +189,12 @@ class RecordingFile:
             self._dirty = True
         if self._dirty:
             self._dirty = False
-            self.rec.flush(timeout_sec=0.0)
+            self.rec.flush(timeout_sec=FLUSH_TIMEOUT_S if wait else 0.0)
 
-    def close(self) -> None:
+    def close(self, free: bool = True) -> None:
         """Send, flush, disconnect (the file sink writes the footer and closes the file),
-        then free the stream's threads and buffers."""
+        then free the stream's threads and buffers (``free=False``: the caller will, once
+        for many files: rerun's clean-up flushes every open stream)."""
         if self.closed:
             return
         try:
@@ -206,5 +208,6 @@ class RecordingFile:
                 self.live.close()
                 self.live = None
             del self.rec
-            free_closed_streams()
+            if free:
+                free_closed_streams()
         log.info("closed %s (%d samples)", self.path, self.samples)

@@ -41,6 +41,7 @@ from services.recorder.message_log import log_message
 from services.recorder.outcome import Outcome, Problem
 from services.recorder.raw_samples import RAW_MAX_BYTES
 from services.recorder.recording_file import RecordingFile, recording_path
+from services.recorder.rerun_streams import free_closed_streams
 from services.recorder.streams import decoder_for, is_error_stream
 from shared import keys
 from shared.codec import encode
@@ -313,7 +314,12 @@ class Recorder:
 
     # --- files --------------------------------------------------------------------------
     def _close_trial(
-        self, robot: str, state: RobotFiles, out: Outcome, stamp_s: float | None = None
+        self,
+        robot: str,
+        state: RobotFiles,
+        out: Outcome,
+        stamp_s: float | None = None,
+        free: bool = True,
     ) -> None:
         f, state.trial = state.trial, None
         if f is None:
@@ -329,7 +335,7 @@ class Recorder:
         try:
             f.log("trial/recording", _saved_line(saved))
         finally:
-            f.close()
+            f.close(free)
         self.announced[(keys.key(robot, keys.RECORDING), encode(saved))] = None
         while len(self.announced) > MAX_ANNOUNCED:
             self.announced.popitem(last=False)
@@ -343,31 +349,37 @@ class Recorder:
         robots closed and forgotten, queued data sent to every open file."""
         out = Outcome()
         now = self.monotonic() if now is None else now
+        forgot = False
         for robot, state in list(self.robots.items()):
             try:
                 if state.pending and now - state.pending_since >= PENDING_S:
                     self._release_pending(robot, state, out)
                 if now - state.last_seen >= self.idle_s:
+                    forgot = True
                     self._forget(robot, state, out)
             except Exception:
                 log.exception("could not tidy the files of %s", robot)
-        self.flush()
+        if forgot:
+            free_closed_streams()
+        self.flush(wait=False)
         return out
 
     def _forget(self, robot: str, state: RobotFiles, out: Outcome) -> None:
+        """Close the robot's files and drop its state (the caller frees the streams)."""
         self._release_pending(robot, state, out)
         try:
-            self._close_trial(robot, state, out)
+            self._close_trial(robot, state, out, free=False)
         finally:
             if state.outside is not None:
-                state.outside.close()
+                state.outside.close(free=False)
             del self.robots[robot]
 
-    def flush(self) -> None:
-        """Send what is queued to every open file (the service does this every 0.1 s)."""
+    def flush(self, wait: bool = True) -> None:
+        """Send what is queued to every open file (the service does this every 0.1 s, not
+        waiting for the writes); ``wait``: until it is written."""
         for f in self.open_files():
             try:
-                f.send()
+                f.send(wait)
             except Exception:
                 log.exception("could not flush %s", f.path)
 
@@ -380,6 +392,7 @@ class Recorder:
             except Exception:
                 log.exception("could not close the files of %s", robot)
         self.robots.clear()
+        free_closed_streams()
         return out.saved
 
 
