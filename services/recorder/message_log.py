@@ -161,8 +161,14 @@ def _record(f: RecordingFile, m: TrialRecord, _d: Display) -> None:
     _text(f, "trial/record", json.dumps(to_dict(m), sort_keys=True), _status_level(m.status))
 
 
+def saved_line(saved: RecordingSaved) -> rr.TextLog:
+    """The ``trial/recording`` line of a file's announcement (the recorder's own, or one
+    from another recorder heard on the bus)."""
+    return rr.TextLog(f"trial {saved.trial} saved to {saved.path} ({saved.samples} samples)")
+
+
 def _recording(f: RecordingFile, m: RecordingSaved, _d: Display) -> None:
-    _text(f, "trial/recording", f"trial {m.trial} saved to {m.path} ({m.samples} samples)")
+    _log(f, "trial/recording", saved_line(m))
 
 
 def _error(f: RecordingFile, m: ErrorEvent, _d: Display) -> None:

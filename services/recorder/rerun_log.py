@@ -33,11 +33,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import rerun as rr
-
 from services.recorder.live import ViewerProbe
 from services.recorder.map_log import Display
-from services.recorder.message_log import log_message
+from services.recorder.message_log import log_message, saved_line
 from services.recorder.outcome import Outcome, Problem
 from services.recorder.raw_samples import RAW_MAX_BYTES
 from services.recorder.recording_file import RecordingFile, recording_path
@@ -333,7 +331,7 @@ class Recorder:
             samples=f.samples,
         )
         try:
-            f.log("trial/recording", _saved_line(saved))
+            f.log("trial/recording", saved_line(saved))
         finally:
             f.close(free)
         self.announced[(keys.key(robot, keys.RECORDING), encode(saved))] = None
@@ -394,7 +392,3 @@ class Recorder:
         self.robots.clear()
         free_closed_streams()
         return out.saved
-
-
-def _saved_line(saved: RecordingSaved) -> rr.TextLog:
-    return rr.TextLog(f"trial {saved.trial} saved to {saved.path} ({saved.samples} samples)")
