@@ -53,7 +53,7 @@ BUS = $(if $(ZENOH_CONFIG),--zenoh-config $(ZENOH_CONFIG),--router $(ROUTER))
 ZENOH_CLI := $(VENV)/bin/zenoh --mode client $(if $(ZENOH_CONFIG),--config $(ZENOH_CONFIG),$(ZENOH_CLI_CONFIG) --cfg 'connect/endpoints:["$(ROUTER)"]') --cfg 'scouting/multicast/enabled:false'
 
 
-.PHONY: help setup test lint format up down status logs fetch put replay ros2 rosbag demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs chaos
+.PHONY: help setup test lint format up down status logs fetch put replay view ros2 rosbag demo experiment bench clean eval-parser eval-reasoner eval-natural eval-homes docs certs chaos
 
 ## setup: create .venv from the locks (runtime + development) and install the package in it
 setup: $(STAMP)
@@ -144,6 +144,15 @@ STORAGE ?= sqlite3
 rosbag: $(STAMP)
 	@test -n "$(FILE)" -a -n "$(OUT)" || (echo "usage: make rosbag FILE=recording.rrd OUT=<new dir> [STORAGE=sqlite3|mcap]" && false)
 	$(PY) -m services.ros2.bag "$(FILE)" "$(OUT)" --storage $(STORAGE)
+
+## view: serve Rerun's web viewer (bundled in rerun-sdk, works offline) with one recording,
+##       on 127.0.0.1 only; open the printed address in a browser (FILE=x.rrd VIEW_PORT=9090)
+VIEW_PORT ?= 9090
+VIEW_GRPC_PORT ?= 9876
+view: $(STAMP)
+	@test -n "$(FILE)" || (echo "usage: make view FILE=recording.rrd [VIEW_PORT=9090]" && false)
+	@echo "viewer: http://127.0.0.1:$(VIEW_PORT)/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A$(VIEW_GRPC_PORT)%2Fproxy"
+	$(VENV)/bin/rerun --web-viewer --bind 127.0.0.1 --web-viewer-port $(VIEW_PORT) --port $(VIEW_GRPC_PORT) "$(FILE)"
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
 ## experiment: the paper's experiment through the mesh, both modes (ROBOTS=1) -> results/experiment

@@ -159,7 +159,9 @@ class TrialWatch:
                 return "a second recording"
             name = PurePath(msg.path).name
             stem = re.escape(f"{_safe(self.robot)}-{_safe(self.trial)}")
-            if ".." in PurePath(msg.path).parts or not re.fullmatch(stem + r"(-\d+)?\.rrd", name):
+            # <robot>-<trial>[-<scenario>][-<n>].rrd, as the recorder names its files
+            tail = r"(-[A-Za-z0-9_.-]+)?\.rrd"
+            if ".." in PurePath(msg.path).parts or not re.fullmatch(stem + tail, name):
                 return f"a recording path {msg.path!r} that is not this trial's"
         return ""
 

@@ -1,17 +1,22 @@
-"""``python -m services.recorder [--out-dir results/recordings] [--world FILE]``.
+"""``python -m services.recorder [--out-dir results/recordings] [--world FILE] [--connect [URL]]``.
 
 Records every ``fetch/**`` sample into one Rerun ``.rrd`` file per trial (see
-``services/recorder/README.md``) until SIGTERM / SIGINT. ``--namespace replay`` records
-the keys of that namespace only (``replay/fetch/**`` on the wire), as replay publishes them.
+``services/recorder/README.md``) until SIGTERM / SIGINT. On start it first finishes the
+recordings a killed recorder left without a footer in ``--out-dir``. ``--namespace replay``
+records the keys of that namespace only (``replay/fetch/**`` on the wire), as replay
+publishes them.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
+from services.recorder.finalise import finalise_unfinished
+from services.recorder.live import DEFAULT_VIEWER_URL
 from services.recorder.node import RecorderNode
-from services.recorder.rerun_log import Recorder
+from services.recorder.rerun_log import DEFAULT_IDLE_S, Recorder
 from shared import keys
 from shared.bus import add_bus_arguments, setup_logging
 from shared.runtime import Runtime
@@ -39,12 +44,29 @@ def main(argv: list[str] | None = None) -> int:
         "every 10 ticks and at the end, percepts when what is in view changes)",
     )
     parser.add_argument(
+        "--connect",
+        nargs="?",
+        const=DEFAULT_VIEWER_URL,
+        default=None,
+        metavar="URL",
+        help=f"also stream each recording to a Rerun viewer (default URL {DEFAULT_VIEWER_URL})",
+    )
+    parser.add_argument(
+        "--idle-s",
+        type=float,
+        default=DEFAULT_IDLE_S,
+        help="close a robot's files and forget it after this many seconds without a sample "
+        f"(default {DEFAULT_IDLE_S:g})",
+    )
+    parser.add_argument(
         "--namespace",
         default="",
         help="record this Zenoh namespace instead of the live keys (e.g. replay)",
     )
     add_bus_arguments(parser)
     args = parser.parse_args(argv)
+    if args.idle_s <= 0:
+        parser.error("--idle-s must be > 0")
     try:
         namespace = keys.namespace(args.namespace) if args.namespace else None
     except ValueError as exc:
@@ -52,8 +74,14 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     worlds = worlds_or_exit(args, "recorder")
     setup_logging(args.log_level)
+    finalise_unfinished(Path(args.out_dir))
     recorder = Recorder(
-        args.out_dir, worlds.load_default(), sparse=not args.every_tick, worlds=worlds
+        args.out_dir,
+        worlds.load_default(),
+        sparse=not args.every_tick,
+        worlds=worlds,
+        idle_s=args.idle_s,
+        live_url=args.connect,
     )
     Runtime(
         [RecorderNode(recorder)],
