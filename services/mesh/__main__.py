@@ -229,12 +229,14 @@ def main(argv: list[str] | None = None) -> int:
     _up_options(up)
     sv = sub.add_parser("supervise", help="start and supervise the mesh in the foreground")
     _up_options(sv)
-    sub.add_parser("down", help="stop what 'up' started")
+    dn = sub.add_parser("down", help="stop what 'up' started")
     st = sub.add_parser("status", help="which services are alive (liveliness tokens)")
     st.add_argument("--router", default=None)
     st.add_argument("--zenoh-config", default=None, help="JSON5 client file")
     lg = sub.add_parser("logs", help="print the last lines of every service log")
     lg.add_argument("-n", type=int, default=20)
+    for cmd in (up, sv, dn, st, lg):  # also after the command: "up --run-dir DIR"
+        cmd.add_argument("--run-dir", type=Path, default=argparse.SUPPRESS, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     run_dir = args.run_dir
     pid_file = run_dir / "mesh.json"

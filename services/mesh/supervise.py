@@ -74,6 +74,10 @@ class Supervisor:
         self._lock = threading.Lock()
         self._tokens = None  # the liveliness subscriber (_follow_tokens)
 
+    def _services(self) -> list[str]:
+        """The services this supervisor started (a subset, with ``up --only``)."""
+        return [n for n in self.launcher.expected() if n in self.watched]
+
     # --- figures ---------------------------------------------------------------------------
     def restarts(self) -> dict[str, int]:
         with self._lock:
@@ -113,7 +117,7 @@ class Supervisor:
             now = time.monotonic()
             if now >= spares_at:  # keep one standby per service, once the mesh is up
                 spares_at = now + 1.0
-                for name in self.launcher.expected():
+                for name in self._services():
                     if self.watched[name].restart_at is None:
                         self.launcher.start_standby(name)
             for name, code in self.launcher.dead().items():
@@ -194,7 +198,7 @@ class Supervisor:
             return set()
 
     def _all_alive(self) -> bool:
-        return set(self.launcher.expected()) <= self._alive()
+        return set(self._services()) <= self._alive()
 
     def _check_tokens(self, now: float) -> None:
         router = self.watched.get("router")
@@ -205,7 +209,7 @@ class Supervisor:
         alive = self._alive()
         if not alive:
             return
-        for name in self.launcher.expected():
+        for name in self._services():
             w = self.watched[name]
             if name in alive or w.restart_at is not None or now - w.started < LIVELINESS_GRACE_S:
                 w.token_missing_since = None

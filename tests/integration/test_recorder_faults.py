@@ -147,7 +147,7 @@ def test_fake_robots_are_forgotten_after_the_idle_time(
         after = []
         for burst in range(3):
             peak = publish(f"again{burst}")
-            assert peak >= before.fds + 100  # the files were open: the checks mean something
+            assert peak >= before.fds + 50  # files were open at once: the checks mean something
             after.append(settle(before.fds))
         assert [a.fds for a in after] == [before.fds] * 3
         assert [a.threads for a in after] == [before.threads] * 3

@@ -104,11 +104,11 @@ def test_make_fetch_reports_the_outcome_and_export_reads_its_recording(mesh):
     assert [line["seq"] for line in lines] == sorted(line["seq"] for line in lines)
     assert f"{len(lines)} messages" in exported.stdout
 
-    # and replay publishes its samples again (a stream only the recorder reads)
+    # and replay publishes its samples again, into its own namespace (docs/replay.md)
     behaviour = by_key["fetch/robot1/behaviour"]
     session = open_client(router=f"tcp/127.0.0.1:{mesh['port']}")
     try:
-        seen = Collector(session, "fetch/robot1/behaviour")
+        seen = Collector(session, "replay/fetch/robot1/behaviour")
         args = ["replay", str(recording), "--speed", "0", "--only-stream", "behaviour"]
         replayed = cli(*args, env=mesh["env"])
         assert replayed.returncode == 0, replayed.stderr

@@ -65,11 +65,11 @@ def secure(tmp_path_factory):
         launcher.stop()
 
 
-def run_trial(profile, endpoint, robot: str, req: TrialRequest):
+def run_trial(profile, endpoint, robot: str, req: TrialRequest, timeout_s: float = 90):
     session = open_as(profile, endpoint, "runner")
     client = MeshClient(session, robot, "two_room_home")
     try:
-        return client.run(req, timeout_s=90)
+        return client.run(req, timeout_s=timeout_s)
     finally:
         client.close()
         session.close()
@@ -86,7 +86,7 @@ def test_a_fetch_succeeds_through_the_secure_mesh(secure):
     )
     assert rec.status == Status.SUCCEEDED and rec.success, rec.message
     assert (rec.target_room, rec.target_furniture) == ("living_room", "sofa_table")
-    assert rec.recording.endswith("secrobot-fig1.rrd")
+    assert rec.recording.endswith("secrobot-fig1-fork.rrd")
     streams = {keys.parse(s.key)[1] for s in read_raw_samples(rec.recording)}
     assert {keys.TRIAL_START, keys.CHUNKS, keys.RDT, keys.CMD_VEL, keys.ODOM} <= streams
     assert {keys.PERCEPTS, keys.TRIAL_END, keys.SNAPSHOT, keys.TRIAL_RECORD} <= streams
@@ -176,12 +176,15 @@ def test_forgeries_of_an_unauthorised_user_change_no_outcome(secure):
 
 
 def test_the_same_forgery_from_a_user_the_graph_allows_does_change_the_outcome(secure):
-    """The control: perception may publish snapshots, so its forged verdict is believed."""
+    """The control: the planner may end a trial, so its forged ends (in bounds) stop the
+    trial before it runs: the outcome changes. (Perception's forged snapshot at x = 1e6 is
+    refused even so: the bounds refuse a pose off the map and a snapshot away from the
+    robot's last pose.)"""
     profile, endpoint = secure
     req = TrialRequest(id="fig1", scenario="fork", text=FIG1, trial="fig1-control")
-    with Forger(profile, endpoint, "perception", "controlrobot", req.trial_id):
-        rec = run_trial(profile, endpoint, "controlrobot", req)
-    assert rec.message == FORGED and rec.final_pose.x_m == 1e6
+    with Forger(profile, endpoint, "planner", "controlrobot", req.trial_id):
+        rec = run_trial(profile, endpoint, "controlrobot", req, timeout_s=20)
+    assert not rec.success and rec.path_length_m == 0.0, rec
 
 
 def test_a_secure_mesh_refuses_to_start_without_its_profile(tmp_path):

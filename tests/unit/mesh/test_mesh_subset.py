@@ -42,6 +42,7 @@ def test_mesh_processes_with_configuration_files():
         "homes": "",
         "scenario": "",
         "recordings": "r",
+        "robots": "",
     }
     router, nodes = mesh_processes(
         load_graph(), zenoh_config="/c.json5", router_config="/r.json5", **values

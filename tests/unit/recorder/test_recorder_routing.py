@@ -95,8 +95,10 @@ def test_an_absurd_stamp_is_reported_and_the_trial_still_recorded(tmp_path: Path
     bad = odometry(3, 6.0, 1.0, 0.0, robot=ROBOT, trial="t1", stamp_s=1e12)
     samples.insert(5, (keys.key(ROBOT, keys.ODOM), encode(bad)))
     problems, (saved,) = feed(recorder, samples)
-    assert [(p.error, p.trial) for p in problems] == [("bad_stamp", "t1")]
-    assert "1e+12" in problems[0].detail
+    # the codec's bounds refuse it (a decode error naming the field); the recorder's own
+    # stamp check stands behind them for a payload that passes
+    assert [(p.error, p.trial) for p in problems] == [("decode_error", "t1")]
+    assert "stamp_s" in problems[0].detail and "1e+12" in problems[0].detail
     assert [(s.key, s.payload) for s in read_raw_samples(saved.path)] == samples
     assert len(RrdReader(saved.path).store()) > 0
 

@@ -46,7 +46,8 @@ def test_each_stream_has_exactly_the_publishers_the_graph_declares():
     assert publishers(acl, keys.CMD_VEL) == {"planner", "ros2"}
     assert publishers(acl, keys.SNAPSHOT) == {"perception"}
     assert publishers(acl, keys.INSTRUCTION) == {"runner", "cli", "ann"}
-    assert publishers(acl, keys.TRIAL_END) == {"planner", "simulator", "runner"}
+    # the supervisor ends a trial aborted when a service dies
+    assert publishers(acl, keys.TRIAL_END) == {"planner", "simulator", "runner", "supervisor"}
     assert publishers(acl, keys.RECORDING) == {"recorder"}
     assert publishers(acl, keys.TRIAL_START) == {"parser"}
     for stream in keys.STREAMS:
