@@ -21,19 +21,21 @@ from shared.worlds import Worlds
 REPO = Path(__file__).resolve().parents[3]
 EXAMPLES = REPO / "scenarios" / "examples"
 HOMES = ":".join(
-    str(REPO / "scenarios" / "homes" / d) for d in ("", "generated", "heldout", "heldout/generated")
+    str(REPO / "scenarios" / "homes" / d)
+    for d in ("", "generated", "heldout", "heldout/generated", "heldout/generated3")
 )
 WORLDS = Worlds(homes=HOMES)
 BAR = {"paper": 0.80, "verified": 0.90}
 SETS = sorted(p.relative_to(EXAMPLES).as_posix() for p in EXAMPLES.rglob("*.jsonl"))
 SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.md)
-    ("homes/generated_dev.jsonl", "paper"): "a development set at 29/42 (69%)",
     ("homes/generated_dev.jsonl", "verified"): "a development set at 36/42 (86%)",
-    ("homes/homes_c.jsonl", "paper"): "held out, first run 29/48 (60%)",
-    ("homes/generated_test2.jsonl", "paper"): "held out, first run 31/44 (70%)",
-    ("homes/generated_test2.jsonl", "verified"): "held out, first run 39/44 (89%)",
-    ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%)",
-    ("homes/generated_test3.jsonl", "verified"): "held out, first run 40/45 (89%)",
+    ("homes/homes_c.jsonl", "paper"): "held out, first run 29/48 (60%); now 31/48",
+    ("homes/generated_test2.jsonl", "paper"): "held out, first run 31/44 (70%); now 35/44",
+    ("homes/generated_test2.jsonl", "verified"): "held out, first run 39/44 (89%); now 38/44",
+    ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 26/45",
+    ("homes/generated_test3.jsonl", "verified"): "held out, first run 40/45 (89%); now 40/45",
+    ("homes/generated_test4.jsonl", "paper"): "held out, first run 50/84 (60%)",
+    ("homes/generated_test4.jsonl", "verified"): "held out, first run 71/84 (85%)",
 }
 
 

@@ -243,7 +243,6 @@ def test_vague_and_room_scale_distances(phrase, metres, until):
             "the mug is on the nightstand to the right of the bed if you were lying in it",
             "intrinsic",
         ),
-        ("the mug is on the nightstand to the right of the bed", ""),
     ],
 )
 def test_a_frame_stated_in_words_outside_the_chunks(text, frame):
@@ -251,6 +250,13 @@ def test_a_frame_stated_in_words_outside_the_chunks(text, frame):
     t = T.translate(r.chunks, text)
     node = next(n for n in t.nodes if n.reference == "FURNITURE")
     assert (node.direction, node.frame) == ("right", frame)
+
+
+def test_with_no_frame_stated_a_beds_right_is_its_right_as_seen_from_its_foot():
+    text = "the mug is on the nightstand to the right of the bed"
+    t = T.translate(chunk_text(text, NAMES).chunks, text)
+    node = next(n for n in t.nodes if n.reference == "FURNITURE")
+    assert (node.direction, node.frame) == ("left", "intrinsic")  # the bed's own left
 
 
 def test_head_right_is_a_turn():
