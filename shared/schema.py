@@ -127,17 +127,12 @@ class RdtNode:
     until: str = ""  # a dynamic step's end: "middle" of the room, "wall", or "" (a cue)
     phrase: str = ""
     chunk_type: str = ""
-    # the reference frame the speaker stated ("as you face it": relative; "if you were
-    # sitting on it": intrinsic); "" when the words leave it open
-    frame: str = ""
+    frame: str = ""  # the frame the words state ("as you face it": relative), or ""
     # the relative frame seen from this furniture item, not the robot ("on the other side
     # of the bed from the dresser")
     viewer_object: str = ""
-    # only a little toward ``direction`` ("slightly to the right": ahead and a bit right)
-    slight: bool = False
-    # SIZE ``height``: the height of the target's top the words give, in metres ("about
-    # waist high"); negative when none is said
-    height_m: float = -1.0
+    slight: bool = False  # only a little toward ``direction`` ("slightly to the right")
+    height_m: float = -1.0  # SIZE height: the top's height said ("waist high"), < 0: none
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -10,8 +10,8 @@
   ``side`` (next to, beside), ``between`` and the named parts (head, foot, far/near end) do
   not depend on the frame.
 - ROBOT nodes: the candidate's bearing from the viewpoint (a soft half-plane).
-- ROOM / WALL nodes: where the candidate lies in the room's extent, seen from the entry;
-  walls in metres.
+- ROOM / WALL nodes (:mod:`regions`): where the candidate lies in the room's extent, seen
+  from the entry; walls in metres.
 
 Every degree takes a perceived item or :class:`Probes`, small squares imagined at many points
 (``potential.py`` rates unseen places with them), one value per probe. An item's force
@@ -30,14 +30,15 @@ from functools import lru_cache
 import numpy as np
 
 from services.reasoner.force_histogram import f2_histogram, footprint_raster
+from services.reasoner.regions import region_degree
 from shared.geometry import Box
 from shared.grounding import box_of, matches
 from shared.schema import FurniturePercept, Pose, RdtNode
 
 DIRECTION_ANGLE = {"front": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "back": math.pi}
-# "to your left" points into the visual field: ahead on the left more than square left
+# "to your left" points into the visual field: ahead on the left more than square left;
+# "slightly to your left" (SLIGHT_ANGLE): ahead, a little to that side
 ROBOT_ANGLE = {"front": 0.0, "left": math.radians(75), "right": -math.radians(75), "back": math.pi}
-# "slightly to your left": ahead, a little to that side
 SLIGHT_ANGLE = {"left": math.radians(25), "right": -math.radians(25)}
 FRAME_FREE = ("side", "between", "head", "foot", "far_end", "near_end")
 ENDS = ("head", "foot", "far_end", "near_end")
@@ -49,7 +50,6 @@ END_SCALE_M, END_REACH_M, END_TOUCH = 0.5, 0.7, 0.8  # "at the head of": see end
 ROBOT_NEAR_M = 8.0  # distance scale of the preference for near items in ROBOT relations
 ROBOT_SHARPNESS = 0.7  # exponent of the bearing's cosine in ROBOT relations
 FRAME_RATIO = 2.0  # the best item's scores in the two frames differ this much: ambiguous
-WALL_NEAR_M, WALL_FALLOFF_M = 0.6, 0.3  # "against the wall": within reach of it, then less
 SOFT_FLOOR = 0.05  # a node's factor in a score: SOFT_FLOOR + (1 - SOFT_FLOOR) * degree
 AHEAD_NEAR_M = 4.0  # after a dynamic description's moves: distance scale of "ahead"
 PIXEL_M = 0.05
@@ -354,50 +354,3 @@ def soft(degree):
 def _extent(room: Box, axis: tuple[float, float]) -> float:
     vals = [x * axis[0] + y * axis[1] for x, y in room.corners()]
     return max(vals) - min(vals)
-
-
-def wall_degree(direction: str, depth, lateral, extent_m, half_m):
-    """How close a footprint is to the wall(s) ``direction`` names, in metres: full within
-    ``WALL_NEAR_M`` of it (against it, or close enough to reach), then falling off over
-    ``WALL_FALLOFF_M``. ``depth``/``lateral`` are centroid fractions as for
-    :func:`region_degree`; ``extent_m`` the room's (depth, width) and ``half_m`` the
-    footprint's half-extents along them. Works on floats and NumPy arrays."""
-    (d_m, w_m), (hd, hw) = extent_m, half_m
-    gaps = {
-        "back": (1.0 - depth) * d_m - hd,
-        "front": depth * d_m - hd,
-        "left": (1.0 - lateral) * w_m - hw,
-        "right": lateral * w_m - hw,
-    }
-    gaps["side"] = np.minimum(gaps["left"], gaps["right"])
-    gaps["any"] = np.minimum(np.minimum(gaps["back"], gaps["front"]), gaps["side"])
-    gap = gaps.get(direction)
-    if gap is None:
-        return 0.5 + 0.0 * depth
-    return np.exp(-np.maximum(gap - WALL_NEAR_M, 0.0) / WALL_FALLOFF_M)
-
-
-def region_degree(direction: str, depth, lateral, wall: bool, extent_m=None, half_m=(0.0, 0.0)):
-    """Degree of a room region from the position's depth (0 at the entry, 1 at the far
-    side) and lateral fraction (0 on the right, 1 on the left), seen from the entry: a ramp
-    over the far 60% of the room toward that side ("in the back", "on the left side").
-    A wall ("against the back wall") with the room's ``extent_m`` known is measured in
-    metres (:func:`wall_degree`). Works on floats and NumPy arrays."""
-    if wall and extent_m is not None:
-        return wall_degree(direction, depth, lateral, extent_m, half_m)
-    t = {
-        "back": depth,
-        "front": 1.0 - depth,
-        "left": lateral,
-        "right": 1.0 - lateral,
-        "side": np.maximum(lateral, 1.0 - lateral),
-        "any": np.maximum(np.maximum(depth, 1.0 - depth), np.maximum(lateral, 1.0 - lateral)),
-        # any corner: near a side wall and near an end wall at once
-        "corner": np.minimum(np.maximum(depth, 1.0 - depth), np.maximum(lateral, 1.0 - lateral)),
-    }.get(direction)
-    if t is None:
-        if direction == "middle":
-            return np.clip(1.0 - 2.5 * np.abs(depth - 0.5) - 1.5 * np.abs(lateral - 0.5), 0, 1)
-        return 0.5 + 0.0 * depth
-    lo = 0.55 if wall else 0.4
-    return np.clip((t - lo) / (0.95 - lo), 0.0, 1.0)

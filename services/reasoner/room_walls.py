@@ -6,7 +6,7 @@ first is this room) names that room.
 The wall is the stretch of this room's boundary that touches the other room; for a room
 that does not touch this one, the whole side of this room that faces it. A candidate's
 degree falls off with its footprint's distance from that wall: full within
-``relations.WALL_NEAR_M``, then over ``SHARED_FALLOFF_M`` (a side, not only what stands
+``regions.WALL_NEAR_M``, then over ``SHARED_FALLOFF_M`` (a side, not only what stands
 against the wall). Works on perceived items and on probes alike.
 """
 
@@ -16,7 +16,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from services.reasoner.relations import WALL_NEAR_M, Probes
+from services.reasoner.regions import WALL_NEAR_M
+from services.reasoner.relations import Probes
 from shared.geometry import Box
 from shared.schema import FurniturePercept, RdtNode
 
