@@ -270,6 +270,14 @@ def main(argv: list[str] | None = None) -> int:
         )
         return 2
     launcher, supervisor, router = None, None, args.router
+    if router is not None and args.secure:  # a running secure mesh: log in as the runner
+        try:
+            profile = SecureProfile(args.secure)
+            profile.check()
+        except SecureProfileError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        os.environ[ENV_ZENOH_CONFIG] = str(profile.client_file("runner"))
     if router is None and not args.in_process:
         router, env = free_endpoint(), None
         if args.secure:

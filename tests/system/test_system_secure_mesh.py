@@ -215,6 +215,17 @@ def test_the_experiment_runner_starts_its_own_secure_mesh(tmp_path):
     assert rec["success"] and rec["mode"] == "verified" and Path(rec["recording"]).exists()
 
 
+def test_a_fetch_on_a_running_secure_mesh_logs_in_as_the_runner(secure, tmp_path):
+    """``make fetch SECURE=1``: the runner joins a mesh that is up, with its credentials."""
+    profile, endpoint = secure
+    out = tmp_path / "out"
+    done = experiment("--secure", str(profile.root), "--router", endpoint, "--text", FIG1,
+                      "--scenario", "fork", "--out", str(out))  # fmt: skip
+    assert done.returncode == 0, done.stdout + done.stderr
+    (line,) = (out / "trials.jsonl").read_text().splitlines()
+    assert json.loads(line)["success"]
+
+
 def test_the_experiment_runner_names_a_missing_profile_in_one_line(tmp_path):
     done = experiment("--secure", str(tmp_path / "none"), "--text", FIG1, "--out", str(tmp_path))
     assert done.returncode == 2
