@@ -23,6 +23,7 @@ from shared.codec import decode
 from shared.errors import DecodeError, OutOfBounds
 from shared.schema import (
     ErrorEvent,
+    Message,
     Odometry,
     Pose,
     RecordingSaved,
@@ -42,6 +43,7 @@ def _safe(text: str, limit: int = 96) -> str:
 
 
 STAMP_SLACK_S = 0.2
+MAX_PENDING = 16  # ends and snapshots held for the samples they follow
 POSE_SLACK_M = 1e-6
 WATCHED = {
     keys.ODOM: Odometry,
@@ -83,6 +85,7 @@ class TrialWatch:
     refused: str = ""  # why the parser refused this trial's instruction ("" = it did not)
     world: World | None = None  # the trial's home (poses are checked against its map)
     ticks: set[int] = field(default_factory=set)
+    pending: list[tuple[str, Message]] = field(default_factory=list)  # judged again later
 
     def on_sample(self, key_expr: str, payload: bytes) -> None:
         """Keep what belongs to this trial (undecodable or meaningless samples are noted in
@@ -102,9 +105,23 @@ class TrialWatch:
         if msg.trial != self.trial:
             return
         why = self._refusal(msg)
+        if why and isinstance(msg, TrialEnd | SensorSnapshot) and len(self.pending) < MAX_PENDING:
+            # samples of different publishers arrive in any order: an end or a snapshot
+            # that came before the odometry or the end it follows is judged again later
+            self.pending.append((key_expr, msg))
+            return
         if why:
             self.errors.append(f"{key_expr}: {why}")
             return
+        self._keep(msg)
+        while self.pending:  # what this sample may have made acceptable, in arrival order
+            ready = [(k, m) for k, m in self.pending if not self._refusal(m)]
+            if not ready:
+                break
+            self.pending.remove(ready[0])
+            self._keep(ready[0][1])
+
+    def _keep(self, msg) -> None:
         if isinstance(msg, Odometry):
             self.odom.append(msg)
             self.ticks.add(msg.tick)
@@ -126,7 +143,7 @@ class TrialWatch:
         if isinstance(msg, Odometry):
             if msg.tick in self.ticks:
                 return f"a second odometry sample for tick {msg.tick}"
-            if self.end is not None:
+            if self.end is not None and msg.stamp_s > self.end.stamp_s + STAMP_SLACK_S:
                 return "odometry after the trial's end"
             if self.world is not None:
                 try:
