@@ -55,6 +55,7 @@ def percepts_of(world: World, room_id: str) -> list[FurniturePercept]:
             category=f.category,
             names=list(f.names),
             table_like=f.table_like,
+            has_top=f.has_top,
             center_x_m=f.center_m[0],
             center_y_m=f.center_m[1],
             size_x_m=f.size_m[0],

@@ -122,18 +122,15 @@ def test_fake_robots_are_forgotten_after_the_idle_time(
 
         start = process_stats(proc.pid)
 
-        def publish(tag: str) -> int:
-            """200 fake robots' samples; the most file descriptors seen open meanwhile."""
+        def publish(tag: str) -> None:
+            """200 fake robots' samples, until each has its file."""
             for key_expr, payload in fake_robot_samples(200, tag):
                 client.put(key_expr, payload, congestion_control=BLOCK)
-            peak = [0]
 
             def robots_seen() -> int:
-                peak[0] = max(peak[0], process_stats(proc.pid).fds)
                 return len({p.name.split("-")[0] for p in out_dir.glob(f"fake_{tag}_*.rrd")})
 
             assert wait_for(lambda: robots_seen() == 200, 60)
-            return peak[0]
 
         def settle(baseline_fds: int) -> ProcessStats:
             """Once the idle time has passed: every fake robot's file closed."""

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from services.experiment.grounding_eval import percepts_of
 from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
 from services.reasoner.grounding import ground
@@ -25,25 +26,7 @@ def _translate(text: str):
 
 
 def _seen(world: World, room: str) -> list[FurniturePercept]:
-    return [
-        FurniturePercept(
-            id=f.id,
-            category=f.category,
-            names=list(f.names),
-            table_like=f.table_like,
-            has_top=f.has_top,
-            center_x_m=f.center_m[0],
-            center_y_m=f.center_m[1],
-            size_x_m=f.size_m[0],
-            size_y_m=f.size_m[1],
-            height_m=f.height_m,
-            front_yaw_rad=f.front_yaw_rad,
-            bearing_rad=0.0,
-            range_m=1.0,
-        )
-        for f in world.furniture
-        if f.room == room
-    ]
+    return percepts_of(world, room)  # perfect perception of the room
 
 
 # the paper home's bedroom: the bed's foot faces east, toward the door; the north
