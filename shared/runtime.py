@@ -10,8 +10,13 @@ names for its ROS 2 inputs (samples from other sessions only) and publishes its
 
 Zenoh callbacks only enqueue ``(key, payload)``; the process's main thread takes samples
 from that one queue in arrival order and calls :func:`shared.node.dispatch`, so a node's
-handlers never run concurrently. A bad payload becomes an error event on
-``fetch/<robot>/error/<node id>`` and the node keeps running. Every publisher uses BLOCK
+handlers never run concurrently. A node that reads every key (``"**"``: the recorder) is on
+no trial's critical path and hears every sample of every robot, so its samples wait in a
+Zenoh FIFO channel instead (no Python on the network thread, no wake-up per sample): the
+main thread drains it every ``DRAIN_S`` in one go, in arrival order. The channel holds
+``DRAIN_CAPACITY`` samples; when it is full the network thread waits (nothing is dropped).
+A bad payload becomes an error event on ``fetch/<robot>/error/<node id>`` and the node keeps
+running. Every publisher uses BLOCK
 congestion control: in lock-step one lost sample would stall a trial.
 
 A process started before its router waits for it (one log line saying so); after a router
@@ -53,6 +58,8 @@ from shared.node import (
 from shared.schema import Message
 
 ROUTER_CHECK_S = 0.5  # how often the runtime looks whether its router is still there
+DRAIN_S = 0.01  # how often the samples of a node reading every key are taken in
+DRAIN_CAPACITY = 1 << 16  # samples such a node's channel holds before the network waits
 # A standby process (started by the supervisor ahead of need, with its imports done and its
 # node built) waits for one line on stdin before it opens its session: it replaces a
 # process that died without the seconds a cold start takes on a loaded machine.
@@ -211,6 +218,7 @@ class Runtime:
         if self.session is None:  # stopped while waiting for the router
             return
         declared: list = []
+        drained: list[tuple[NodeSpec, Node, zenoh.Subscriber]] = []
         timers = [
             [period, time.monotonic() + period, fn, spec, node]
             for spec, node in self.nodes
@@ -222,7 +230,13 @@ class Runtime:
         try:
             for spec, node in self.nodes:
                 for stream in spec.inputs:
-                    key_expr = keys.everything() if stream == ALL else keys.key(keys.ANY, stream)
+                    if stream == ALL:  # drained in batches (module docstring)
+                        channel = zenoh.handlers.FifoChannel(DRAIN_CAPACITY)
+                        sub = self.session.declare_subscriber(keys.everything(), channel)
+                        declared.append(sub)
+                        drained.append((spec, node, sub))
+                        continue
+                    key_expr = keys.key(keys.ANY, stream)
                     # indirect=False: the callback (a queue put) runs on the network thread,
                     # so samples keep their arrival order across all of this node's keys
                     cb = zenoh.handlers.Callback(self._on_sample(spec, node), indirect=False)
@@ -251,6 +265,9 @@ class Runtime:
                 wait = self._run_timers(timers) if timers else 0.5
                 if time.monotonic() >= next_check:
                     linked, next_check = self._watch_router(linked), time.monotonic() + 1.0
+                if drained:
+                    self._drain(drained)
+                    wait = min(wait, DRAIN_S)
                 try:
                     kind, item = self._inbox.get(timeout=min(wait, ROUTER_CHECK_S))
                 except queue.Empty:
@@ -266,6 +283,8 @@ class Runtime:
                 elif kind == "call":
                     spec, node, fn = item
                     self._send(spec, node, call_handler(node, f"call/{spec.id}", "", fn))
+            if drained:
+                self._drain(drained)
             for spec, node in self.nodes:
                 self._send(spec, node, node.close())
         finally:
@@ -276,6 +295,14 @@ class Runtime:
             self.session.close()
             self.session = None
             self.log.info("%s stopped", self.name)
+
+    def _drain(self, drained: list[tuple[NodeSpec, Node, zenoh.Subscriber]]) -> None:
+        """Dispatch every sample waiting in the channels of nodes that read every key."""
+        for spec, node, sub in drained:
+            while (sample := sub.try_recv()) is not None:
+                if sample.kind == zenoh.SampleKind.PUT:
+                    key_expr, payload = str(sample.key_expr), sample.payload.to_bytes()
+                    self._send(spec, node, dispatch(spec, node, key_expr, payload))
 
     def _run_timers(self, timers: list) -> float:
         now = time.monotonic()

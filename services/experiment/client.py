@@ -24,6 +24,8 @@ from shared.worlds import Worlds
 
 END_GRACE_S = 2.0  # an aborted end's snapshot may never come (perception died with it)
 WHOLE_WAIT_S = 20.0  # how long a retry waits for every service to be alive again
+WAIT_POLL_S = 0.2  # how often a waiting trial looks at its odometry (stalls, deadline)
+ODOM_SUFFIX = "/" + keys.ODOM
 
 
 class MeshClient:
@@ -70,12 +72,16 @@ class MeshClient:
             p.undeclare()
 
     def _on(self, sample: zenoh.Sample) -> None:
+        key_expr = str(sample.key_expr)
         with self._changed:
             if self._watch is not None:
-                self._watch.on_sample(str(sample.key_expr), sample.payload.to_bytes())
+                self._watch.on_sample(key_expr, sample.payload.to_bytes())
                 if self._watch.end is not None and self._end_at is None:
                     self._end_at = time.monotonic()
-                self._changed.notify_all()
+                # odometry ends no wait: the waiter sees its count when it looks (every
+                # WAIT_POLL_S), and the trial's thread is not woken once per tick
+                if not key_expr.endswith(ODOM_SUFFIX):
+                    self._changed.notify_all()
 
     def _on_error(self, sample: zenoh.Sample) -> None:
         """The parser's refusal of this trial's instruction (a busy robot, say)."""
@@ -116,7 +122,7 @@ class MeshClient:
                         f"stalled at tick {watch.last_tick()}: no odometry for "
                         f"{stall_s:.0f} s of wall time"
                     )
-                self._changed.wait(0.2)
+                self._changed.wait(WAIT_POLL_S)
         return ""
 
     def _missing_nodes(self) -> str:

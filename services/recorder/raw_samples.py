@@ -1,8 +1,8 @@
 """Raw samples in a recording: how the recorder stores them and how replay reads them back.
 
-Every sample the recorder receives is logged, undecoded, on the entity ``raw/<key>`` (the
-key expression with its ``/`` kept, e.g. ``raw/fetch/robot1/odom``) as one row of
-``rr.AnyValues`` components:
+Every sample the recorder receives is logged, undecoded, on the one entity ``raw/samples``
+(every key of the trial, in arrival order: one ``send_columns`` per batch, whatever the
+number of keys) as one row of ``rr.AnyValues`` components:
 
 =============== ========= ===========================================================
 component       arrow     meaning
@@ -48,41 +48,25 @@ class RawSample:
         return self.size_bytes < 0 or self.size_bytes == len(self.payload)
 
 
-def raw_entity_path(key_expr: str) -> list[str]:
-    """``raw/<key>`` as entity path parts (rerun escapes each part)."""
-    return [RAW_ROOT, *(part for part in key_expr.split("/") if part)]
+RAW_ENTITY = f"{RAW_ROOT}/samples"
+
+Row = tuple[int, float, float, str, bytes]  # seq, sim_s, wall_s, key, payload
 
 
-def raw_values(seq: int, wall_s: float, key_expr: str, payload: bytes) -> rr.AnyValues:
-    """The ``rr.AnyValues`` row of one sample (payload cut to ``RAW_MAX_BYTES``)."""
-    return rr.AnyValues(
-        **{
-            KEY: key_expr,
-            PAYLOAD: pa.array([bytes(payload[:RAW_MAX_BYTES])], type=pa.binary()),
-            SIZE: len(payload),
-            SEQ: seq,
-            WALL: float(wall_s),
-        }
-    )
-
-
-def send_raw_batch(
-    rec: rr.RecordingStream, key_expr: str, rows: list[tuple[int, float, float, bytes]]
-) -> None:
-    """Log many samples of one key at once (``rr.send_columns``, one row per sample, the
-    same components as :func:`raw_values`): rows of (seq, sim_s, wall_s, payload)."""
-    path = "/".join(rr.escape_entity_path_part(p) for p in raw_entity_path(key_expr))
+def send_raw_batch(rec: rr.RecordingStream, rows: list[Row]) -> None:
+    """Log many samples at once on ``raw/samples`` (``rr.send_columns``, one row per
+    sample): rows of (seq, sim_s, wall_s, key, payload), payloads cut to ``RAW_MAX_BYTES``."""
     rr.send_columns(
-        path,
+        RAW_ENTITY,
         indexes=[
             rr.TimeColumn("seq", sequence=[r[0] for r in rows]),
             rr.TimeColumn("sim_time", duration=[r[1] for r in rows]),
         ],
         columns=rr.AnyValues.columns(
             **{
-                KEY: [key_expr] * len(rows),
-                PAYLOAD: pa.array([bytes(r[3][:RAW_MAX_BYTES]) for r in rows], type=pa.binary()),
-                SIZE: [len(r[3]) for r in rows],
+                KEY: [r[3] for r in rows],
+                PAYLOAD: pa.array([bytes(r[4][:RAW_MAX_BYTES]) for r in rows], type=pa.binary()),
+                SIZE: [len(r[4]) for r in rows],
                 SEQ: [r[0] for r in rows],
                 WALL: [float(r[2]) for r in rows],
             }

@@ -1,11 +1,14 @@
 """One ``.rrd`` file: an explicit ``rr.RecordingStream`` with a file sink, and its state.
 
 Each file carries its default blueprint (:mod:`services.recorder.blueprint`) and its home's
-map as static data. What arrives is queued (raw samples, per-tick columns) and sent every
-:data:`SEND_PERIOD_S` of wall time, and the stream is asked to flush then without waiting,
-so a recorder killed at any moment leaves a file holding every sample up to about the last
-0.2 s. :meth:`RecordingFile.close` writes the footer and frees everything the stream held
-(rerun keeps a dropped stream, with its two threads, until orphans are cleaned up).
+map as static data. What arrives is queued (raw samples, per-tick columns): the raw samples
+are sent every :data:`SEND_PERIOD_S` of wall time, and the stream is asked to flush then
+without waiting, so a recorder killed at any moment leaves a file holding every sample up to
+about the last 0.2 s; the per-tick views (robot, cone, plots), which only a viewer needs, go
+out every :data:`TICKS_SEND_S` and when the file closes, so a fast lock-step trial costs a
+few sends a second whatever its tick rate. :meth:`RecordingFile.close` writes the footer and
+frees everything the stream held (rerun keeps a dropped stream, with its two threads, until
+orphans are cleaned up).
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from __future__ import annotations
 import logging
 import os
 import re
+import time
 from pathlib import Path
 
 import rerun as rr
@@ -20,7 +24,7 @@ import rerun as rr
 from services.recorder.blueprint import recording_blueprint, save_with_blueprint, send_blueprint
 from services.recorder.live import LiveStream, ViewerProbe
 from services.recorder.map_log import Display, log_map
-from services.recorder.raw_samples import send_raw_batch
+from services.recorder.raw_samples import Row, send_raw_batch
 from services.recorder.rerun_streams import free_closed_streams
 from services.recorder.tick_columns import SEQ, SIM_TIME, TickColumns, log_tick_styles
 from shared.world import World
@@ -29,6 +33,7 @@ APPLICATION_ID = "fetch_robot"
 OUTSIDE = "outside_trials"  # the file of a robot's samples that belong to no trial
 FLUSH_TIMEOUT_S = 5.0
 SEND_PERIOD_S = 0.1
+TICKS_SEND_S = 0.5
 RAW_BATCH = 256  # raw samples sent together in columns
 
 log = logging.getLogger("fetch.recorder")
@@ -80,7 +85,8 @@ class RecordingFile:
         self.last_sim_s = 0.0
         self.ticks = TickColumns(display)
         self.last_view: tuple = ()  # what the last logged percepts showed
-        self._raw: dict[str, list[tuple[int, float, float, bytes]]] = {}  # key -> queued rows
+        self._raw: list[Row] = []  # queued raw samples
+        self._ticks_sent_at = time.monotonic()
         self._queued = 0
         self._dirty = False
         self.closed = False
@@ -164,16 +170,15 @@ class RecordingFile:
     def log_raw(self, seq: int, wall_s: float, key_expr: str, payload: bytes) -> None:
         """Queue a raw sample; queued samples go out in columns (far cheaper than a row
         each) when RAW_BATCH have gathered and on :meth:`send`."""
-        self._raw.setdefault(key_expr, []).append((seq, self.last_sim_s, wall_s, payload))
+        self._raw.append((seq, self.last_sim_s, wall_s, key_expr, payload))
         self._queued += 1
         self.samples += 1
         if self._queued >= RAW_BATCH:
             self._send_raw()
 
     def _send_raw(self) -> None:
-        for key_expr, rows in self._raw.items():
-            send_raw_batch(self.rec, key_expr, rows)
-        self._raw.clear()
+        send_raw_batch(self.rec, self._raw)
+        self._raw = []
         self._queued = 0
         self._dirty = True
 
@@ -184,8 +189,10 @@ class RecordingFile:
             return
         if self._queued:
             self._send_raw()
-        if len(self.ticks):
+        now = time.monotonic()
+        if len(self.ticks) and (wait or now - self._ticks_sent_at >= TICKS_SEND_S):
             self.ticks.send(self.streams())
+            self._ticks_sent_at = now
             self._dirty = True
         if self._dirty:
             self._dirty = False
@@ -198,6 +205,8 @@ class RecordingFile:
         if self.closed:
             return
         try:
+            if len(self.ticks):
+                self.ticks.send(self.streams())
             self.send()
             self.closed = True
             self.rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
