@@ -143,17 +143,26 @@ def test_fake_robots_are_forgotten_after_the_idle_time(
 
         publish("warm")  # what the first files cost once (imports, caches)
         before = settle(start.fds)
-        after = []
+        after, peaks = [], []
         for burst in range(3):
             publish(f"again{burst}")  # 200 files written: the recorder held each robot
+            peaks.append(process_stats(proc.pid))
             after.append(settle(before.fds))
         assert [a.fds for a in after] == [before.fds] * 3
-        assert [a.threads for a in after] == [before.threads] * 3
-        # memory is not checked here: after a burst of 200 open files it stays near the
-        # burst's high point (rerun needs about 0.5 MB per open stream and the allocator keeps
-        # what it freed), and over bursts it has been seen both flat and growing (143, 212,
-        # 233, 262 MB): the recorder's memory per forgotten robot is an open issue
-        # (docs/recordings.md); the soak test checks memory over real trials
+        # never more threads (Zenoh's runtime retires an idle helper thread of its own after
+        # about 10 s, so one fewer may be seen)
+        assert all(before.threads - 1 <= a.threads <= before.threads for a in after), (
+            before,
+            after,
+        )
+        # the memory of 200 open files (about 1 MB each) is given back once they are closed:
+        # what stays is a small part of it (docs/recordings.md has the figures)
+        for a, peak in zip(after, peaks, strict=True):
+            assert a.rss_mb < before.rss_mb + 0.25 * (peak.rss_mb - before.rss_mb), (
+                before,
+                peak,
+                a,
+            )
         for path in out_dir.glob("fake_again*.rrd"):  # each closed with its footer
             assert len(RrdReader(path).store()) > 0, path
         assert proc.poll() is None

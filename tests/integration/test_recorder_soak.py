@@ -51,7 +51,8 @@ def test_memory_and_threads_stay_flat_over_many_trials(recorder, client: zenoh.S
         load.close()
     first, *rest = after
     for stats in rest:
-        assert stats.threads == first.threads, [s.threads for s in after]
+        # never more threads (Zenoh's runtime may retire an idle helper thread of its own)
+        assert first.threads - 1 <= stats.threads <= first.threads, [s.threads for s in after]
         assert stats.rss_mb <= first.rss_mb * 1.10, [round(s.rss_mb, 1) for s in after]
     # every sample of a trial is in that trial's file, in order, and nothing is elsewhere
     files = sorted(out_dir.iterdir())
