@@ -7,7 +7,10 @@ STAMP := $(VENV)/.installed
 PORT ?= 7447
 ROUTER ?= tcp/127.0.0.1:$(PORT)
 ROBOT ?= robot1
-ROBOTS ?= 1
+# robots at once in make experiment: auto (two per CPU, at most one per trial) or N; make up
+# serves robot1 for auto, else ROBOTS=N (robot1..robotN) or names joined with ','
+ROBOTS ?= auto
+UP_ROBOTS = $(if $(filter auto,$(ROBOTS)),1,$(ROBOTS))
 SCENARIO ?= fork
 WORLD ?= scenarios/two_room_home.yaml
 HOMES ?= scenarios/homes:scenarios/homes/generated
@@ -93,11 +96,11 @@ format: $(STAMP)
 # ROS2_NAMESPACE=<ns>, ROS_DOMAIN_ID=<id>, ROS2_ROBOT=<robot id>.
 ROS2_UP = $(if $(filter robot,$(ROS2)),--with ros2_robot --without simulator,$(if $(ROS2),--with ros2))
 ## up: start the mesh in the background (PORT=7447 WORLD=... HOMES=... SCENARIO=fork;
-##     ROBOTS=N|names, SERVICES=, ROUTER_CONFIG=, ZENOH_CONFIG= (docs/hosts.md), SECURE=1, ROS2=1|robot)
+##     ROBOTS=N|names (auto: robot1), SERVICES=, ROUTER_CONFIG=, ZENOH_CONFIG= (docs/hosts.md), SECURE=1, ROS2=1|robot)
 up: $(STAMP) $(UP_NEEDS)
 	$(CLI) mesh up $(BUS) --port $(PORT) $(if $(SERVICES),--only "$(SERVICES)") \
 	  $(if $(ROUTER_CONFIG),--router-config $(ROUTER_CONFIG)) \
-	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) --robots $(ROBOTS) $(UP_SECURE) $(ROS2_UP)
+	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) --robots $(UP_ROBOTS) $(UP_SECURE) $(ROS2_UP)
 
 ## down: stop the mesh
 down: $(STAMP)
@@ -155,7 +158,7 @@ view: $(STAMP)
 	$(VENV)/bin/rerun --web-viewer --bind 127.0.0.1 --web-viewer-port $(VIEW_PORT) --port $(VIEW_GRPC_PORT) "$(FILE)"
 
 # The main job: the paper's experiment through the mesh on an embedded router, both modes.
-## experiment: the paper's experiment through the mesh, both modes (ROBOTS=1) -> results/experiment
+## experiment: the paper's experiment through the mesh, both modes (ROBOTS=auto|N) -> results/experiment
 experiment: $(STAMP) $(UP_NEEDS)
 	$(CLI) experiment --corpus scenarios/corpus/fetch_corpus.jsonl --mode both --robots $(ROBOTS) --out results/experiment $(EXP_SECURE)
 
@@ -163,7 +166,7 @@ experiment: $(STAMP) $(UP_NEEDS)
 demo: $(STAMP) $(UP_NEEDS)
 	$(CLI) experiment --text "$(TEXT)" --scenario $(SCENARIO) --world $(WORLD) --out results/demo $(EXP_SECURE)
 
-## bench: timing figures (not a test)
+## bench: timing figures, ratios within one run (not a test) -> results/bench/bench.{txt,json}
 bench: $(STAMP)
 	$(PY) -m bench
 

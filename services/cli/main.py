@@ -71,7 +71,7 @@ def build_parser() -> Parser:
         help="trials of a corpus (or --text) through the mesh; any flag of\n"
         "'python -m services.experiment' is passed on",
         epilog="Other flags go to 'python -m services.experiment': --mode paper|verified|both,"
-        " --robots N, --in-process, --no-progress, --trial-timeout-s S.",
+        " --robots auto|N, --in-process, --no-progress, --trial-timeout-s S.",
     )
     e.add_argument("--corpus", default=None, help="JSONL descriptions (default: the paper's)")
     e.add_argument("--text", default=None, help="one description instead of a corpus")

@@ -14,7 +14,9 @@ six services, as ``deploy/graph.yaml`` lists them), runs the trials, and stops t
 it has one) and then the verified mode (object named and confirmed by perception: the
 request names the scenario's object, or a record's ``object``, as a user asks "fetch my
 wallet" whether or not the description names it).
-``--robots N`` runs N robots at once (the robot id namespaces the keys).
+``--robots auto`` (the default: two per CPU, at most one per trial; see
+``services/experiment/robots.py``) or ``--robots N`` robots at once (the robot id namespaces
+the keys), each running its trials one at a time in lock-step: the records are the same.
 The mesh it starts is supervised (``services/mesh/supervise.py``): a service that dies is
 restarted and its trial ends ``aborted``; ``--retries`` (default 1) runs an aborted trial
 again, and its record says ``retried``. Each description's id is recorded once.
@@ -40,6 +42,7 @@ from services.experiment import plots, report
 from services.experiment.client import MeshClient
 from services.experiment.corpus_file import load_corpus
 from services.experiment.inprocess import InMemoryMesh
+from services.experiment.robots import AUTO, choose_robots, parse_robots
 from services.experiment.shortest import shortest_to_view_m
 from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import secure_mesh, wait_alive
@@ -184,7 +187,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--scenario", default="fork", help="scenario of --text")
     p.add_argument("--corpus", type=Path, default=None, help="JSONL file of trials")
     p.add_argument("--mode", choices=("paper", "verified", "both"), default="paper")
-    p.add_argument("--robots", type=int, default=1, help="robots running at once")
+    p.add_argument(
+        "--robots",
+        default=AUTO,
+        help="robots running at once: N, or auto (default: two per CPU, at most one per "
+        "trial; one on a mesh already up, --router)",
+    )
     p.add_argument(
         "--out",
         type=Path,
@@ -217,8 +225,10 @@ def main(argv: list[str] | None = None) -> int:
         help="start the mesh with this secure profile (make certs; docs/security.md)",
     )
     args = p.parse_args(argv)
-    if args.robots < 1:
-        p.error("--robots must be at least 1")
+    try:
+        parse_robots(args.robots)
+    except ValueError as exc:
+        p.error(str(exc))
     if args.retries < 0:
         p.error("--retries must be 0 or more")
     worlds = Worlds(args.world, args.homes or None)
@@ -258,6 +268,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
 
+    robots = choose_robots(args.robots, max(len(r) for _, r in plans), args.router is not None)
     args.out = args.out or default_out(args.corpus)
     try:
         args.out.mkdir(parents=True, exist_ok=True)
@@ -293,7 +304,7 @@ def main(argv: list[str] | None = None) -> int:
             world=args.world,
             homes=args.homes or None,
             env=env,
-            robots=str(args.robots),
+            robots=str(robots.count),  # robot1..robotN, the robots the runner uses
         )
         launcher.start()
         supervisor = Supervisor(launcher)
@@ -328,7 +339,7 @@ def main(argv: list[str] | None = None) -> int:
                     router,
                     worlds.default,
                     reqs,
-                    args.robots,
+                    robots.count,
                     out_file,
                     args.trial_timeout_s,
                     progress=bool(args.corpus) and not args.no_progress,
@@ -353,18 +364,15 @@ def main(argv: list[str] | None = None) -> int:
                 for r in reqs
             }
             md, rows = report.build(records, mode, shortest, wall_s=wall)
-            how = (
-                "in one process without Zenoh"
-                if args.in_process
-                else f"on {args.robots} robot(s) through the mesh"
-            )
+            how = f"on {robots.describe()} through the mesh"
+            how = "in one process without Zenoh" if args.in_process else how
             md += f"\nRun: {len(records)} trials {how} in {wall:.1f} s of wall time.\n"
             (out_dir / "report.md").write_text(md, encoding="utf-8")
             (out_dir / "report.csv").write_text(report.to_csv(rows), encoding="utf-8")
             plots.write_plots(rows, mode, out_dir)
             ok = sum(r["success"] for r in records)
             print(
-                f"{mode}: {ok}/{len(records)} succeeded in {wall:.1f} s wall; "
+                f"{mode}: {ok}/{len(records)} succeeded in {wall:.1f} s wall {how}; "
                 f"report {out_dir / 'report.md'}"
             )
     except zenoh.ZError as exc:  # no router at --router, or it went away: one line
