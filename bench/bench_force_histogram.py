@@ -23,11 +23,13 @@ PAIRS = {
 }
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> dict[str, float]:
+    """Prints and returns the milliseconds per pair, by ``"<pair> F0|F2"``."""
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--n", type=int, default=180, help="number of directions")
     parser.add_argument("--repeat", type=int, default=20)
     args = parser.parse_args(argv)
+    out: dict[str, float] = {}
     for name, (boxes_a, boxes_b) in PAIRS.items():
         a = footprint_raster(boxes_a, (0.0, 0.0), SHAPE, PIXEL_M)
         b = footprint_raster(boxes_b, (0.0, 0.0), SHAPE, PIXEL_M)
@@ -38,6 +40,8 @@ def main(argv: list[str] | None = None) -> None:
                 force_histogram(a, b, args.n, r)
             ms = (time.perf_counter() - t0) / args.repeat * 1e3
             print(f"{name:30s} {label} N={args.n}: {ms:7.1f} ms per pair")
+            out[f"{name} {label}"] = ms
+    return out
 
 
 if __name__ == "__main__":

@@ -26,7 +26,8 @@ from shared.bus import open_client
 from tests.recorder_load import TrialLoad, process_stats
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> list[dict]:
+    """Prints the figures of every batch and returns them (one dict per batch)."""
     parser = argparse.ArgumentParser(prog="python -m bench.bench_recorder", description=__doc__)
     parser.add_argument("--batches", type=int, default=3)
     parser.add_argument("--trials", type=int, default=10, help="trials per batch")
@@ -46,6 +47,7 @@ def main(argv: list[str] | None = None) -> None:
                 f"recorder at start: {start.rss_mb:.0f} MB, {start.threads} threads, "
                 f"{start.fds} fds"
             )
+            figures = []
             for batch in range(args.batches):
                 before, t0, samples = process_stats(pid), time.perf_counter(), 0
                 for i in range(args.trials):
@@ -60,10 +62,23 @@ def main(argv: list[str] | None = None) -> None:
                     f"core; after: {after.rss_mb:.0f} MB, {after.threads} threads, "
                     f"{after.fds} fds"
                 )
+                figures.append(
+                    {
+                        "trials": args.trials,
+                        "samples": samples,
+                        "wall_s": wall,
+                        "samples_per_s": samples / wall,
+                        "cpu_s_per_1000_samples": cpu / samples * 1e3,
+                        "rss_mb": after.rss_mb,
+                        "threads": after.threads,
+                        "fds": after.fds,
+                    }
+                )
             load.close()
             session.close()
         finally:
             launcher.stop()
+    return figures
 
 
 if __name__ == "__main__":
