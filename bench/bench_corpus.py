@@ -66,7 +66,7 @@ def corpus_figures(
             mesh.run(reqs[:WARM_UP_TRIALS], choice.count, "warm-up")
             plan = [
                 (f"default robots ({choice.count}, auto)", choice.count),
-                ("one robot, one trial at a time", 1),
+                ("one robot at a time", 1),
                 (f"default robots again ({choice.count})", choice.count),
             ]
             runs = []

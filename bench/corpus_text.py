@@ -35,18 +35,18 @@ def corpus_lines(d: dict) -> list[str]:
     ]
     for r in d["runs"]:
         lines.append(_run_row(r))
-    lines += ["", "CPU s per trial             " + " ".join(f"{p[:9]:>9s}" for p in PROCESSES)]
+    lines += ["", f"{'CPU s per trial':26s}" + "".join(f"{p:>11s}" for p in PROCESSES) + "    all"]
     lines.append(
-        f"{'in one process':28s}"
-        + " ".join(" " * 9 for _ in PROCESSES[:-1])
-        + f" {local['cpu_s_per_trial']:9.3f}   all {local['cpu_s_per_trial']:6.3f}"
+        f"{'in one process':26s}"
+        + " " * 11 * (len(PROCESSES) - 1)
+        + f"{local['cpu_s_per_trial']:11.3f} {local['cpu_s_per_trial']:6.3f}"
     )
     for r in d["runs"]:
         per = r["cpu_s_per_trial"]
         lines.append(
-            f"{r['label'][:27]:28s}"
-            + " ".join(f"{_cpu(per.get(p)):>9s}" for p in PROCESSES)
-            + f"   all {r['total_cpu_s_per_trial']:6.3f}"
+            f"{r['label'][:25]:26s}"
+            + "".join(f"{_cpu(per.get(p)):>11s}" for p in PROCESSES)
+            + f" {r['total_cpu_s_per_trial']:6.3f}"
         )
     rec = d["recorder"]
     after = ", ".join(f"{a['rss_mb']:.0f} MB / {a['threads']} threads" for a in rec["after"])
