@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 PORT ?= 7447
 ROUTER ?= tcp/127.0.0.1:$(PORT)
 ROBOT ?= robot1
-# robots at once in make experiment: auto (two per CPU, at most one per trial) or N; make up
+# robots at once in make experiment: auto (four per CPU, at most one per trial) or N; make up
 # serves robot1 for auto, else ROBOTS=N (robot1..robotN) or names joined with ','
 ROBOTS ?= auto
 UP_ROBOTS = $(if $(filter auto,$(ROBOTS)),1,$(ROBOTS))

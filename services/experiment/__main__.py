@@ -14,7 +14,7 @@ six services, as ``deploy/graph.yaml`` lists them), runs the trials, and stops t
 it has one) and then the verified mode (object named and confirmed by perception: the
 request names the scenario's object, or a record's ``object``, as a user asks "fetch my
 wallet" whether or not the description names it).
-``--robots auto`` (the default: two per CPU, at most one per trial; see
+``--robots auto`` (the default: four per CPU, at most one per trial; see
 ``services/experiment/robots.py``) or ``--robots N`` robots at once (the robot id namespaces
 the keys), each running its trials one at a time in lock-step: the records are the same.
 The mesh it starts is supervised (``services/mesh/supervise.py``): a service that dies is
@@ -190,7 +190,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--robots",
         default=AUTO,
-        help="robots running at once: N, or auto (default: two per CPU, at most one per "
+        help="robots running at once: N, or auto (default: four per CPU, at most one per "
         "trial; one on a mesh already up, --router)",
     )
     p.add_argument(

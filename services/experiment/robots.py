@@ -5,9 +5,11 @@ percepts and command before tick *k*+1), so a trial's records do not depend on h
 robots run beside it; only the wall time does. One robot keeps about one core busy (the
 services answer each other in turn); more robots in flight fill the idle gaps of the loop
 until the machine's cores are busy. ``auto`` is ``ROBOTS_PER_CPU`` robots per CPU
-(``os.cpu_count()``), never more robots than trials, never fewer than one: on this
-project's 2-core machine, 4 robots for the 149-trial corpus (``make bench`` measures 1, 2,
-4, 8 and 16; docs in the README's "Running your own descriptions").
+(``os.cpu_count()``), never more robots than trials, never fewer than one: on a 2-core
+machine, 8 robots. ``make bench``'s scale table (48 trials) measured there 2.04, 2.44,
+2.83, 3.13 and 3.24 trials per second with 1, 2, 4, 8 and 16 robots, at 0.56 to 0.46 CPU
+seconds per trial: past two robots per core the gain is small, and more robots only hold
+more state (docs in the README's "Running your own descriptions").
 
 A run on a mesh that is already up (``--router``) cannot know which robots that mesh serves
 (``make up ROBOTS=...``), so there ``auto`` means one robot: name more with ``--robots N``.
@@ -19,7 +21,7 @@ import os
 from dataclasses import dataclass
 
 AUTO = "auto"
-ROBOTS_PER_CPU = 2
+ROBOTS_PER_CPU = 4
 
 
 def auto_robots(cpus: int | None, trials: int) -> int:
@@ -48,7 +50,7 @@ class RobotChoice:
     cpus: int | None = None
 
     def describe(self) -> str:
-        """'4 robots at once (chosen automatically: 2 per CPU, 2 CPUs)', or '1 robot'."""
+        """'8 robots at once (chosen automatically: 4 per CPU, 2 CPUs)', or '1 robot'."""
         what = f"{self.count} robot{'s at once' if self.count > 1 else ''}"
         if not self.auto:
             return what
