@@ -12,6 +12,8 @@
   hop of the lock-step loop beside a plain round trip through the router, and trials per
   second and CPU per trial with 1, 2, 4, 8 and 16 robots; then the issue's done-when bars,
   PASS or FAIL, printed beside the figures (not asserted);
+- the codec's microseconds to decode (every check included) and to encode each message of a
+  real trial, beside msgpack-python's bare parse of the same bytes (``bench/bench_codec.py``);
 - time per pair of the histogram of forces at 5 cm per pixel;
 - the recorder process under many trials: samples per second, CPU per sample, and its
   memory, threads and file descriptors batch after batch (``bench/bench_recorder.py``).
@@ -34,7 +36,7 @@ import sys
 import time
 from pathlib import Path
 
-from bench import bench_corpus, bench_force_histogram, bench_latency, bench_recorder
+from bench import bench_codec, bench_corpus, bench_force_histogram, bench_latency, bench_recorder
 from bench.corpus_text import corpus_lines
 
 OUT = Path("results/bench")
@@ -84,6 +86,8 @@ def run(args: argparse.Namespace) -> dict:
         corpus["bench_wall_s"] = time.perf_counter() - t0
         figures["corpus"] = corpus
         print("\n".join(corpus_lines(corpus)))
+    print("\n== the codec: microseconds per message of a real trial ==")
+    figures["codec"] = bench_codec.main([])
     print("\n== histogram of forces, 5 cm per pixel, 200 x 200 raster ==")
     figures["force_histogram_ms"] = bench_force_histogram.main([])
     print("\n== the recorder under load (30 synthetic trials, 3 batches) ==")
