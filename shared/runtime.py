@@ -16,8 +16,8 @@ Zenoh FIFO channel instead (no Python on the network thread, no wake-up per samp
 main thread drains it every ``DRAIN_S`` in one go, in arrival order. The channel holds
 ``DRAIN_CAPACITY`` samples; when it is full the network thread waits (nothing is dropped).
 A bad payload becomes an error event on ``fetch/<robot>/error/<node id>`` and the node keeps
-running. Every publisher uses BLOCK
-congestion control: in lock-step one lost sample would stall a trial.
+running. Every publisher uses BLOCK congestion control: in lock-step one lost sample would
+stall a trial.
 
 A process started before its router waits for it (one log line saying so); after a router
 restart Zenoh reconnects the session and restores its declarations, and the runtime logs
