@@ -15,18 +15,11 @@ import math
 from dataclasses import dataclass, field
 
 from bench import process_cpu
+from services.experiment.parity import identical
+from shared.graph import load_graph
 
-PROCESSES = (
-    "router",
-    "parser",
-    "reasoner",
-    "planner",
-    "simulator",
-    "perception",
-    "recorder",
-    process_cpu.SELF,
-)
-NOT_COMPARED = ("wall_duration_s", "recording", "robot")  # differ between buses and runs
+# the router, every node the mesh launches (deploy/graph.yaml), and the runner
+PROCESSES = ("router", *(n.id for n in load_graph().launched), process_cpu.SELF)
 WALL_BAR = 1.5  # default robots: mesh wall <= 1.5x in-process
 CPU_BAR = 2.5  # default robots: mesh CPU <= 2.5x in-process
 ONE_ROBOT_WALL_BAR = 2.0  # one robot, one trial at a time: wall <= 2x in-process
@@ -54,18 +47,6 @@ class Run:
     @property
     def total_cpu_s(self) -> float:
         return process_cpu.total(self.cpu_s)
-
-
-def comparable(record: dict) -> dict:
-    """A record without the fields that differ between buses (wall time, recording, robot)."""
-    return {k: v for k, v in record.items() if k not in NOT_COMPARED}
-
-
-def identical(records: list[dict], reference: list[dict]) -> int:
-    """How many of ``records`` equal the reference record of the same id, field by field
-    (minus ``NOT_COMPARED``)."""
-    ref = {r["id"]: comparable(r) for r in reference}
-    return sum(comparable(r) == ref.get(r["id"]) for r in records)
 
 
 def ratio(a: float, b: float) -> float:

@@ -25,13 +25,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from services.experiment.parity import comparable  # noqa: E402
 from services.experiment.shortest import shortest_to_view_m  # noqa: E402
 from shared.worlds import Worlds  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 DEFAULT_HOMES = "scenarios/homes:scenarios/homes/generated"
 MODES = ("paper", "verified")
-NOT_COMPARED = ("wall_duration_s", "recording", "robot")
 
 
 def gather(homes: str, corpus_dir: Path, out: Path, limit: int) -> tuple[Path, list[str]]:
@@ -134,7 +134,7 @@ def report(out: Path, homes: str, names: list[str], buses: list[str]) -> str:
     if len(buses) == 2:
         for mode in MODES:
             a, b = (
-                {r["id"]: {k: v for k, v in r.items() if k not in NOT_COMPARED} for r in load(p)}
+                {r["id"]: comparable(r) for r in load(p)}
                 for p in (out / bus / mode / "trials.jsonl" for bus in buses)
             )
             differ = sorted(i for i in a if a[i] != b.get(i))

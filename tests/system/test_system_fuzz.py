@@ -13,6 +13,7 @@ import pytest
 
 from services.experiment.client import MeshClient
 from services.experiment.inprocess import InMemoryMesh
+from services.experiment.parity import comparable
 from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import wait_alive
 from services.mesh.processes import Launcher
@@ -33,7 +34,6 @@ GARBAGE = [
     msgpack.packb({"schema": "fetch.TrialEnd/1", "robot": "robot1", "trial": "t"}),
     b"\x00" * 70_000,
 ]
-SKIP = ("wall_duration_s", "recording", "robot")
 # the forgeries a bound or a trial check refuses whatever their timing: the snapshot, the
 # two ends, the two odometry poses out of bounds, another trial's odometry, the recording
 # path, the speed. (Not a second sample of a tick, which only its order tells from the
@@ -53,7 +53,7 @@ def test_malformed_and_forged_messages_on_every_key_change_no_outcome(tmp_path):
     req.trial = "fuzz-fig1"
     memory = InMemoryMesh(Worlds())
     try:
-        baseline = {k: v for k, v in to_dict(memory.run(req)).items() if k not in SKIP}
+        baseline = comparable(to_dict(memory.run(req)))
     finally:
         memory.close()
 
@@ -94,7 +94,7 @@ def test_malformed_and_forged_messages_on_every_key_change_no_outcome(tmp_path):
         finally:
             stop.set()
             fuzzer.join(10)
-        got = {k: v for k, v in to_dict(rec).items() if k not in SKIP}
+        got = comparable(to_dict(rec))
         assert got == baseline
         assert sent["garbage"] > 100 and sent["forged"] > 10, sent
         assert launcher.dead() == {} and not any(supervisor.restarts().values())

@@ -8,34 +8,13 @@ import subprocess
 import sys
 
 from tests.busutil import REPO
-
-CORPUS = REPO / "scenarios" / "corpus" / "fetch_corpus.jsonl"
-NOT_COMPARED = ("wall_duration_s", "recording", "robot")
-
-
-def sample(tmp_path, every: int = 12):
-    lines = CORPUS.read_text().splitlines()[::every]
-    path = tmp_path / "sample.jsonl"
-    path.write_text("\n".join(lines) + "\n")
-    return path, len(lines)
-
-
-def records(out, mode):
-    rows = [json.loads(x) for x in (out / mode / "trials.jsonl").read_text().splitlines()]
-    return {r["id"]: {k: v for k, v in r.items() if k not in NOT_COMPARED} for r in rows}
-
-
-def run(corpus, out, *extra):
-    cmd = [sys.executable, "-m", "services.experiment", "--corpus", str(corpus)]
-    cmd += ["--mode", "both", "--out", str(out), "--no-progress", *extra]
-    done = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600)
-    assert done.returncode == 0, done.stdout + done.stderr
+from tests.experiment_runs import corpus_sample, records, run_experiment
 
 
 def test_mesh_and_memory_bus_give_identical_records(tmp_path):
-    corpus, n = sample(tmp_path)
-    run(corpus, tmp_path / "mesh")
-    run(corpus, tmp_path / "memory", "--in-process")
+    corpus, n = corpus_sample(tmp_path, every=12)
+    run_experiment(corpus, tmp_path / "mesh")
+    run_experiment(corpus, tmp_path / "memory", "--in-process")
     for mode in ("paper", "verified"):
         mesh, memory = records(tmp_path / "mesh", mode), records(tmp_path / "memory", mode)
         assert len(mesh) == n and mesh.keys() == memory.keys()
@@ -62,8 +41,8 @@ def test_identical_records_in_a_generated_home(tmp_path):
     corpus = tmp_path / "sample.jsonl"
     corpus.write_text("\n".join(json.dumps(r) for r in rows) + "\n")
     homes = ("--homes", "scenarios/homes/generated")
-    run(corpus, tmp_path / "mesh", *homes)
-    run(corpus, tmp_path / "memory", "--in-process", *homes)
+    run_experiment(corpus, tmp_path / "mesh", *homes)
+    run_experiment(corpus, tmp_path / "memory", "--in-process", *homes)
     for mode in ("paper", "verified"):
         mesh, memory = records(tmp_path / "mesh", mode), records(tmp_path / "memory", mode)
         assert len(mesh) == len(rows) >= 5 and mesh == memory

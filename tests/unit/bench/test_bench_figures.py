@@ -1,26 +1,15 @@
-"""make bench's corpus figures from raw runs: records compared minus what differs between
-buses, ratios per trial, the recorder's steadiness, and the done-when bars."""
+"""make bench's corpus figures from raw runs: ratios per trial, the recorder's steadiness,
+and the mesh's speed targets."""
 
 from __future__ import annotations
 
-from bench.figures import Run, bars, identical, recorder_figures, run_figures
+from bench.figures import Run, bars, recorder_figures, run_figures
 from bench.process_cpu import Status
 
 
 def rec(i: int, **extra) -> dict:
     base = {"id": f"t{i}", "success": True, "path_length_m": 1.0 + i, "wall_duration_s": 9.0}
     return {**base, "recording": f"r{i}.rrd", "robot": "robot1", **extra}
-
-
-def test_records_compare_without_wall_time_recording_and_robot():
-    ref = [rec(0), rec(1), rec(2)]
-    mesh = [
-        rec(0, wall_duration_s=1.0, robot="robot3", recording="x.rrd"),
-        rec(1, path_length_m=5.0),  # a real difference
-        rec(2),
-    ]
-    assert identical(mesh, ref) == 2
-    assert identical([rec(9)], ref) == 0  # no reference record: not identical
 
 
 def test_ratios_are_per_trial_so_a_subset_compares_with_the_whole_run():
