@@ -10,8 +10,8 @@
   the default robots (``--robots auto``), records identical on the two buses, the
   recorder's memory and threads after each of three runs on one mesh, the latency of each
   hop of the lock-step loop beside a plain round trip through the router, and trials per
-  second and CPU per trial with 1, 2, 4, 8 and 16 robots; then the issue's done-when bars,
-  PASS or FAIL, printed beside the figures (not asserted);
+  second and CPU per trial with 1, 2, 4, 8 and 16 robots; then the mesh's speed targets
+  (``bench/figures.py``), each PASS or FAIL beside its figure (printed, not asserted);
 - the codec's microseconds to decode (every check included) and to encode each message of a
   real trial, beside msgpack-python's bare parse of the same bytes (``bench/bench_codec.py``);
 - time per pair of the histogram of forces at 5 cm per pixel;

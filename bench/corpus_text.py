@@ -2,7 +2,7 @@
 
 Pure formatting: tables of CPU seconds per trial by process, wall and CPU ratios to the
 in-process run, the recorder after each run, the hop latencies beside the round-trip floor,
-the scale table, and the done-when bars as PASS / FAIL lines.
+the scale table, and the speed targets as PASS / FAIL lines.
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ def corpus_lines(d: dict) -> list[str]:
     ]
     lines += hop_lines(d["hops"])
     lines += [""] + scale_lines(d["scale"])
-    lines += ["", "done-when bars (printed, not asserted):"]
+    lines += ["", "speed targets (printed, not asserted):"]
     lines += [f"  {'PASS' if b['pass'] else 'FAIL'} {b['bar']}: {b['shown']}" for b in d["bars"]]
     return lines
 

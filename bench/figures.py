@@ -1,11 +1,11 @@
 """The corpus figures of ``make bench``, from the runs' raw measurements; no Zenoh here.
 
 A :class:`Run` holds what one run measured (records, wall seconds, CPU seconds per
-process). The functions here turn runs into the figures the issue asks for, as plain dicts
+process). The functions here turn runs into the corpus figures, as plain dicts
 (``results/bench/bench.json``): CPU seconds per trial of every process, the mesh /
 in-process ratios of wall and CPU time, records identical on the two buses, the recorder's
 memory and threads after three runs on one mesh, trials per second as robots are added, and
-the done-when bars, each a PASS or FAIL beside its figure (printed, never asserted: timings
+the mesh's speed targets, each a PASS or FAIL beside its figure (printed, never asserted: timings
 on a shared machine are noisy, which is also why every figure is a ratio within one run).
 """
 
@@ -20,6 +20,7 @@ from shared.graph import load_graph
 
 # the router, every node the mesh launches (deploy/graph.yaml), and the runner
 PROCESSES = ("router", *(n.id for n in load_graph().launched), process_cpu.SELF)
+# The mesh's speed targets: what a user of the mesh should pay for its separate processes
 WALL_BAR = 1.5  # default robots: mesh wall <= 1.5x in-process
 CPU_BAR = 2.5  # default robots: mesh CPU <= 2.5x in-process
 ONE_ROBOT_WALL_BAR = 2.0  # one robot, one trial at a time: wall <= 2x in-process
@@ -109,7 +110,7 @@ def bar(name: str, value: float | bool, passed: bool, shown: str) -> dict:
 
 
 def bars(one: dict, default: dict, recorder: dict, every_run: list[dict]) -> list[dict]:
-    """The issue's done-when bars over the figures of the one-robot run, the default robots
+    """The speed targets over the figures of the one-robot run, the default robots
     run, the recorder and every mesh run (records identical)."""
     rss = recorder["rss_ratio"]
     threads = [a["threads"] for a in recorder["after"]]
