@@ -106,7 +106,7 @@ def _path(at: str) -> str:
     return at[1:] if at.startswith(".") else at
 
 
-def _validation_error(exc: msgspec.ValidationError, key: str, prefix: str = "") -> DecodeError:
+def _validation_error(exc: msgspec.ValidationError, key: str) -> DecodeError:
     """msgspec's error as this codec's: the field's path (``chunks[0].start``) and why."""
     text = str(exc)
     at = _AT.search(text)
@@ -123,37 +123,27 @@ def _validation_error(exc: msgspec.ValidationError, key: str, prefix: str = "") 
             reason = f"expected {_words(expected.group(1))}, got {_GOT_WORDS.get(got, got)}"
         else:
             reason = text
-    if prefix:
-        path = f"{prefix}.{path}" if path and not path.startswith("[") else f"{prefix}{path}"
     return DecodeError(key, path, reason)
 
 
-def _checked(msg: Any, key: str, prefix: str = "") -> Any:
+def _checked(msg: Any, key: str) -> Any:
     """``msg`` when every number in it is inside its bound, else :class:`DecodeError`."""
     problem = checker(type(msg))(msg)
     if problem is not None:
-        path, why = problem
-        if prefix:
-            path = f"{prefix}.{path}" if path else prefix
-        raise DecodeError(key, path, why)
+        raise DecodeError(key, *problem)
     return msg
-
-
-def _build(cls: type, data: dict[str, Any], key: str, prefix: str = "") -> Any:
-    """A ``cls`` dataclass from plain data (``from_dict``'s work, with a path prefix)."""
-    if not isinstance(data, dict):
-        raise DecodeError(key, prefix, f"expected a map, got {type(data).__name__}")
-    try:
-        msg = msgspec.convert(data, cls)
-    except msgspec.ValidationError as exc:
-        raise _validation_error(exc, key, prefix) from None
-    return _checked(msg, key, prefix)
 
 
 def from_dict(cls: type, data: dict[str, Any], where: str = "") -> Any:
     """A dataclass (a message or a part of one) from plain data, validated as ``decode``
     validates (a JSON file's chunk tree, say); :class:`DecodeError` names the field."""
-    return _build(cls, data, where)
+    if not isinstance(data, dict):
+        raise DecodeError(where, "", f"expected a map, got {type(data).__name__}")
+    try:
+        msg = msgspec.convert(data, cls)
+    except msgspec.ValidationError as exc:
+        raise _validation_error(exc, where) from None
+    return _checked(msg, where)
 
 
 def decode(payload: bytes, cls: type[T], key: str = "") -> T:
@@ -217,8 +207,8 @@ def decode_any(payload: bytes, key: str = "") -> Message:
         raise DecodeError(key, "", f"payload of {len(payload)} bytes exceeds {_LARGEST}")
     try:
         schema = _ENVELOPE.decode(payload).schema
-    except (msgspec.ValidationError, msgspec.DecodeError):
-        schema = None
+    except msgspec.DecodeError:  # ValidationError included: a typed decode names a wrong
+        schema = None  # type before it sees trailing bytes, so ask whether it is msgpack at all
         try:
             msgspec.msgpack.decode(payload)
         except msgspec.DecodeError as exc:

@@ -36,7 +36,7 @@ from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
 from services.reasoner.grounding import ground
 from services.reasoner.translator import Translation, Translator
-from shared.codec import _build  # noqa: PLC2701 - the codec's dataclass builder
+from shared.codec import from_dict
 from shared.grounding import matches
 from shared.moves import predict_pose
 from shared.occupancy import world_grid
@@ -133,7 +133,7 @@ def evaluate(
         result = chunk_text(record["text"], names)
         chunks = result.chunks
     else:
-        chunks = [_build(Chunk, c, "gold") for c in gold["chunks"]]
+        chunks = [from_dict(Chunk, c, "gold") for c in gold["chunks"]]
     t = translator.translate(chunks, record["text"])
     kind, mis = kind_of(gold), misleading(gold)
     if t.status != Status.RUNNING or t.room != gold["room"]:

@@ -183,8 +183,9 @@ class RecordingFile:
         self._dirty = True
 
     def send(self, wait: bool = False) -> None:
-        """Send what is queued and start a flush to the file (``wait``: until it is written,
-        at most ``FLUSH_TIMEOUT_S``)."""
+        """Send the queued raw samples, the per-tick views too when ``TICKS_SEND_S`` has
+        passed since they last went (or ``wait``), and start a flush to the file (``wait``:
+        until it is written, at most ``FLUSH_TIMEOUT_S``)."""
         if self.closed:
             return
         if self._queued:
