@@ -6,6 +6,7 @@ defaults: give only the fields a test is about.
     percepts(tick=3, furniture=[...])    # seen from (0, 0, 0) unless told
     rdt_node("FURNITURE", "back", reference_object="couch")
     rdt_chain([rdt_node(...)], room="living_room")
+    grounding_query([rdt_node(...)], furniture=[...], entry=Pose(x_m=7.9, y_m=4.5, yaw_rad=0.0))
     trial_start(scenario="fork")
 """
 
@@ -13,9 +14,11 @@ from __future__ import annotations
 
 from shared.schema import (
     FurniturePercept,
+    GroundingQuery,
     ObjectPercept,
     Odometry,
     Percepts,
+    Pose,
     RdtChain,
     RdtNode,
     TrialStart,
@@ -144,6 +147,33 @@ def rdt_chain(
         room=room,
         object=object,
         nodes=list(nodes or []),
+        **fields,
+    )
+
+
+def grounding_query(
+    nodes: list[RdtNode] | None = None,
+    *,
+    furniture: list[FurniturePercept] | None = None,
+    world: str = "two_room_home",
+    target: str = "table",
+    room: str = "living_room",
+    entry: Pose | None = None,
+    robot: str = ROBOT,
+    trial: str = TRIAL,
+    **fields,
+) -> GroundingQuery:
+    """A grounding query for a table of the living room, entered at (0, 0) facing east,
+    nothing seen, unless told; any other field (current, probe_x_m...) by name."""
+    return GroundingQuery(
+        robot=robot,
+        trial=trial,
+        world=world,
+        target=target,
+        room=room,
+        nodes=list(nodes or []),
+        furniture=list(furniture or []),
+        entry=entry or Pose(x_m=0.0, y_m=0.0, yaw_rad=0.0),
         **fields,
     )
 

@@ -190,24 +190,18 @@ def test_reasoner_grounding_queryable(services, client):
     """The planner's query: a valid one is answered with both frames; a bad one gets an
     error reply and an error event, and the reasoner keeps answering."""
     from services.experiment.grounding_eval import percepts_of
-    from shared.schema import GroundingQuery, GroundingReply, Pose
+    from shared.schema import GroundingReply, Pose
     from shared.world import load_world
+    from tests.factories import grounding_query, rdt_node
 
     r = robot()
     furniture = percepts_of(load_world(), "living_room")  # perfect perception
-    q = GroundingQuery(
-        robot=r,
-        trial="t1",
-        world="two_room_home",
-        target="table",
-        room="living_room",
-        nodes=[
-            RdtNode(
-                reference="FURNITURE", direction="front", target="table", reference_object="couch"
-            )
-        ],
+    q = grounding_query(
+        [rdt_node("FURNITURE", "front", reference_object="couch")],
         furniture=furniture,
         entry=Pose(x_m=7.9, y_m=4.5, yaw_rad=0.0),
+        robot=r,
+        trial="t1",
     )
     errors = Collector(client, keys.error_key(r, "reasoner"))
     try:

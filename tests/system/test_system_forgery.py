@@ -19,7 +19,6 @@ from shared.codec import encode, to_dict
 from shared.errors import OutOfBounds
 from shared.schema import (
     ErrorEvent,
-    GroundingQuery,
     Instruction,
     Odometry,
     Pose,
@@ -31,7 +30,7 @@ from shared.schema import (
     VelocityCommand,
 )
 from shared.worlds import Worlds
-from tests.factories import furniture
+from tests.factories import furniture, grounding_query
 
 FIG1 = "the fork is in the living room on the right on the table to the right side behind the couch"
 REQ = TrialRequest(id="fig1", scenario="fork", text=FIG1, mode="verified", object="fork")
@@ -163,10 +162,9 @@ def test_a_forged_grounding_query_with_huge_tables_is_refused_at_once():
         furniture("table", id=f"t{i}", x_m=5.0 + i, y_m=3.0, size_x_m=110.0, size_y_m=110.0)
         for i in range(3)
     ]
-    q = GroundingQuery(
-        robot=ROBOT, trial="t", world="two_room_home", target="table", room="living_room",
-        nodes=[], furniture=big, entry=Pose(x_m=6.0, y_m=3.0, yaw_rad=0.0),
-    )  # fmt: skip
+    q = grounding_query(
+        furniture=big, robot=ROBOT, trial="t", entry=Pose(x_m=6.0, y_m=3.0, yaw_rad=0.0)
+    )
     with pytest.raises(OutOfBounds, match="larger than the home"):
         ReasonerNode(Worlds()).answer_ground(q)
 

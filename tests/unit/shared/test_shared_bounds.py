@@ -12,7 +12,7 @@ from shared.errors import DecodeError, OutOfBounds
 from shared.schema import GroundingQuery, Odometry, Pose, Status, TrialEnd, TrialRecord
 from shared.trial_guard import TrialGuard
 from shared.world import load_world
-from tests.factories import odometry
+from tests.factories import grounding_query, odometry
 
 KEY = "fetch/r1/odom"
 
@@ -36,9 +36,9 @@ def test_a_number_out_of_its_fields_bound_is_refused_by_the_codec(field, value):
 
 def test_honest_numbers_pass_and_nested_fields_are_named():
     assert decode(encode(odometry(tick=3, x_m=12.5)), Odometry, KEY).x_m == 12.5
-    q = GroundingQuery(
-        robot="r1", trial="t", world="w", target="table", room="r", nodes=[], furniture=[],
-        entry=Pose(x_m=1.0, y_m=2.0, yaw_rad=0.0), probe_x_m=[1.0, 5e3], probe_y_m=[1.0, 1.0],
+    q = grounding_query(
+        robot="r1", trial="t", world="w", room="r", entry=Pose(x_m=1.0, y_m=2.0, yaw_rad=0.0),
+        probe_x_m=[1.0, 5e3], probe_y_m=[1.0, 1.0],
     )  # fmt: skip
     with pytest.raises(DecodeError, match=r"probe_x_m\[1\]"):
         decode(encode(q), GroundingQuery, "fetch/r1/ground")

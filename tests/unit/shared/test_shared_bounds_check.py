@@ -10,7 +10,7 @@ import pytest
 from shared.bounds import MAX_COORD_M, MAX_SPEED_MPS
 from shared.bounds_check import checker
 from shared.schema import GroundingQuery, Odometry, Pose
-from tests.factories import furniture, odometry, rdt_node
+from tests.factories import furniture, grounding_query, odometry, rdt_node
 
 
 def test_an_honest_message_passes():
@@ -26,15 +26,9 @@ def test_a_number_out_of_its_bound_is_named(value):
 def test_nested_lists_and_optionals_give_the_full_path():
     good = furniture()
     bad = dataclasses.replace(good, center_y_m=MAX_COORD_M + 1)
-    query = GroundingQuery(
-        robot="r",
-        trial="t",
-        world="w",
-        target="table",
-        room="",
-        nodes=[rdt_node()],
+    query = grounding_query(
+        [rdt_node()],
         furniture=[good, bad],
-        entry=Pose(x_m=0.0, y_m=0.0, yaw_rad=0.0),
         current=None,
         probe_x_m=[0.0, math.nan],
         probe_y_m=[0.0, 0.0],

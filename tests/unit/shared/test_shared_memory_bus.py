@@ -10,7 +10,8 @@ from shared.errors import QueryError
 from shared.graph import load_graph
 from shared.memory_bus import MemoryBus
 from shared.node import Node
-from shared.schema import ErrorEvent, GroundingQuery, Odometry, Percepts, Pose, TrialStart
+from shared.schema import ErrorEvent, Odometry, Percepts, TrialStart
+from tests.factories import grounding_query
 
 GRAPH = load_graph()
 
@@ -121,16 +122,7 @@ def test_an_encoding_or_typing_bug_shows_as_an_error_event(bad):
 
 def test_a_query_without_a_node_that_answers_it_fails_clearly():
     bus = MemoryBus(GRAPH, [Sim()])
-    q = GroundingQuery(
-        robot="r1",
-        trial="t",
-        world="w",
-        target="table",
-        room="r",
-        nodes=[],
-        furniture=[],
-        entry=Pose(x_m=0.0, y_m=0.0, yaw_rad=0.0),
-    )
+    q = grounding_query(robot="r1", trial="t", world="w", room="r")
     from shared.schema import GroundingReply
 
     with pytest.raises(QueryError, match="no node answers"):
