@@ -85,9 +85,8 @@ def bench_fork_trial(repeat: int) -> dict:
     }
 
 
-def _pct(values: list[float], q: float) -> float:
-    v = sorted(values)
-    return v[min(len(v) - 1, int(round(q * (len(v) - 1))))]
+def _p99(values: list[float]) -> float:
+    return statistics.quantiles(values, n=100)[98]
 
 
 def bench_parse() -> dict:
@@ -142,18 +141,18 @@ def bench_parse() -> dict:
     print(f"parse, {len(texts)} corpus descriptions:")
     print(
         f"  in process        : median {statistics.median(local) * 1e3:6.2f} ms, "
-        f"p99 {_pct(local, 0.99) * 1e3:6.2f} ms"
+        f"p99 {_p99(local) * 1e3:6.2f} ms"
     )
     print(
         f"  parser over Zenoh : median {statistics.median(bus) * 1e3:6.2f} ms, "
-        f"p99 {_pct(bus, 0.99) * 1e3:6.2f} ms (instruction -> chunk tree round trip)"
+        f"p99 {_p99(bus) * 1e3:6.2f} ms (instruction -> chunk tree round trip)"
         + (f"; {missed} unanswered within 5 s" if missed else "")
     )
     return {
         "descriptions": len(texts),
         "in_process_median_ms": statistics.median(local) * 1e3,
-        "in_process_p99_ms": _pct(local, 0.99) * 1e3,
+        "in_process_p99_ms": _p99(local) * 1e3,
         "zenoh_median_ms": statistics.median(bus) * 1e3,
-        "zenoh_p99_ms": _pct(bus, 0.99) * 1e3,
+        "zenoh_p99_ms": _p99(bus) * 1e3,
         "zenoh_unanswered": missed,
     }

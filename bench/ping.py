@@ -101,11 +101,10 @@ def round_trips(router: str, count: int = 2000) -> PingFigures:
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
-    times.sort()
     return PingFigures(
         count=len(times),
         median_us=statistics.median(times) * 1e6,
-        p90_us=times[int(0.9 * (len(times) - 1))] * 1e6,
+        p90_us=statistics.quantiles(times, n=10)[8] * 1e6,
     )
 
 
