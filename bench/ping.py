@@ -49,7 +49,7 @@ class PingFigures:
 def echo(router: str) -> None:
     """Answer every ping with a pong until SIGTERM."""
     session = open_client(router=router)
-    inbox: queue.Queue[bytes | None] = queue.Queue()
+    inbox: queue.SimpleQueue[bytes | None] = queue.SimpleQueue()  # put safe in a handler
     signal.signal(signal.SIGTERM, lambda *_: inbox.put(None))
     try:
         pub = session.declare_publisher(PONG, congestion_control=zenoh.CongestionControl.BLOCK)

@@ -105,7 +105,10 @@ class Runtime:
         self.name = name or self.nodes[0][0].id
         self._router, self._config_file = router, config_file
         self._namespace = namespace  # every key under this prefix on the wire (shared.bus)
-        self._inbox: queue.Queue = queue.Queue()
+        # SimpleQueue: its put may be called from the SIGTERM handler, which runs on the main
+        # thread between two bytecodes, maybe inside this thread's own get; a Queue's lock
+        # would then be taken twice by one thread and the process would never stop
+        self._inbox: queue.SimpleQueue = queue.SimpleQueue()
         self._publishers: dict[str, zenoh.Publisher] = {}
         self._stop = threading.Event()
         self.session: zenoh.Session | None = None
