@@ -23,12 +23,13 @@ from shared.errors import LexiconError
 FORMAT = "fetch-lexicon/1"
 DEFAULT_LEXICON = Path(__file__).resolve().parent / "data" / "lexicon.yaml"
 Name = tuple[str, ...]
-_WORD = re.compile(r"[a-z]+(?:-[a-z]+)?")
+_WORD = re.compile(r"\d+(?:st|nd|rd|th)\b|[a-z]+(?:-[a-z]+)?")
 
 
 def words(text: str) -> list[str]:
     """The words of ``text`` as the lexicon's phrases are matched: lower case letters and
-    hyphens ("left-hand"), an apostrophe splitting ("you're": you, re)."""
+    hyphens ("left-hand"), an apostrophe splitting ("you're": you, re), and ordinals in
+    figures ("3rd")."""
     return _WORD.findall(text.lower().replace("\u2019", "'"))
 
 

@@ -20,10 +20,11 @@ class Phrase:
     right front back middle); ``side``: the left or right of a door (nearest a door word);
     ``region`` and ``reference`` (ROOM, WALL, ROBOT): the room region named; ``relation``:
     the furniture relation family ("behind": back, "next to": side; "" when none).
-    ``ordinal``: the place counted, 1 = first ("past the first door": 2; None when none is
-    said) and ``counted`` what ("door", "one", a furniture name); ``distance_m``: a step's
-    metres ("a few steps": 1.0; None when none is given), ``until`` where it ends (middle,
-    wall). The flags are the roles of the words in a route or a description.
+    ``ordinal``: the place counted, 1 = first, -1 = the last ("past the first door": 2;
+    None when none is said) and ``counted`` what ("door", "one", a furniture name);
+    ``distance_m``: a step's metres ("a few steps": 1.0; None when none is given),
+    ``until`` where it ends (middle, wall). The flags are the roles of the words in a
+    route or a description.
     """
 
     head_kind: str = ""
@@ -61,6 +62,7 @@ class Phrase:
     forward: bool = False  # walking along ("straight", "down", "continue")
     behind: bool = False  # behind the addressee ("out the door behind you")
     turn_around: bool = False  # "turn around"
+    to_end: bool = False  # to the far end of the room ("all the way down the hall")
     ends_move: bool = False  # opens with "until": where a move ends
     keeping: bool = False  # how to walk ("keeping the bed on your left")
     bare_side: bool = False  # a side and nothing else ("on your left")

@@ -12,6 +12,7 @@ lexicon's (``shared/data/lexicon.yaml``); the home's names are ``shared.home_nam
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 
 from shared.home_names import home_names
 from shared.lexicon import Lexicon, Name, contains, load_lexicon, words
@@ -62,6 +63,11 @@ class PhraseReader:
         self.object_names = _longest_first(dict(names.objects))
         self.missing_rooms = names.missing_rooms
         fam = lex.family
+        taken = {w for n in names.furniture for w in n} | lex.directions.keys()
+        taken |= fam("ordinals") | fam("sides") | lex.numbers.keys()
+        self.room_words = {
+            w: room for w, room in _room_words(names.rooms.items()).items() if w not in taken
+        }
         self.turn_verbs, self.move_verbs = fam("turn_verbs"), fam("travel_verbs")
         self.sides, self.doors = fam("sides"), fam("doors")
         self._read: dict[tuple[str, str], Phrase] = {}  # (words, chunk type) -> its phrase
@@ -139,12 +145,12 @@ class PhraseReader:
         passing, item = self.lex.family("passing_a_door"), (None, "")
         for i, w in enumerate(ws):
             place = self.lex.ordinal_places.get(w, 0)
-            if place <= 0:
+            if place == 0:
                 continue
             nxt = ws[i + 1 : i + 3]
             if set(nxt) & self.doors:
                 passed = any(p in passing for p in ws[max(0, i - 3) : i])
-                return place + (1 if passed else 0), "door"
+                return (place + 1 if passed and place > 0 else place), "door"
             if item[0] is None:
                 at = [furniture[j] for j in (i + 1, i + 2) if j in furniture]
                 counted = "one" if "one" in nxt else at[0] if at else ""
@@ -208,6 +214,12 @@ class PhraseReader:
         furniture = find_spans(ws, self.furniture_names)
         objects = find_spans(ws, self.object_names)
         inside = {j for s, e, _ in (*rooms, *furniture, *objects) for j in range(s, e)}
+        if not rooms:  # "the guest bed", "the spare room's nightstand": the item's room
+            rooms = [
+                (s - 1, s, self.room_words[ws[s - 1]])
+                for s, _, _ in furniture[:1]
+                if s and ws[s - 1] in self.room_words
+            ]
         named = {
             "room": [c for *_, c in rooms],
             "furniture": [c for *_, c in furniture],
@@ -249,6 +261,15 @@ class PhraseReader:
             room_wall=_room_wall(ws, rooms, self.lex.family("room_side_words")),
             **self._roles(ws, directions, ordinal - 1 if counted == "door" and ordinal else 0),
         )
+
+    def _to_end(self, ws: list[str]) -> bool:
+        """A walk to the far end before any door the phrase names ("all the way down, the
+        last door"), or a door at the end ("the door on the right at the end")."""
+        if any(contains(ws, t) >= 0 for t in self.lex.phrase_family("at_the_end")):
+            return True
+        door = next((i for i, w in enumerate(ws) if w in self.doors), len(ws))
+        walks = (contains(ws, t) for t in self.lex.phrase_family("to_the_end"))
+        return any(0 <= i < door for i in walks)
 
     def _height(self, ws: list[str]) -> float | None:
         """Metres of a height the body gives ("about waist high", "knee height"), or None."""
@@ -297,6 +318,7 @@ class PhraseReader:
             "forward": bool(wset & fam("forward_words")),
             "behind": bool(wset & fam("behind_words")),
             "turn_around": any(contains(ws, t) >= 0 for t in self.lex.phrase_family("turn_around")),
+            "to_end": self._to_end(ws),
             "ends_move": first in fam("until_words"),
             "keeping": bool(wset & fam("keeping_words")) or keep,
             "bare_side": len(ws) <= 4 and sided and not wset - fam("bare_side_words"),
@@ -307,6 +329,24 @@ class PhraseReader:
             "seat": first in fam("seat_prepositions"),
             "slight": any(tuple(ws[: len(s)]) == s for s in self.lex.phrase_family("slight")),
         }
+
+
+def _room_words(rooms: Iterable[tuple[Name, str]]) -> dict[str, str]:
+    """The first word of a room's name of several words ("guest" of "guest room", "spare"
+    of "spare bedroom") that no other room's name shares and that is no room's name by
+    itself: before an item's name it tells the item's room ("the guest bed"). The reader
+    drops words that mean something else there (directions, ordinals, furniture words)."""
+    rooms = list(rooms)
+    whole = {n[0] for n, _ in rooms if len(n) == 1}
+    seen: dict[str, set[str]] = {}
+    for name, room in rooms:
+        for w in name[:-1]:
+            seen.setdefault(w, set()).add(room)
+    return {
+        n[0]: room
+        for n, room in rooms
+        if len(n) > 1 and n[0] not in whole and seen.get(n[0]) == {room}
+    }
 
 
 def _number(lex: Lexicon, tok: str) -> float | None:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from services.parser import vocabulary as V
 from services.parser.spelling import Spelling, compound, lexicon
 
-_TOKEN = re.compile(r"[A-Za-z]+|'[A-Za-z]+|\d+(?:\.\d+)?|[^\sA-Za-z\d]")
+_TOKEN = re.compile(r"\d+(?:st|nd|rd|th)\b|[A-Za-z]+|'[A-Za-z]+|\d+(?:\.\d+)?|[^\sA-Za-z\d]", re.I)
 _APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'"})
 CLOSE_PUNCT = ".;!?"
 LEFT_VERB = "left~"  # "I left it on the table": not a direction
@@ -282,7 +282,7 @@ def _disambiguate(toks: list[Tok]) -> list[Tok]:
             and not toks[k - 1].punct
         ):
             continue
-        if t.norm == "right" and _intensifies_up(toks, k):
+        if t.norm == "right" and (_intensifies_up(toks, k) or _intensifies_end(toks, k)):
             continue
         out.append(t)
     return out
@@ -296,6 +296,21 @@ def _intensifies_up(toks: list[Tok], k: int) -> bool:
     direction of a turn ("turn right up to the door" reads as a turn)."""
     after = [t.norm for t in toks[k + 1 : k + 3]]
     if len(after) < 2 or after[0] not in V.UP_PARTICLES or after[1] not in V.INTENSIFIED_AFTER_UP:
+        return False
+    prev = toks[k - 1] if k else None
+    return (
+        prev is None
+        or prev.punct
+        or prev.norm not in V.DETERMINERS | V.TURNING | V.INTENSIFIER_BLOCKERS
+    )
+
+
+def _intensifies_end(toks: list[Tok], k: int) -> bool:
+    """ "go past the bedroom, right to the end", "it's right at the far end": before a way
+    to the end "right" is an intensifier, unless it is the direction of a turn or a side
+    ("turn right to the end of the hall", "on the right at the end")."""
+    after = tuple(t.norm for t in toks[k + 1 : k + 5])
+    if not any(after[: len(p)] == p for p in V.RIGHT_TO_THE_END):
         return False
     prev = toks[k - 1] if k else None
     return (

@@ -35,6 +35,7 @@ ROOM_REGION_WORDS = _family("room_region_words")
 FILLERS = _family("fillers")
 FILLER_PHRASES = LEX.phrase_family("filler_phrases")
 REPAIR_MARKERS = LEX.phrase_family("repair_markers")
+RIGHT_TO_THE_END = LEX.phrase_family("right_to_the_end")
 SLIGHT = frozenset(LEX.phrase_family("slight"))  # "slightly", "a little": opens its phrase
 BODY_HEIGHTS = frozenset(LEX.body_heights)  # "waist" (high)
 HEIGHT_WORDS = _family("height_words")

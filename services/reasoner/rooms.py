@@ -69,6 +69,9 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     walked = walk_route(home, seq)
     if walked[0] and fits(walked[0]):
         return walked
+    for room, c in _item_rooms(home, seq):  # "on the guest bed", "the kitchen table"
+        if fits(room):
+            return room, f"the room of the item in '{c.text}'"
     start = home.start.id if home.start is not None else ""
     for room, c in named_rooms:  # "it's in the kitchen" said in the kitchen
         if room == start and fits(room):
@@ -99,6 +102,20 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     if home.start is not None and says and not lacks and here:
         return home.start.id, "the room the robot is in (the description names no other)"
     return "", ""
+
+
+def _item_rooms(home: Home, seq: list[Chunk]) -> list[tuple[str, Chunk]]:
+    """Rooms an item is named by ("the guest bed", "the spare room's nightstand") that
+    hold an item of that name; not a room a side of the item faces ("the kitchen side of
+    the bed") nor one passed."""
+    out = []
+    for c in seq:
+        p = home.phrase(c)
+        if c.type not in ("FURTP", "FURRP") or p.passing or p.room_wall or not p.furniture:
+            continue
+        holding = home.rooms_holding(p.furniture[0])
+        out += [(room, c) for room in p.rooms if room in holding]
+    return out
 
 
 def _says_where(p: Phrase) -> bool:

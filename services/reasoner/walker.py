@@ -10,6 +10,14 @@ and the way it faces then, not from the start:
 - a bare turn ("take a right") after walking along, or right before going in, is the turn
   in at the next door on that side; otherwise it turns the robot where it stands;
 - "turn around" after walking along happens at the far end of the room;
+- walking "down the hall" (a room named, or "to the end") in a long room turns the robot
+  along it, toward the end ahead, from whatever angle it stood at;
+- passing a room or its door ("past the dining room door") walks on to just beyond that
+  door, so the next door counted is one after it;
+- a door phrase without a side takes the side said right after it ("the third door, on
+  your left");
+- "the last door on the left", or a door taken after walking "all the way" or "to the end"
+  of the room, is the farthest ahead on that side (an ordinal said counts from the nearest);
 - walking through a door puts the robot just inside the room beyond it, facing in, so a
   later door phrase is judged from there (a route through one room into another).
 
@@ -25,13 +33,16 @@ from dataclasses import dataclass
 from services.reasoner.home import Home
 from services.reasoner.routes import MOTION_CHUNKS
 from shared.geometry import wrap_angle
-from shared.schema import Chunk
+from shared.schema import Chunk, Phrase
 from shared.world import Door
 
 AHEAD_SLACK_M = 0.5  # a door this far behind the robot's shoulder still counts as ahead
 SIDE_MIN_M = 0.2  # a door this far to one side is on that side
 AHEAD_RAD = math.radians(60)  # "the door ahead": within this bearing
 END_GAP_M = 0.6  # "turn around" after walking along: this far before the far wall
+LONG_ASPECT = 1.5  # a room this many times longer than wide is walked along ("down the hall")
+ALONG_AHEAD_M = 1.0  # ... toward the end it faces if that is this far ahead, else the
+ALONG_FACING_RAD = math.radians(45)  # farther end; it faces an end within this bearing
 
 
 @dataclass
@@ -41,6 +52,7 @@ class _State:
     yaw: float
     room: str
     walked: bool = False  # walked along since the last turn or door
+    at_end: bool = False  # walked to the far end of the room since then
     through: str = ""  # the last door walked through
     why: str = ""
 
@@ -66,7 +78,8 @@ def _doors(home: Home, s: _State) -> list[Door]:
 def pick_door(
     home: Home, s: _State, side: str, ordinal: int, behind: bool
 ) -> tuple[Door | None, str]:
-    """The door a phrase means and how it was counted ("door 2 on the left")."""
+    """The door a phrase means and how it was counted ("door 2 on the left"); ``ordinal``
+    counts from the nearest (0 = the first), -1 is the farthest ahead ("the last door")."""
     doors = [d for d in _doors(home, s) if d.id != s.through]
     framed = [(d, *_frame(s, d)) for d in doors]
     if side:
@@ -75,12 +88,16 @@ def pick_door(
         on.sort(key=lambda t: t[0])  # (ahead, door): doors compare only on a tie
         if not on:
             return None, ""
+        if ordinal < 0:
+            return on[-1][1], f"the last door on the {side}"
         if ordinal < len(on):
             return on[ordinal][1], f"door {ordinal + 1} on the {side}"
         return on[0][1], f"no door {ordinal + 1} on the {side}, so the first"
-    if ordinal > 0:  # "the second door": counted along the way, on either side
+    if ordinal != 0:  # "the second door", "the last door": along the way, on either side
         on = sorted((a, d) for d, a, _ in framed if a > -AHEAD_SLACK_M)
-        if ordinal < len(on):
+        if ordinal < 0 and on:
+            return on[-1][1], "the last door along the way"
+        if 0 < ordinal < len(on):
             return on[ordinal][1], f"door {ordinal + 1} along the way"
         return (on[0][1], f"no door {ordinal + 1}, so the first") if on else (None, "")
     if behind:
@@ -97,7 +114,7 @@ def _go_through(home: Home, s: _State, door: Door, why: str) -> None:
         other = door.between[0]
     entry = home.world.entry_pose(other, door.id)
     s.x, s.y, s.yaw, s.room = entry.x_m, entry.y_m, entry.yaw_rad, other
-    s.walked, s.through, s.why = False, door.id, why
+    s.walked, s.at_end, s.through, s.why = False, False, door.id, why
 
 
 def _to_far_end(home: Home, s: _State) -> None:
@@ -111,6 +128,64 @@ def _to_far_end(home: Home, s: _State) -> None:
             reach.append(((hi if v > 0 else lo) - p) / v)
     t = max(0.0, min(reach, default=0.0) - END_GAP_M)
     s.x, s.y = s.x + t * c, s.y + t * n
+
+
+def _door_ordinal(place: int | None) -> int:
+    """The index ``pick_door`` counts by of a phrase's ordinal place (1 = the first: 0;
+    -1, the last, stays -1; none said: 0)."""
+    if not place:
+        return 0
+    return -1 if place < 0 else place - 1
+
+
+def _pass(home: Home, s: _State, rooms: list[str]) -> bool:
+    """Walk on to just beyond the nearest door ahead into one of ``rooms``; False when no
+    door of the room the robot is in leads there."""
+    doors = [
+        (a, d)
+        for d in _doors(home, s)
+        if d.id != s.through and set(d.between) & set(rooms) and s.room in d.between
+        for a, _ in [_frame(s, d)]
+        if a > -AHEAD_SLACK_M
+    ]
+    if not doors:
+        return False
+    a, door = min(doors, key=lambda t: t[0])
+    half_m = (door.span_m[1] - door.span_m[0]) / 2
+    step = max(0.0, a + half_m + SIDE_MIN_M)
+    s.x, s.y = s.x + step * math.cos(s.yaw), s.y + step * math.sin(s.yaw)
+    s.walked = True
+    return True
+
+
+def _along(home: Home, s: _State) -> None:
+    """Face along a long room (a hallway) toward the end ahead of the robot: the end it
+    faces (within ``ALONG_FACING_RAD``) when that is at least ``ALONG_AHEAD_M`` ahead, else
+    the end with more of the room ahead."""
+    if not s.room:
+        return
+    b = home.world.room(s.room).bounds
+    w, h = b.xmax - b.xmin, b.ymax - b.ymin
+    if max(w, h) < LONG_ASPECT * min(w, h):
+        return
+    if w > h:
+        ends = [(0.0, b.xmax - s.x), (math.pi, s.x - b.xmin)]
+    else:
+        ends = [(math.pi / 2, b.ymax - s.y), (-math.pi / 2, s.y - b.ymin)]
+    faced = [
+        e
+        for e in ends
+        if e[1] >= ALONG_AHEAD_M and abs(wrap_angle(e[0] - s.yaw)) <= ALONG_FACING_RAD
+    ]
+    s.yaw = (faced or [max(ends, key=lambda e: e[1])])[0][0]
+
+
+def _walk(home: Home, s: _State, p: Phrase, along: bool) -> None:
+    """The walk a phrase says: along a long room ("down the hall"), to its end."""
+    if along:
+        _along(home, s)
+    if p.to_end and (p.motion or p.forward or p.path):
+        s.walked, s.at_end = True, True
 
 
 def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
@@ -130,30 +205,44 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         if p.turn_around:
             if s.walked:
                 _to_far_end(home, s)
-            s.yaw, s.walked = _square(s.yaw + math.pi), False
+            s.yaw, s.walked, s.at_end = _square(s.yaw + math.pi), False, False
+        nxt = ordered[k + 1] if k + 1 < len(ordered) else None
         side = p.side
-        ordinal = p.ordinal - 1 if p.counted == "door" and p.ordinal else 0
+        if not side and p.door and not p.passing and nxt is not None and home.phrase(nxt).bare_side:
+            side = home.phrase(nxt).side  # "the third door, on your left"
+        ordinal = _door_ordinal(p.ordinal) if p.counted == "door" else 0
+        walking = p.motion or p.forward or p.path
+        along = walking and not s.through and (p.to_end or s.room in p.rooms)
+        turn_first = bool(side) and not p.door and p.motion  # "go left along the hall"
+        if not turn_first:
+            _walk(home, s, p, along)
+        passed = [rm for rm in p.rooms if rm != s.room]
+        if p.passing and not p.through and passed and _pass(home, s, passed):
+            continue
+        if ordinal == 0 and s.at_end:
+            ordinal = -1  # "all the way down, the door on the right": the farthest
         # a door the route takes: with a verb, a way through, a side or a count ("the
         # door in it" only describes a wall)
         taken = p.motion or p.path
-        if (p.door or p.counts_one) and (taken or side or ordinal > 0 or p.behind):
+        if (p.door or p.counts_one) and (taken or side or ordinal != 0 or p.behind):
             door, how = pick_door(home, s, side, ordinal, p.behind)
             if door is not None:
                 _go_through(home, s, door, f"{how} ({door.id}): '{c.text}'")
                 continue
-        nxt = ordered[k + 1] if k + 1 < len(ordered) else None
         going_in = nxt is not None and (nxt.type == "ORMTP" or home.phrase(nxt).entering)
         # a turn ("take a right", "on your left, go in"); a bare "on your right" is a place.
         # Before any door, a turn after walking along is the turn in at the next door on
         # that side; inside a room, only a turn right before going in is.
         if side and (p.motion or going_in):
             turn_in = going_in or (s.walked and not s.through)
-            door, how = pick_door(home, s, side, 0, False) if turn_in else (None, "")
+            door, how = pick_door(home, s, side, ordinal, False) if turn_in else (None, "")
             if door is not None:
                 _go_through(home, s, door, f"the turn in at {how} ({door.id}): '{c.text}'")
                 continue
             s.yaw = _square(s.yaw + (math.pi / 2 if side == "left" else -math.pi / 2))
-            s.walked = False
+            s.walked, s.at_end = False, False
+            if turn_first:
+                _walk(home, s, p, along)
             continue
         if p.forward and not s.through:
             s.walked = True

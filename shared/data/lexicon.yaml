@@ -89,8 +89,8 @@ words:
   passing_a_door: ["@passing", "@passing_verbs", after]
   # counted doors or items ("the second door", "the first one on the left"); their places
   # are in `ordinal_places` below
-  ordinals: [first, second, third, fourth, fifth, next, last]
-  door_counts: [first, second, third, fourth, fifth, one]  # "take the second one on your left"
+  ordinals: [first, second, third, fourth, fifth, next, last, 1st, 2nd, 3rd, 4th, 5th, final]
+  door_counts: [first, second, third, fourth, fifth, 1st, 2nd, 3rd, 4th, 5th, one]  # "take the second one on your left"
   door_picks: ["@ordinals", only]  # "the only door on the left": a way in
 
   # Words that open a new spatial phrase.
@@ -315,6 +315,17 @@ phrases:
   subordinator_phrases: [as soon as, the moment]
   # the robot faces back the way it came: later sides swap
   turn_around: [turn around, turn round, turn back, about turn, about face, u turn]
+  # before these, "right" intensifies wherever it stands ("go past it, right to the end")
+  right_to_the_end: [to the end, to the far end, to the very end, down to the end, at the end,
+                     at the very end, at the far end, to the back, the way down, the way to]
+  # a walk to the far end of the room the robot is in ("all the way down the hall", "the
+  # door at the very end"): a door then taken is the farthest on its side
+  to_the_end: [to the end, all the way, the whole length, the full length, till the end,
+               until the end, to the far end, to the very end]
+  # ... and a door there: "the door on the right at the end" (anywhere in the phrase, where
+  # a walk to the end said after a door is a walk after taking it)
+  at_the_end: [at the end, at the very end, at the far end, the far end, the very end,
+               end of the hall, end of the hallway, end of the corridor, end of the passage]
   # A small offset toward a direction ("slightly to the right", "a little to your left"): it
   # opens the phrase of its direction.
   slight: [slightly, a little, a bit, a little bit, a tad, a touch, just a little, just a bit,
@@ -388,9 +399,10 @@ directions:
   front: [front, forward, forwards, ahead, straight, near]
   back: [back, far, rear, end, farthest, furthest, behind]
   middle: [middle, center, centre, halfway]
-# The place of each ordinal among the doors counted from the nearest (1 = the first; 0 =
-# counted otherwise: "the last door").
-ordinal_places: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, next: 1, last: 0}
+# The place of each ordinal among the doors counted from the nearest (1 = the first; -1 =
+# the farthest: "the last door").
+ordinal_places: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, next: 1, last: -1,
+                 1st: 1, 2nd: 2, 3rd: 3, 4th: 4, 5th: 5, final: -1}
 # Counted distances ("about three meters", "2 m", "five steps"): metres per unit.
 distance_units: {meter: 1.0, meters: 1.0, metre: 1.0, metres: 1.0, m: 1.0, foot: 0.3,
                  feet: 0.3, ft: 0.3, yard: 0.9, yards: 0.9, step: 0.6, steps: 0.6,
