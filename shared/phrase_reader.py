@@ -63,7 +63,7 @@ class PhraseReader:
         self.object_names = _longest_first(dict(names.objects))
         self.missing_rooms = names.missing_rooms
         fam = lex.family
-        taken = {w for n in names.furniture for w in n} | lex.directions.keys()
+        taken = {n[0] for n in names.furniture if len(n) == 1} | lex.directions.keys()
         taken |= fam("ordinals") | fam("sides") | lex.numbers.keys()
         self.room_words = {
             w: room for w, room in _room_words(names.rooms.items()).items() if w not in taken
@@ -335,7 +335,7 @@ def _room_words(rooms: Iterable[tuple[Name, str]]) -> dict[str, str]:
     """The first word of a room's name of several words ("guest" of "guest room", "spare"
     of "spare bedroom") that no other room's name shares and that is no room's name by
     itself: before an item's name it tells the item's room ("the guest bed"). The reader
-    drops words that mean something else there (directions, ordinals, furniture words)."""
+    drops words that mean something else there (directions, ordinals, an item's name)."""
     rooms = list(rooms)
     whole = {n[0] for n, _ in rooms if len(n) == 1}
     seen: dict[str, set[str]] = {}

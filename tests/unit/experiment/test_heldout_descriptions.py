@@ -22,7 +22,14 @@ REPO = Path(__file__).resolve().parents[3]
 EXAMPLES = REPO / "scenarios" / "examples"
 HOMES = ":".join(
     str(REPO / "scenarios" / "homes" / d)
-    for d in ("", "generated", "heldout", "heldout/generated", "heldout/generated3")
+    for d in (
+        "",
+        "generated",
+        "heldout",
+        "heldout/generated",
+        "heldout/generated3",
+        "heldout/generated4",
+    )
 )
 WORLDS = Worlds(homes=HOMES)
 BAR = {"paper": 0.80, "verified": 0.90}

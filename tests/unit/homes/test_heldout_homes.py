@@ -83,3 +83,32 @@ def test_the_second_heldout_generated_set_is_the_generators_seed_3(tmp_path):
 def test_second_heldout_generated_home_is_sane(path: Path):
     # as drawn: the generator's own checks (an object may be seen from only a few places)
     assert problems(load_world(path)) == []
+
+
+GENERATED4 = sorted((HELDOUT / "generated4").glob("*.yaml"))
+
+
+def test_the_third_heldout_generated_set_is_the_generators_seed_4(tmp_path):
+    """A third set kept apart, drawn with seed 4, which no other set uses, and drawn again the
+    same."""
+    from scenarios.homes.generate import main
+
+    assert len(GENERATED4) == 4
+    assert main(["--seed", "4", "--count", "4", "--out", str(tmp_path)]) == 0
+    for p in GENERATED4:
+        assert (tmp_path / p.name).read_text() == p.read_text(), p.name
+        assert p.with_suffix(".png").is_file(), f"{p.name} has no picture"
+    others = {
+        p.stem
+        for p in (
+            *GENERATED,
+            *GENERATED3,
+            *(ROOT / "scenarios" / "homes" / "generated").glob("*.yaml"),
+        )
+    }
+    assert not others & {p.stem for p in GENERATED4}
+
+
+@pytest.mark.parametrize("path", GENERATED4, ids=lambda p: p.stem)
+def test_third_heldout_generated_home_is_sane(path: Path):
+    assert problems(load_world(path)) == []
