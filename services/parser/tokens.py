@@ -297,12 +297,7 @@ def _intensifies_up(toks: list[Tok], k: int) -> bool:
     after = [t.norm for t in toks[k + 1 : k + 3]]
     if len(after) < 2 or after[0] not in V.UP_PARTICLES or after[1] not in V.INTENSIFIED_AFTER_UP:
         return False
-    prev = toks[k - 1] if k else None
-    return (
-        prev is None
-        or prev.punct
-        or prev.norm not in V.DETERMINERS | V.TURNING | V.INTENSIFIER_BLOCKERS
-    )
+    return _may_intensify(toks, k)
 
 
 def _intensifies_end(toks: list[Tok], k: int) -> bool:
@@ -312,6 +307,12 @@ def _intensifies_end(toks: list[Tok], k: int) -> bool:
     after = tuple(t.norm for t in toks[k + 1 : k + 5])
     if not any(after[: len(p)] == p for p in V.RIGHT_TO_THE_END):
         return False
+    return _may_intensify(toks, k)
+
+
+def _may_intensify(toks: list[Tok], k: int) -> bool:
+    """ "right" at ``k`` is not a side ("on the right") nor the direction of a turn ("turn
+    right"): the word before it, if any, is a mark or not a determiner or turning verb."""
     prev = toks[k - 1] if k else None
     return (
         prev is None

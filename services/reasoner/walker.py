@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from services.reasoner.home import Home
 from services.reasoner.routes import MOTION_CHUNKS
 from shared.geometry import wrap_angle
-from shared.schema import Chunk, Phrase
+from shared.schema import Chunk
 from shared.world import Door
 
 AHEAD_SLACK_M = 0.5  # a door this far behind the robot's shoulder still counts as ahead
@@ -141,16 +141,15 @@ def _door_ordinal(place: int | None) -> int:
 def _pass(home: Home, s: _State, rooms: list[str]) -> bool:
     """Walk on to just beyond the nearest door ahead into one of ``rooms``; False when no
     door of the room the robot is in leads there."""
-    doors = [
-        (a, d)
-        for d in _doors(home, s)
-        if d.id != s.through and set(d.between) & set(rooms) and s.room in d.between
-        for a, _ in [_frame(s, d)]
-        if a > -AHEAD_SLACK_M
-    ]
-    if not doors:
+    ahead = []
+    for d in _doors(home, s):
+        if d.id != s.through and set(d.between) & set(rooms) and s.room in d.between:
+            a = _frame(s, d)[0]
+            if a > -AHEAD_SLACK_M:
+                ahead.append((a, d))
+    if not ahead:
         return False
-    a, door = min(doors, key=lambda t: t[0])
+    a, door = min(ahead, key=lambda t: t[0])
     half_m = (door.span_m[1] - door.span_m[0]) / 2
     step = max(0.0, a + half_m + SIDE_MIN_M)
     s.x, s.y = s.x + step * math.cos(s.yaw), s.y + step * math.sin(s.yaw)
@@ -180,11 +179,11 @@ def _along(home: Home, s: _State) -> None:
     s.yaw = (faced or [max(ends, key=lambda e: e[1])])[0][0]
 
 
-def _walk(home: Home, s: _State, p: Phrase, along: bool) -> None:
+def _walk(home: Home, s: _State, along: bool, to_end: bool) -> None:
     """The walk a phrase says: along a long room ("down the hall"), to its end."""
     if along:
         _along(home, s)
-    if p.to_end and (p.motion or p.forward or p.path):
+    if to_end:
         s.walked, s.at_end = True, True
 
 
@@ -213,9 +212,10 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         ordinal = _door_ordinal(p.ordinal) if p.counted == "door" else 0
         walking = p.motion or p.forward or p.path
         along = walking and not s.through and (p.to_end or s.room in p.rooms)
+        to_end = walking and p.to_end
         turn_first = bool(side) and not p.door and p.motion  # "go left along the hall"
         if not turn_first:
-            _walk(home, s, p, along)
+            _walk(home, s, along, to_end)
         passed = [rm for rm in p.rooms if rm != s.room]
         if p.passing and not p.through and passed and _pass(home, s, passed):
             continue
@@ -242,7 +242,7 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
             s.yaw = _square(s.yaw + (math.pi / 2 if side == "left" else -math.pi / 2))
             s.walked, s.at_end = False, False
             if turn_first:
-                _walk(home, s, p, along)
+                _walk(home, s, along, to_end)
             continue
         if p.forward and not s.through:
             s.walked = True

@@ -40,75 +40,32 @@ def test_every_object_is_seen_from_several_reachable_places(path: Path):
     assert poorly_seen(load_world(path)) == []
 
 
-GENERATED = sorted((HELDOUT / "generated").glob("*.yaml"))
+# each held-out set of generated homes: its folder, the seed it was drawn with, how many
+SEEDED = {"generated": (2, 6), "generated3": (3, 4), "generated4": (4, 4)}
+GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
 
-def test_the_heldout_generated_homes_are_the_generators_seed_2(tmp_path):
-    """Drawn with a seed the development homes do not use, and drawn again the same."""
+@pytest.mark.parametrize("folder", SEEDED)
+def test_each_heldout_generated_set_is_its_own_seed_drawn_again_the_same(folder, tmp_path):
+    """Drawn with a seed no other set uses (the development homes use 1), drawn again the
+    same, and sharing no home with the development homes or another held-out set."""
     from scenarios.homes.generate import main
 
-    assert len(GENERATED) == 6
-    assert main(["--seed", "2", "--count", "6", "--out", str(tmp_path)]) == 0
-    for p in GENERATED:
+    seed, count = SEEDED[folder]
+    homes = GENERATED[folder]
+    assert len(homes) == count
+    assert main(["--seed", str(seed), "--count", str(count), "--out", str(tmp_path)]) == 0
+    for p in homes:
         assert (tmp_path / p.name).read_text() == p.read_text(), p.name
         assert p.with_suffix(".png").is_file(), f"{p.name} has no picture"
-    development = {p.stem for p in (ROOT / "scenarios" / "homes" / "generated").glob("*.yaml")}
-    assert not development & {p.stem for p in GENERATED}
+    others = {p.stem for d, paths in GENERATED.items() if d != folder for p in paths}
+    others |= {p.stem for p in (ROOT / "scenarios" / "homes" / "generated").glob("*.yaml")}
+    assert not others & {p.stem for p in homes}
 
 
-@pytest.mark.parametrize("path", GENERATED, ids=lambda p: p.stem)
+@pytest.mark.parametrize(
+    "path", [p for paths in GENERATED.values() for p in paths], ids=lambda p: p.stem
+)
 def test_heldout_generated_home_is_sane(path: Path):
-    assert problems(load_world(path)) == []
-
-
-GENERATED3 = sorted((HELDOUT / "generated3").glob("*.yaml"))
-
-
-def test_the_second_heldout_generated_set_is_the_generators_seed_3(tmp_path):
-    """A second set kept apart, drawn with a seed no other set uses, and drawn again the same."""
-    from scenarios.homes.generate import main
-
-    assert len(GENERATED3) == 4
-    assert main(["--seed", "3", "--count", "4", "--out", str(tmp_path)]) == 0
-    for p in GENERATED3:
-        assert (tmp_path / p.name).read_text() == p.read_text(), p.name
-        assert p.with_suffix(".png").is_file(), f"{p.name} has no picture"
-    others = {
-        p.stem for p in (*GENERATED, *(ROOT / "scenarios" / "homes" / "generated").glob("*.yaml"))
-    }
-    assert not others & {p.stem for p in GENERATED3}
-
-
-@pytest.mark.parametrize("path", GENERATED3, ids=lambda p: p.stem)
-def test_second_heldout_generated_home_is_sane(path: Path):
     # as drawn: the generator's own checks (an object may be seen from only a few places)
-    assert problems(load_world(path)) == []
-
-
-GENERATED4 = sorted((HELDOUT / "generated4").glob("*.yaml"))
-
-
-def test_the_third_heldout_generated_set_is_the_generators_seed_4(tmp_path):
-    """A third set kept apart, drawn with seed 4, which no other set uses, and drawn again the
-    same."""
-    from scenarios.homes.generate import main
-
-    assert len(GENERATED4) == 4
-    assert main(["--seed", "4", "--count", "4", "--out", str(tmp_path)]) == 0
-    for p in GENERATED4:
-        assert (tmp_path / p.name).read_text() == p.read_text(), p.name
-        assert p.with_suffix(".png").is_file(), f"{p.name} has no picture"
-    others = {
-        p.stem
-        for p in (
-            *GENERATED,
-            *GENERATED3,
-            *(ROOT / "scenarios" / "homes" / "generated").glob("*.yaml"),
-        )
-    }
-    assert not others & {p.stem for p in GENERATED4}
-
-
-@pytest.mark.parametrize("path", GENERATED4, ids=lambda p: p.stem)
-def test_third_heldout_generated_home_is_sane(path: Path):
     assert problems(load_world(path)) == []
