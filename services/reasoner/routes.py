@@ -6,7 +6,7 @@ not where the object is. Pure functions over chunks and their typed phrases
 from __future__ import annotations
 
 from services.reasoner.home import Home
-from shared.schema import Chunk
+from shared.schema import Chunk, RdtNode
 
 MOTION_CHUNKS = ("ORMRP", "IRMRP")
 
@@ -18,7 +18,7 @@ def walk_guidance(home: Home, seq: list[Chunk]) -> dict[int, str]:
     ordered = sorted(seq, key=lambda c: c.start)
     for k, c in enumerate(ordered):
         p = home.phrase(c)
-        if p.keeping and c.type in ("FURRP", "IRMRP"):
+        if p.keeping and c.type in ("FURTP", "FURRP", "IRMRP"):
             out[id(c)] = f"'{c.text}': how to walk, not where the object is"
             nxt = ordered[k + 1] if k + 1 < len(ordered) else None
             if nxt is not None and nxt.type == "IRMRP" and home.phrase(nxt).bare_side:
@@ -41,3 +41,36 @@ def turns_in(home: Home, seq: list[Chunk]) -> dict[int, str]:
         if nxt.type == "ORMTP" or (nxt.type == "IRMRP" and home.phrase(nxt).entering):
             out[id(c)] = f"'{c.text}': the turn in at the door"
     return out
+
+
+def way_landmarks(
+    home: Home, seq: list[Chunk], found: list[RdtNode], room: str
+) -> tuple[list[RdtNode], list[str]]:
+    """(nodes kept, notes): a furniture reference said on the way, before the description
+    enters its last room ("with the dining table on your left, take the door on your right
+    into the guest room"), that the goal room lacks but another room holds is a landmark of
+    the way, not of the goal: its node is dropped. Any other reference the room lacks stays
+    (and the translation is refused for it)."""
+    entered = [
+        c.start
+        for c in seq
+        if c.type == "ORMTP" or (home.phrase(c).motion and home.phrase(c).rooms)
+    ]
+    if not room or not entered:
+        return found, []
+    starts = {c.text: c.start for c in seq}
+    kept, said = [], []
+    for n in found:
+        refs = [r for r in (n.reference_object, n.second_reference_object) if r]
+        lacking = [r for r in refs if room not in home.rooms_holding(r)]
+        on_the_way = starts.get(n.phrase, max(entered)) < max(entered)
+        if (
+            n.reference == "FURNITURE"
+            and lacking
+            and on_the_way
+            and all(home.rooms_holding(r) for r in lacking)
+        ):
+            said.append(f"'{n.phrase}': a landmark on the way, not in the {room}")
+            continue
+        kept.append(n)
+    return kept, said

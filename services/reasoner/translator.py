@@ -110,9 +110,16 @@ class Translator:
         fetched = _fetched(seq, text, home)
         obj = next((home.phrase(c).objects[:1] for c in fetched), [""])
         # what the object is on: not an item passed on the way ("go past the island, the
-        # pills are on the cupboard")
+        # pills are on the cupboard"), and rather an item introduced than one passed ("past
+        # the bookcase ... the coffee table's ahead, and the case is on it")
         held = [c for c in seq if c.type == "FURTP" and home.phrase(c).furniture]
-        held = [c for c in held if not home.phrase(c).passing] or held
+        introduced = [
+            c
+            for c in seq
+            if c.type == "FURRP" and home.phrase(c).introduces and home.phrase(c).furniture
+        ]
+        passed = [c for c in held if home.phrase(c).passing or home.phrase(c).keeping]
+        held = [c for c in held if c not in passed] or introduced or passed
         target = home.phrase(held[0]).furniture[:1] if held else [DEFAULT_TARGET]
         sized = nodes.size_nodes(home, held[0], (target or [DEFAULT_TARGET])[0]) if held else []
         if fetched and (said_on := discourse.said_support(fetched[0], seq, text, home)):
@@ -143,7 +150,8 @@ class Translator:
                 for n in found
             ]
         found = nodes.wall_named([nodes.sides_as_called(home, n) for n in found])
-        said = [guidance[id(c)] for c in seq if id(c) in guidance]
+        found, on_the_way = routes.way_landmarks(home, seq, found, room)
+        said = [guidance[id(c)] for c in seq if id(c) in guidance] + on_the_way
         said += notes.notes(home, placed, found)
         if imagined:
             said.append(f"'your' left and right are those of someone in the {imagined}")
