@@ -1,0 +1,45 @@
+"""Items said on the way are landmarks of the way: a reference the goal room lacks, said
+before the description enters its last room, does not refuse the description, and an item
+introduced later is the support rather than one only passed."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from services.parser.chunker import chunk_text
+from services.parser.vocabulary import Names
+from services.reasoner.translator import Translator
+from shared.schema import Status
+from shared.world import load_world
+
+# flat_hallway: the kitchen (fridge, island, counter) opens into the dining room (sideboard)
+FLAT = load_world(Path(__file__).resolve().parents[3] / "scenarios" / "homes" / "flat_hallway.yaml")
+T = Translator(FLAT)
+
+
+def _translate(text: str):
+    return T.translate(chunk_text(text, Names.from_world(FLAT)).chunks, text)
+
+
+def test_a_reference_on_the_way_into_another_room_is_dropped_with_a_note():
+    t = _translate(
+        "go into the kitchen, with the fridge on your left go through the opening into the "
+        "dining room, the wallet is on the sideboard"
+    )
+    assert (t.status, t.room, t.target) == (Status.RUNNING, "dining_room", "sideboard")
+    assert not any(n.reference_object == "fridge" for n in t.nodes)
+    assert any("a landmark on the way" in note for note in t.notes)
+
+
+def test_a_reference_the_goal_room_lacks_said_of_the_goal_still_refuses():
+    t = _translate("the wallet is on the sideboard next to the island")
+    assert t.status == Status.UNGROUNDED
+    assert "no island in the dining_room" in t.message
+
+
+def test_an_item_introduced_is_the_support_not_one_passed():
+    t = _translate(
+        "go through the study door, past the bookcase on that wall. The desk's straight "
+        "ahead in front of the chair, and it's on there."
+    )
+    assert (t.room, t.target) == ("study", "desk")
