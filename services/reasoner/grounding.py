@@ -66,7 +66,11 @@ def ground(
     cands = named or [f for f in furniture if f.table_like and in_room(f)]
     refs = {n.reference_object for n in nodes if n.reference == "FURNITURE"}
     refs |= {n.viewer_object for n in nodes if n.reference == "FURNITURE" and n.viewer_object}
-    refs_seen = all(any(matches(f, r) for f in furniture) for r in refs)
+    # a reference of the target's own kind ("next to the other counter") is seen once two
+    # items of that kind are: one may be the target, the other its reference
+    refs_seen = all(
+        sum(matches(f, r) for f in furniture) >= (2 if r == target else 1) for r in refs
+    )
     sensitive = any(
         n.reference == "FURNITURE" and n.direction not in FRAME_FREE and not n.frame for n in nodes
     )

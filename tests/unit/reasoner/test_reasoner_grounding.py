@@ -220,3 +220,17 @@ def test_grounding_past_its_deadline_gives_up_rather_than_answer_late():
     assert ground("table", nodes, LIVING, ENTRY, ROOM.bounds, deadline=time.monotonic() + 60)
     with pytest.raises(GroundingRefused, match="deadline"):
         ground("table", nodes, LIVING, ENTRY, ROOM.bounds, deadline=time.monotonic() - 1.0)
+
+
+def test_the_other_one_of_the_targets_kind_is_seen_only_once_two_are():
+    from tests.factories import furniture
+
+    node = RdtNode(
+        reference="FURNITURE", direction="side", target="counter", reference_object="counter"
+    )
+    one = [furniture("counter", id="counter_1", x_m=1.0, y_m=1.0, size_x_m=1.2, size_y_m=0.6)]
+    two = one + [furniture("counter", id="counter_2", x_m=2.3, y_m=1.0, size_x_m=1.2, size_y_m=0.6)]
+    room = Box(0.0, 0.0, 4.0, 4.0)
+    # "next to the other counter": one counter seen cannot be both the target and its reference
+    assert not ground("counter", [node], one, ENTRY, room).references_seen
+    assert ground("counter", [node], two, ENTRY, room).references_seen
