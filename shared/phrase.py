@@ -58,6 +58,7 @@ class Phrase:
     counts_one: bool = False  # an ordinal and "one" ("the second one on the left")
     passing: bool = False  # passing or leaving ("past", "pass", "exit")
     through: bool = False  # a way through ("through the kitchen")
+    into: bool = False  # going into somewhere ("into the study", "through the kitchen")
     path: bool = False  # a path preposition ("down", "through", "along")
     forward: bool = False  # walking along ("straight", "down", "continue")
     behind: bool = False  # behind the addressee ("out the door behind you")

@@ -314,6 +314,7 @@ class PhraseReader:
             "counts_one": counts_one,
             "passing": bool(wset & (fam("passing") | fam("passing_verbs") | fam("leaving_words"))),
             "through": "through" in wset,
+            "into": bool(wset & fam("going_into")),
             "path": bool(wset & fam("path_prepositions")),
             "forward": bool(wset & fam("forward_words")),
             "behind": bool(wset & fam("behind_words")),

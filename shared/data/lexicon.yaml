@@ -141,6 +141,8 @@ words:
   entering_only: [in, inside, just, then, and, now, on, right, through, into, that, it, the,
                   "@doors", there, room]
   into_words: [in, inside, through, into]
+  # going into a room, not being in it ("into the study", "thru to the kitchen")
+  going_into: [into, through, thru]
   # walking along, which makes the next bare turn the turn in at a door ("walk down the
   # hall and take a right")
   forward_words: [straight, forward, forwards, ahead, down, along, up, continue, keep, end]

@@ -87,3 +87,14 @@ def test_an_item_named_for_its_room():
     bungalow = load_world(HOMES / "bungalow.yaml")  # nightstands in the bedroom and guest room
     assert _room(bungalow, "the pills are on the guest nightstand") == "guest_room"
     assert _room(bungalow, "the pills are on the spare nightstand") == "guest_room"
+
+
+def test_a_room_gone_into_before_another_is_the_way():
+    # bungalow: nightstands in the bedroom and the guest room, joined by a connecting door
+    bungalow = load_world(HOMES / "bungalow.yaml")
+    routed = (
+        "go into the bedroom, then take the door into the spare room, the pills are on the "
+        "nightstand"
+    )
+    assert _room(bungalow, routed) == "guest_room"
+    assert _room(bungalow, "go into the bedroom, the pills are on the nightstand") == "bedroom"
