@@ -66,10 +66,11 @@ def sides_as_called(home: Home, n: RdtNode) -> RdtNode:
 SIZES = ("small", "large", "long", "narrow")
 
 
-def size_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
+def size_nodes(home: Home, c: Chunk, target: str, words: list[str] | None = None) -> list[RdtNode]:
     """ "the little table", "the long narrow table": one SIZE node per size or shape word of
-    the target phrase (the lexicon's ``size_*`` families)."""
-    words = home.phrase(c).modifiers
+    the target phrase (the lexicon's ``size_*`` families); ``words``: those words, when not
+    the phrase's modifiers (the words of a name read as a description)."""
+    words = home.phrase(c).modifiers if words is None else words
     return [
         RdtNode(reference="SIZE", direction=size, target=target, phrase=c.text, chunk_type=c.type)
         for size in SIZES

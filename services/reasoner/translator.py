@@ -71,6 +71,18 @@ def _fetched(seq: list[Chunk], text: str, home: Home) -> list[Chunk]:
     return [c for c in objects if id(c) not in telling] + [c for c in objects if id(c) in telling]
 
 
+def _described_kind(home: Home, target: str, room: str) -> str:
+    """The last word of a target name the room has no item of ("little table"), when the
+    room has items of that word's name ("table") and the words before it only describe
+    (the lexicon's modifiers); else ""."""
+    ws = target.split()
+    if len(ws) < 2 or not room or room in home.rooms_holding(target):
+        return ""
+    if not all(w in home.lex.family("modifiers") for w in ws[:-1]):
+        return ""
+    return ws[-1] if room in home.rooms_holding(ws[-1]) else ""
+
+
 def preorder(chunks: list[Chunk]) -> list[Chunk]:
     out: list[Chunk] = []
     for c in chunks:
@@ -130,6 +142,11 @@ class Translator:
         room, why = rooms.choose_room(
             home, seq, text, target_name if target_name != DEFAULT_TARGET else ""
         )
+        if held and (head := _described_kind(home, target_name, room)):
+            # "the little table" in a kitchen whose table no one calls little: its table,
+            # the little one
+            said_words = target_name.split()[:-1]
+            target_name, sized = head, nodes.size_nodes(home, held[0], head, said_words)
         guidance = routes.walk_guidance(home, seq)
         guidance.update(routes.turns_in(home, seq))
         placed = [rooms.inside(home, c, room) for c in seq if id(c) not in guidance]

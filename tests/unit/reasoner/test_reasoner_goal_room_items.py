@@ -1,6 +1,8 @@
-"""Items said on the way are landmarks of the way: a reference the goal room lacks, said
-before the description enters its last room, does not refuse the description, and an item
-introduced later is the support rather than one only passed."""
+"""Items the goal room lacks, read as people mean them: a reference said on the way, before
+the description enters its last room, is a landmark of the way (it does not refuse the
+description); an item introduced later is the support rather than one only passed; and a
+described name no item of the room has ("the small table" for a kitchen table) is the
+room's item of that kind, with the description as a size."""
 
 from __future__ import annotations
 
@@ -43,3 +45,14 @@ def test_an_item_introduced_is_the_support_not_one_passed():
         "ahead in front of the chair, and it's on there."
     )
     assert (t.room, t.target) == ("study", "desk")
+
+
+def test_a_described_name_the_room_lacks_is_its_kind_with_the_description():
+    # bungalow: "small table" names the living room's side table; the kitchen has a table
+    bungalow = load_world(
+        Path(__file__).resolve().parents[3] / "scenarios" / "homes" / "bungalow.yaml"
+    )
+    text = "the mug is on the small table in the kitchen"
+    t = Translator(bungalow).translate(chunk_text(text, Names.from_world(bungalow)).chunks, text)
+    assert (t.status, t.room, t.target) == (Status.RUNNING, "kitchen", "table")
+    assert [(n.reference, n.direction) for n in t.nodes] == [("SIZE", "small")]
