@@ -29,6 +29,7 @@ HOMES = ":".join(
         "heldout/generated",
         "heldout/generated3",
         "heldout/generated4",
+        "heldout/generated5",
     )
 )
 WORLDS = Worlds(homes=HOMES)
