@@ -51,19 +51,20 @@ def way_landmarks(
     into the guest room"), that the goal room lacks but another room holds is a landmark of
     the way, not of the goal: its node is dropped. Any other reference the room lacks stays
     (and the translation is refused for it)."""
-    entered = [
+    entries = [
         c.start
         for c in seq
         if c.type == "ORMTP" or (home.phrase(c).motion and home.phrase(c).rooms)
     ]
-    if not room or not entered:
+    if not room or not entries:
         return found, []
+    last_entry = max(entries)
     starts = {c.text: c.start for c in seq}
     kept, said = [], []
     for n in found:
         refs = [r for r in (n.reference_object, n.second_reference_object) if r]
         lacking = [r for r in refs if room not in home.rooms_holding(r)]
-        on_the_way = starts.get(n.phrase, max(entered)) < max(entered)
+        on_the_way = starts.get(n.phrase, last_entry) < last_entry
         if (
             n.reference == "FURNITURE"
             and lacking

@@ -36,15 +36,12 @@ WORLDS = Worlds(homes=HOMES)
 BAR = {"paper": 0.80, "verified": 0.90}
 SETS = sorted(p.relative_to(EXAMPLES).as_posix() for p in EXAMPLES.rglob("*.jsonl"))
 SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.md)
-    ("homes/generated_dev.jsonl", "verified"): "a development set at 37/42 (88%)",
-    ("homes/homes_c.jsonl", "paper"): "held out, first run 29/48 (60%); now 31/48",
-    ("homes/generated_test2.jsonl", "verified"): "held out, first run 39/44 (89%); now 39/44",
+    ("homes/homes_c.jsonl", "paper"): "held out, first run 29/48 (60%); now 32/48",
     ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 27/45",
     ("homes/generated_test4.jsonl", "paper"): (
-        "held out, first run 50/84 (60%); a development set since, now 56/84"
+        "held out, first run 50/84 (60%); a development set since, now 57/84"
     ),
-    ("homes/generated_test5.jsonl", "paper"): "held out, first run 63/80 (79%)",
-    ("homes/generated_test5.jsonl", "verified"): "held out, first run 71/80 (89%)",
+    ("homes/generated_test6.jsonl", "paper"): "held out, first run 61/80 (76%)",
 }
 
 
