@@ -57,6 +57,8 @@ class Grounding:
     frame_sensitive: bool  # some node's direction depends on the frame
     references_seen: bool  # every furniture reference has been perceived
     probe_scores: list[float] = field(default_factory=list)  # potential() at the probes
+    # where on each candidate's top the description puts the object (its place cues)
+    places: dict[str, tuple[float, float]] = field(default_factory=dict)
 
     def ranked(self, frame: str) -> list[Candidate]:
         return self.by_frame[frame]
@@ -121,6 +123,7 @@ def to_reply(g: Grounding, robot: str, trial: str, stamp_s: float) -> GroundingR
             reasons_relative=list(fr["relative"].reasons),
             named=fr["intrinsic"].named,
             approx=fr["intrinsic"].approx,
+            place_m=list(g.places[cid]) if cid in g.places else [],
         )
         for cid, fr in by_id.items()
     ]
@@ -173,4 +176,7 @@ def from_reply(reply: GroundingReply) -> Grounding:
         frame_sensitive=reply.frame_sensitive,
         references_seen=reply.references_seen,
         probe_scores=list(reply.probe_scores),
+        places={
+            c.id: (c.place_m[0], c.place_m[1]) for c in reply.candidates if len(c.place_m) == 2
+        },
     )

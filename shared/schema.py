@@ -96,14 +96,31 @@ class Chunk:
 
 
 @dataclass(frozen=True, kw_only=True)
+class PlaceCue:
+    """One cue to where on its support the object lies, as the parser read it: "the left
+    end" (``toward`` left), "the end by the cooker" (``anchor`` the cooker's name), "the end
+    away from the fridge" (``away``), "up near the pillows" (``toward`` back). The reasoner
+    turns the cues into a point on each candidate's top (``GroundingCandidate.place_m``)."""
+
+    # left, right (as one faces the item's front), front, back (its own front and back: a
+    # bed's foot and head), near, far (from the robot), or "" when ``anchor`` says it
+    toward: str
+    anchor: str = ""  # a furniture name, a room id, "door", "corner" or "wall"; "" for none
+    away: bool = False  # the part away from ``anchor`` (or opposite ``toward``)
+    part: str = "end"  # the word for the part: end, side, half, edge or corner
+    phrase: str = ""  # the words read
+
+
+@dataclass(frozen=True, kw_only=True)
 class ChunkTree(Message):
-    SCHEMA: ClassVar[str] = "fetch.ChunkTree/3"
+    SCHEMA: ClassVar[str] = "fetch.ChunkTree/4"
 
     text: str
     world: str  # the trial's home (world id), whose names the chunks were read with
     chunks: list[Chunk]
     status: str = Status.RUNNING  # RUNNING when chunks were found, else UNPARSEABLE
     message: str = ""
+    place: list[PlaceCue] = field(default_factory=list)  # where on its support the object is
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -137,7 +154,7 @@ class RdtNode:
 
 @dataclass(frozen=True, kw_only=True)
 class RdtChain(Message):
-    SCHEMA: ClassVar[str] = "fetch.RdtChain/2"
+    SCHEMA: ClassVar[str] = "fetch.RdtChain/3"
 
     status: str
     message: str
@@ -148,6 +165,7 @@ class RdtChain(Message):
     target: str = "table"  # the target furniture's name (FURTP), "table" when none is named
     sources: list[str] = field(default_factory=list)  # phrases the result came from
     notes: list[str] = field(default_factory=list)  # phrases read loosely or ignored, and why
+    place: list[PlaceCue] = field(default_factory=list)  # where on its support the object is
 
 
 # --- motion -----------------------------------------------------------------------------
@@ -244,7 +262,7 @@ class GroundingQuery(Message):
     """Planner -> reasoner (queryable ``fetch/<robot>/ground``): rank the candidates for
     ``target`` among ``furniture`` given the chain's nodes, seen from ``entry``."""
 
-    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/2"
+    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/3"
 
     world: str  # the trial's home (world id)
     target: str
@@ -255,6 +273,7 @@ class GroundingQuery(Message):
     current: Pose | None = None  # pose after the last move of a dynamic description
     probe_x_m: list[float] = field(default_factory=list)  # places to rate (potential)
     probe_y_m: list[float] = field(default_factory=list)
+    place: list[PlaceCue] = field(default_factory=list)  # where on the target the object is
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -266,13 +285,14 @@ class GroundingCandidate:
     reasons_relative: list[str]
     named: bool  # answers to the target's name (not only a table-like fallback)
     approx: float = 0.0  # the probe score at its centre
+    place_m: list[float] = field(default_factory=list)  # [x, y] on its top the cues say; []
 
 
 @dataclass(frozen=True, kw_only=True)
 class GroundingReply(Message):
     """Candidates ranked per reference frame, with the ambiguity flag."""
 
-    SCHEMA: ClassVar[str] = "fetch.GroundingReply/1"
+    SCHEMA: ClassVar[str] = "fetch.GroundingReply/2"
 
     status: str
     message: str

@@ -30,14 +30,15 @@ door. The chunker never raises.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from services.parser import joins, repairs, targets
 from services.parser import vocabulary as V
 from services.parser.clauses import Clause, clauses
 from services.parser.phrases import Phrase, phrases
+from services.parser.places import read_places
 from services.parser.tokens import Tok, clean, mark_mentions, tokenize
-from shared.schema import Chunk, Instruction
+from shared.schema import Chunk, Instruction, PlaceCue
 
 __all__ = ["ChunkResult", "chunk_text", "tokenize"]
 
@@ -47,6 +48,7 @@ class ChunkResult:
     chunks: list[Chunk]
     ok: bool
     message: str
+    place: list[PlaceCue] = field(default_factory=list)  # where on its support the object is
 
 
 def _is_motion(clause: list[Tok]) -> bool:
@@ -323,7 +325,12 @@ def chunk_text(text: str, names: V.Names) -> ChunkResult:
             return ChunkResult(
                 chunks=[], ok=False, message="no spatial chunk found in the description"
             )
-        return ChunkResult(chunks=chunks, ok=True, message=f"{len(labelled)} chunks")
+        furtp = next((p for p in labelled if p.kind == "FURTP"), None)
+        place = []
+        if furtp is not None:
+            supports = frozenset(c for k, c in furtp.mentions if k == "furniture")
+            place = read_places(toks, furtp.start, supports)
+        return ChunkResult(chunks=chunks, ok=True, message=f"{len(labelled)} chunks", place=place)
     except Exception as exc:  # the contract is: never raise on any input
         return ChunkResult(
             chunks=[], ok=False, message=f"chunker fault: {type(exc).__name__}: {exc}"

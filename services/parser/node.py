@@ -107,6 +107,7 @@ class ParserNode(Node):
                     chunks=result.chunks,
                     status=Status.RUNNING if result.ok else Status.UNPARSEABLE,
                     message=result.message,
+                    place=result.place,
                 ),
             ),
         ]

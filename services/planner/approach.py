@@ -12,7 +12,7 @@ from collections.abc import Generator
 
 from services.planner.motions import NO_PROGRESS_TICKS
 from services.planner.viewpoints import Spot, TopView
-from shared.geometry import wrap_angle
+from shared.geometry import Point, wrap_angle
 from shared.grounding import box_of
 from shared.schema import FurniturePercept
 
@@ -30,18 +30,22 @@ FAILED_NEAR_M = 0.5  # ... a spot it could not reach rules out those this near i
 class Approach:
     """Approach and face a furniture item (needs the behaviour's state)."""
 
-    def _top_view(self, f: FurniturePercept) -> TopView:
+    def _top_view(self, f: FurniturePercept, place: Point | None = None) -> TopView:
         boxes = [(box_of(g), g.height_m) for g in self.memory.furniture.values()]
-        view = TopView(box_of(f), f.height_m, self.r.sensor, list(self.world.walls), boxes)
+        walls = list(self.world.walls)
+        view = TopView(box_of(f), f.height_m, self.r.sensor, walls, boxes, focus=place)
         view.observe(*self.pose)
         self.top_view = view  # every tick's pose marks what it shows (``step``)
         return view
 
-    def _approach(self, f: FurniturePercept, until=None) -> Generator[Command, None, bool]:
-        """Go to the cheapest good spot to see the top from, and face it, or stop as soon
-        as ``until()`` (verified mode: the object is in view on it). False when no spot
-        shows any of it, or none can be reached."""
-        view = self._top_view(f)
+    def _approach(
+        self, f: FurniturePercept, until=None, place: Point | None = None
+    ) -> Generator[Command, None, bool]:
+        """Go to the cheapest good spot to see the top from (above all ``place``, the part
+        the description names), and face it, or stop as soon as ``until()`` (verified mode:
+        the object is in view on it). False when no spot shows any of it, or none can be
+        reached."""
+        view = self._top_view(f, place)
         spots = view.spots(self.grid.reachable_from(self.pose[:2]))
         if not spots:
             return False

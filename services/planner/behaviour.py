@@ -225,13 +225,14 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 # verified mode: the object was on no candidate; look on every other top
                 fid, reasons, note = other, ("the last place left that can hold it",), ""
                 self._set(Subtask.SEARCH_TARGET, "approach", f"{fid} (any top)")
+            place = g.places.get(fid) if order and g is not None else None
             in_view = None
             if self.mode == "verified":  # no need to go on once the object is in view on it
 
                 def in_view(fid=fid) -> bool:
                     return self._object_on(fid) and self.object in self.memory.in_view
 
-            ok = yield from self._approach(self.memory.furniture[fid], until=in_view)
+            ok = yield from self._approach(self.memory.furniture[fid], in_view, place)
             tried.add(fid)
             if not ok:
                 if self.mode == "verified":

@@ -140,15 +140,17 @@ class PlannerNode(Node):
             self._keep_early("rdt", chain)
             return []
         rt.behaviour = FetchBehaviour(
-            rt.world, chain, rt.mode, self._grounder(rt, chain.robot), rt.requested
+            rt.world, chain, rt.mode, self._grounder(rt, chain), rt.requested
         )
         if rt.pending is not None:
             pending, rt.pending = rt.pending, None
             return self.on_percepts(pending)
         return []
 
-    def _grounder(self, rt: RobotTrial, robot: str) -> GroundFn:
-        """Grounding asked of the reasoner's queryable (``local`` only when it fails)."""
+    def _grounder(self, rt: RobotTrial, chain: RdtChain) -> GroundFn:
+        """Grounding asked of the reasoner's queryable (``local`` only when it fails), with
+        the chain's place cues (where on its support the object lies)."""
+        robot = chain.robot
 
         def fn(target, nodes, furniture, entry, room_id, current, probes=None):
             q = GroundingQuery(
@@ -163,6 +165,7 @@ class PlannerNode(Node):
                 current=current,
                 probe_x_m=[] if probes is None else [float(v) for v in probes[:, 0]],
                 probe_y_m=[] if probes is None else [float(v) for v in probes[:, 1]],
+                place=chain.place,
             )
             try:
                 reply = self.ctx.query(robot, keys.GROUND, q, GroundingReply)

@@ -6,7 +6,10 @@ small object lying anywhere on a top has its middle at least :data:`PROBE_DZ_M` 
 a :class:`TopView` samples the top at that height and keeps which samples the robot has had
 in view. A spot is worth how many still-unseen samples it shows while facing the middle of
 what is unseen, judged with room to spare (:data:`MARGIN_RAD`, :data:`MARGIN_M`): the robot
-stops near a chosen spot, not exactly on it.
+stops near a chosen spot, not exactly on it. When the description says where on the top the
+object lies ("the left end", "near the pillows"), the samples of that part count
+:data:`FOCUS_WEIGHT` times, and the robot faces their middle: the one view of paper mode
+shows the part named, and verified mode looks there first.
 """
 
 from __future__ import annotations
@@ -37,12 +40,16 @@ NEAREST_M = 0.30
 """The nearest candidate to a top's edge (closer, the robot cannot stand in front of it)."""
 BATCH = 64
 """Candidate spots judged at once (bounds the arrays of one evaluation)."""
+FOCUS_WEIGHT = 10
+"""A sample of the part of the top the description names counts as this many others ..."""
+FOCUS_SHARE = 0.5
+"""... the samples within this share of the top's longer side of the part's point."""
 
 
 @dataclass(frozen=True, kw_only=True)
 class Spot:
     """A place to look from: stand at (x_m, y_m) facing yaw_rad; it shows ``shows`` samples
-    of the top not seen yet."""
+    of the top not seen yet (those of a part named counted :data:`FOCUS_WEIGHT` times)."""
 
     x_m: float
     y_m: float
@@ -60,6 +67,7 @@ class TopView:
         sensor: SensorSpec,
         walls: list[tuple[Point, Point]],
         boxes: list[tuple[Box, float]],
+        focus: Point | None = None,
     ) -> None:
         self.top, self.sensor, self.walls = top, sensor, walls
         self.others = [(b, h) for b, h in boxes if b != top]
@@ -71,6 +79,11 @@ class TopView:
             cx, cy, top.xmax - top.xmin, top.ymax - top.ymin, height_m + PROBE_DZ_M, SPACING_M
         )
         self.seen = np.zeros(len(self.points), bool)
+        self.weights = np.ones(len(self.points), np.int64)
+        if focus is not None:
+            near = np.hypot(self.points[:, 0] - focus[0], self.points[:, 1] - focus[1])
+            longer = max(top.xmax - top.xmin, top.ymax - top.ymin)
+            self.weights[near <= FOCUS_SHARE * longer] += FOCUS_WEIGHT - 1
 
     def shown(self, x: float, y: float, yaw: float) -> np.ndarray:
         """(n,) bool: the samples in view from pose (x, y, yaw)."""
@@ -100,8 +113,9 @@ class TopView:
     def aim(self, x: float, y: float, fresh: bool = False) -> float:
         """The heading from (x, y) toward the top's middle (with ``fresh``, the middle of
         what is not seen yet)."""
-        rest = self.points[~self.seen] if fresh and not self.seen.all() else self.points
-        mx, my = rest[:, 0].mean(), rest[:, 1].mean()
+        keep = ~self.seen if fresh and not self.seen.all() else np.ones(len(self.seen), bool)
+        rest, w = self.points[keep], self.weights[keep]
+        mx, my = np.average(rest[:, 0], weights=w), np.average(rest[:, 1], weights=w)
         return math.atan2(my - y, mx - x)
 
     def spot_at(self, x: float, y: float, fresh: bool = False) -> Spot:
@@ -111,7 +125,7 @@ class TopView:
         shown = self.shown(x, y, yaw)
         if fresh:
             shown &= ~self.seen
-        return Spot(x_m=x, y_m=y, yaw_rad=yaw, shows=int(np.count_nonzero(shown)))
+        return Spot(x_m=x, y_m=y, yaw_rad=yaw, shows=int(self.weights[shown].sum()))
 
     def spots(
         self, free: Callable[[float, float], bool] = lambda x, y: True, fresh: bool = False
@@ -134,7 +148,7 @@ class TopView:
             shown = self.sight.in_view_from(self.points, self.reach_m, np.array(batch, float))
             if fresh:
                 shown &= ~self.seen[None, :]
-            for (x, y, yaw), n in zip(batch, np.count_nonzero(shown, axis=1), strict=True):
+            for (x, y, yaw), n in zip(batch, shown.astype(np.int64) @ self.weights, strict=True):
                 if n:
                     out.append(Spot(x_m=x, y_m=y, yaw_rad=yaw, shows=int(n)))
         return out

@@ -11,10 +11,12 @@ stopped waiting.
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 
 import numpy as np
 
 from services.reasoner.grounding import ground
+from services.reasoner.places import candidate_places
 from services.reasoner.translator import Translation, Translator
 from shared import bounds, keys
 from shared.errors import UnknownId, WorldFileError
@@ -25,6 +27,7 @@ from shared.worlds import Worlds
 
 GROUND_DEADLINE_S = 3.0  # the planner waits 5 s for an answer
 MAX_NODES = 64  # RDT nodes one query may carry
+MAX_PLACE_CUES = 16  # ... and place cues
 
 
 class ReasonerNode(Node):
@@ -75,6 +78,10 @@ class ReasonerNode(Node):
             world.robot.sensor.height_m,
             deadline=time.monotonic() + GROUND_DEADLINE_S,
         )
+        if q.place:
+            ids = {c.id for c in g.ranked("intrinsic")}
+            view = q.current or q.entry
+            g = replace(g, places=candidate_places(q.place, ids, q.furniture, view, world, room.id))
         return to_reply(g, q.robot, q.trial, q.stamp_s)
 
     @staticmethod
@@ -82,6 +89,8 @@ class ReasonerNode(Node):
         """Every place and footprint of the query on the home's map (OutOfBounds if not)."""
         if len(q.nodes) > MAX_NODES:
             raise bounds.OutOfBounds("nodes", f"{len(q.nodes)} nodes (at most {MAX_NODES})")
+        if len(q.place) > MAX_PLACE_CUES:
+            raise bounds.OutOfBounds("place", f"{len(q.place)} cues (at most {MAX_PLACE_CUES})")
         for i, f in enumerate(q.furniture):
             bounds.check_footprint(
                 world, f.center_x_m, f.center_y_m, f.size_x_m, f.size_y_m, f"furniture[{i}]"
@@ -93,6 +102,7 @@ class ReasonerNode(Node):
             bounds.check_pose(world, x, y, f"probe[{i}]")
 
     def on_chunks(self, tree: ChunkTree) -> list[Out]:
+        """The chain, with the tree's place cues (where on its support the object is)."""
         if tree.status != Status.RUNNING:
             t = Translation(status=tree.status, message=tree.message, instruction_kind="")
         else:
@@ -100,4 +110,5 @@ class ReasonerNode(Node):
                 t = self.translator(tree.world).translate(tree.chunks, tree.text)
             except (UnknownId, WorldFileError) as exc:
                 t = Translation(status=Status.UNGROUNDED, message=str(exc), instruction_kind="")
-        return [(keys.RDT, t.chain(tree.robot, tree.trial, tree.stamp_s))]
+        chain = replace(t.chain(tree.robot, tree.trial, tree.stamp_s), place=tree.place)
+        return [(keys.RDT, chain)]

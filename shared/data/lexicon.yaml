@@ -166,6 +166,30 @@ words:
   # Parts of an item the object may be on: "on the left side of it", "on the far end of that".
   support_parts: [top, side, end, corner, edge, middle, left, right, far, near, back, front,
                   hand]
+  # Where on its support the object lies (services/parser/places.py): "the left end of it",
+  # "the end by the cooker", "the cooker end", "the end away from the fridge", "the end
+  # that's pushed against the wall", "up near the pillows". A part word, the words that say
+  # which part, and what a part can be nearest.
+  place_parts: [end, side, half, edge, corner]
+  place_left: [left, lefthand]
+  place_right: [right, righthand]
+  place_near: [near, nearest, nearer, closest, closer]
+  place_far: [far, farthest, furthest, farther, further]
+  place_front: [front, foot, bottom]  # an item's own front (a bed's foot)
+  place_back: [back, head, top, rear]  # ... and its back (a bed's head)
+  place_back_nouns: [pillows, pillow, headboard, head]  # "near the pillows", "at the head"
+  place_front_nouns: [foot]  # "at the foot of it"
+  place_toward: [by, near, nearest, nearer, closest, closer, next, beside, towards, toward,
+                 against, into, in, at, to, facing]
+  place_away: [away, opposite]  # "away from the fridge", "opposite the door"
+  place_relative: [that, which, thats]  # "the end that's pushed up against the wall"
+  place_relative_fill: [is, "'s", s, pushed, tucked, shoved, up, over, set, jammed, butted,
+                        sits, sitting, goes, right, hard, flush]
+  place_anchor_corner: [corner]
+  place_anchor_wall: [wall]
+  place_anchor_you: [you]  # "the end closest to you": the near end
+  # words of a place that belong to a room, not the item: "the far end of the room"
+  place_not_of: [room, house, flat, home, hall, hallway, passage, corridor, place]
   # A side phrase of only these words: "on your left", "to the right-hand side of you".
   bare_side_words: [on, to, your, the, left, right, hand, side, of, you]
   # after a room's name: the side or wall of the room the robot is in that faces that room

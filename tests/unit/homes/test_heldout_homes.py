@@ -41,7 +41,13 @@ def test_every_object_is_seen_from_several_reachable_places(path: Path):
 
 
 # each held-out set of generated homes: its folder, the seed it was drawn with, how many
-SEEDED = {"generated": (2, 6), "generated3": (3, 4), "generated4": (4, 4), "generated5": (5, 4)}
+SEEDED = {
+    "generated": (2, 6),
+    "generated3": (3, 4),
+    "generated4": (4, 4),
+    "generated5": (5, 4),
+    "generated6": (6, 4),
+}
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
 

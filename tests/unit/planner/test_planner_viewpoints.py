@@ -1,6 +1,7 @@
 """Where the robot can stand to see a furniture top, and stepping back to see one."""
 
 import math
+from pathlib import Path
 
 import pytest
 
@@ -108,3 +109,30 @@ def test_the_robot_walks_toward_a_landmark_it_has_to_look_for():
     dresser = WORLD.furniture_by_id("dresser").center_m
     nearest = min(math.hypot(o.x_m - dresser[0], o.y_m - dresser[1]) for o in trial.odometry)
     assert nearest < 2.5  # it went toward the dresser (the door is 4.9 m from it)
+
+
+BUNGALOW = load_world(Path(__file__).resolve().parents[3] / "scenarios" / "homes" / "bungalow.yaml")
+COUNTER = BUNGALOW.furniture_by_id("counter")  # 2.8 m long, along the kitchen's east wall
+
+
+def test_a_named_part_of_a_long_top_is_what_the_chosen_view_shows():
+    walls = list(BUNGALOW.walls)
+    boxes = [(f.box, f.height_m) for f in BUNGALOW.furniture]
+    south_end = (COUNTER.center_m[0], COUNTER.center_m[1] - 1.1)
+    view = TopView(COUNTER.box, COUNTER.height_m, BUNGALOW.robot.sensor, walls, boxes, south_end)
+    part = view.weights > 1
+    assert 0 < part.sum() < len(part)  # the south half of the top
+    best = max(view.spots(), key=lambda s: s.shows)
+    shown = view.shown(best.x_m, best.y_m, best.yaw_rad)[part].mean()
+    plain = TopView(COUNTER.box, COUNTER.height_m, BUNGALOW.robot.sensor, walls, boxes)
+    seen = max(plain.spots(), key=lambda s: s.shows)
+    assert shown >= 0.9 > plain.shown(seen.x_m, seen.y_m, seen.yaw_rad)[part].mean()
+    assert best.y_m < seen.y_m  # faced from the south end's side
+
+
+@pytest.mark.parametrize("mode", ["paper", "verified"])
+def test_the_end_of_a_worktop_said_is_the_end_looked_at(mode):
+    # the keys lie at the counter's south end, by the cooker; its north end is by the fridge
+    trial = run_local(BUNGALOW, "keys", "keys. kitchen worktop. the end by the cooker.", mode)
+    assert trial.success, trial.status
+    assert trial.target_furniture == "counter"

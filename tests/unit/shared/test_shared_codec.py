@@ -17,6 +17,7 @@ from shared.schema import (
     Odometry,
     Percepts,
     Phrase,
+    PlaceCue,
     SensorSnapshot,
     VelocityCommand,
 )
@@ -148,7 +149,11 @@ def _typed_tree() -> ChunkTree:
         Chunk(type="IRMRP", text="a few steps", start=26, end=37, norm="a few steps", phrase=step),
         Chunk(type="FURTP", text="on the table", start=38, end=50),  # no typed phrase
     ]
-    return ChunkTree(robot="r", trial="t", text="x", world="w", chunks=chunks)
+    place = [
+        PlaceCue(toward="left", phrase="the left end"),
+        PlaceCue(toward="", anchor="door", away=True),
+    ]
+    return ChunkTree(robot="r", trial="t", text="x", world="w", chunks=chunks, place=place)
 
 
 def test_typed_phrases_round_trip():
@@ -157,7 +162,8 @@ def test_typed_phrases_round_trip():
     assert back == tree
     assert back.chunks[0].phrase.ordinal == 2 and back.chunks[1].phrase.distance_m == 1.0
     assert back.chunks[1].phrase.ordinal is None and back.chunks[2].phrase is None
-    assert ChunkTree.SCHEMA == "fetch.ChunkTree/3"
+    assert back.place[1].anchor == "door" and back.place[1].away
+    assert ChunkTree.SCHEMA == "fetch.ChunkTree/4"
 
 
 @pytest.mark.parametrize(

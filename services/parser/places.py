@@ -1,0 +1,192 @@
+"""Where on its support the object lies: "the left-hand end", "the end by the cooker", "the
+cooker end", "the end away from the fridge", "the end that's pushed up against the wall",
+"the end of it, in the corner", "up near the pillows".
+
+Read once from the description's tokens, after the support is first named. A *part phrase*
+is a determiner (or a preposition), words saying which part (``place_left`` ...
+``place_back``, or a name: "the cooker end", "the door end") and a part word
+(``place_parts``), then perhaps "of it" or "of" the support, "as you face it", and an anchor
+("nearest the door", "closest to you", "away from the fridge", "that's tucked into the
+corner"). A part "of" anything else is not the support's ("the far end of the room", "the
+table at the end of the sofa"), a part of "your" is the robot's side, and a corner needs
+"of it" (a desk "in the corner" is where the desk stands). "not" before a cue turns it round
+("not the end by the door"). The cues choose where the robot looks on the item the
+reasoner grounds, never the item; ``services.reasoner.places`` puts them on its top.
+"""
+
+from __future__ import annotations
+
+from services.parser import vocabulary as V
+from services.parser.tokens import Tok
+from shared.schema import PlaceCue
+
+_F = V.LEX.family
+PARTS = _F("place_parts")
+TOWARD_WORDS = {
+    **dict.fromkeys(_F("place_left"), "left"),
+    **dict.fromkeys(_F("place_right"), "right"),
+    **dict.fromkeys(_F("place_near"), "near"),
+    **dict.fromkeys(_F("place_far"), "far"),
+    **dict.fromkeys(_F("place_front"), "front"),
+    **dict.fromkeys(_F("place_back"), "back"),
+}
+OPPOSITE = {"left": "right", "right": "left", "near": "far", "far": "near"}
+OPPOSITE |= {"front": "back", "back": "front"}
+BACK_NOUNS, FRONT_NOUNS = _F("place_back_nouns"), _F("place_front_nouns")
+TOWARD, AWAY = _F("place_toward"), _F("place_away")
+RELATIVE, RELATIVE_FILL = _F("place_relative"), _F("place_relative_fill")
+CORNER, WALL, YOU = _F("place_anchor_corner"), _F("place_anchor_wall"), _F("place_anchor_you")
+NOT_OF = _F("place_not_of")
+OPENERS = (V.DETERMINERS - {"your", "my", "our"}) | {"its"}
+LINKS = {"from", "to", "of", "the", "a", "an", "your"}
+FILL = {",", "over", "right", "down", "up", "just", "there"}
+WINDOW = 8  # words of an anchor phrase, at most ("that's pushed up against the wall")
+
+
+def read_places(toks: list[Tok], after: int, supports: frozenset[str]) -> list[PlaceCue]:
+    """The cues of ``toks`` from character ``after`` on (where the support is first named);
+    ``supports``: the names the support is called by."""
+    out: list[PlaceCue] = []
+    i = next((k for k, t in enumerate(toks) if t.start >= after), len(toks))
+    while i < len(toks):
+        cues, j = _part(toks, i, supports)
+        if not cues:
+            cues, j = _bed_end(toks, i, supports)
+        if cues and _negated(toks, i):
+            cues = [_turned(c) for c in cues]
+        out += cues
+        i = max(j, i + 1)
+    return out
+
+
+def _word(toks: list[Tok], i: int) -> str:
+    return toks[i].norm if 0 <= i < len(toks) else ""
+
+
+def _negated(toks: list[Tok], i: int) -> bool:
+    return any(_word(toks, k) in V.NEGATIONS for k in (i - 1, i - 2))
+
+
+def _turned(c: PlaceCue) -> PlaceCue:
+    if c.anchor:
+        return PlaceCue(toward="", anchor=c.anchor, away=not c.away, part=c.part, phrase=c.phrase)
+    return PlaceCue(toward=OPPOSITE[c.toward], part=c.part, phrase=c.phrase)
+
+
+def _name_at(toks: list[Tok], k: int) -> tuple[str, int]:
+    """(anchor, words) of a name at ``k``: a furniture item or room the home has, a door,
+    a corner, a wall, or "you"; ("", 0) for none."""
+    t = toks[k] if 0 <= k < len(toks) else None
+    if t is None:
+        return "", 0
+    if t.mention and t.mention[0] in ("furniture", "room"):
+        return t.mention[1], max(t.mention_len, 1)
+    for words, anchor in ((V.DOORS, "door"), (CORNER, "corner"), (WALL, "wall"), (YOU, "you")):
+        if t.norm in words:
+            return anchor, 1
+    return "", 0
+
+
+def _of_support(toks: list[Tok], k: int, supports: frozenset[str]) -> int:
+    """Words of an "of ..." after a part at ``k`` that keeps it the support's ("of it", "of
+    the desk"); 0 without one; -1 for a part of something else."""
+    if _word(toks, k) != "of":
+        return 0
+    j = k + 1
+    if _word(toks, j) in V.ANAPHORS:
+        return 2
+    j += _word(toks, j) in V.DETERMINERS
+    t = toks[j] if j < len(toks) else None
+    if t is not None and t.mention and t.mention[0] == "furniture" and t.mention[1] in supports:
+        return j - k + max(t.mention_len, 1)
+    return -1
+
+
+def _anchor(toks: list[Tok], k: int) -> tuple[str, bool, int]:
+    """(anchor, away, end) of an anchor phrase at ``k`` ("nearest the door", "away from the
+    fridge", "that's pushed up against the wall"); ("", False, k) for none."""
+    j, fills = k, 0
+    while _word(toks, j) in FILL and fills < 2:
+        j, fills = j + 1, fills + 1
+    if _word(toks, j) in RELATIVE:
+        j += 1
+        while _word(toks, j) in RELATIVE_FILL:
+            j += 1
+    w = _word(toks, j)
+    if w not in TOWARD and w not in AWAY and TOWARD_WORDS.get(w) not in ("near", "far"):
+        return "", False, k
+    away = w in AWAY or TOWARD_WORDS.get(w) == "far"
+    j += 1
+    while _word(toks, j) in LINKS:
+        j += 1
+    name, n = _name_at(toks, j)
+    if not name and _word(toks, j + 1) in V.DOORS:
+        name, n = "door", 2  # "the study door", "the back door"
+    if not name:
+        return "", False, k
+    return name, away, j + n
+
+
+def _part(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[PlaceCue], int]:
+    w = _word(toks, i)
+    if w in OPENERS:
+        k = i + 1
+    elif w in TOWARD_WORDS and _word(toks, i - 1) in TOWARD | V.ON_WORDS | {","}:
+        k = i  # "at left end of desk", ", right end of it"
+    else:
+        return [], i
+    towards: list[str] = []
+    before = ""
+    while k < len(toks) and k < i + 4:
+        w = _word(toks, k)
+        if w in TOWARD_WORDS:
+            towards.append(TOWARD_WORDS[w])
+            k += 1
+        elif w == "hand" and towards:
+            k += 1
+        else:
+            name, n = _name_at(toks, k)
+            if not name or name == "you" or _word(toks, k + n) not in PARTS:
+                break
+            before, k = name, k + n  # "the cooker end", "the door end"
+    part = _word(toks, k)
+    if part not in PARTS:
+        return [], i
+    k += 1
+    of = _of_support(toks, k, supports)
+    if of < 0 or _word(toks, k + 2) in NOT_OF or _word(toks, k + 1) in NOT_OF:
+        return [], k
+    if part == "corner" and not of:
+        return [], k  # the desk "in the corner": where the item stands
+    k += of
+    phrase_end = k
+    anchor, away, end = _anchor(toks, k)
+    if anchor and end - k <= WINDOW:
+        k = end
+    else:
+        anchor, away = before, False
+    said = " ".join(t.norm for t in toks[i:k] if not t.punct)
+    if anchor == "you":
+        towards, anchor = ["far" if away else "near"], ""
+    if anchor:
+        return [PlaceCue(toward="", anchor=anchor, away=away, part=part, phrase=said)], k
+    cues = [PlaceCue(toward=t, part=part, phrase=said) for t in dict.fromkeys(towards)]
+    return cues, (k if cues else phrase_end)
+
+
+def _bed_end(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[PlaceCue], int]:
+    """ "near the pillows", "at the head of it", "by the foot of the bed" (the support)."""
+    if _word(toks, i) not in TOWARD:
+        return [], i
+    k = i + 1
+    k += _word(toks, k) in V.DETERMINERS
+    w = _word(toks, k)
+    if w not in BACK_NOUNS and w not in FRONT_NOUNS:
+        return [], i
+    of = _of_support(toks, k + 1, supports)
+    if of < 0:
+        return [], k + 1
+    toward = "back" if w in BACK_NOUNS else "front"
+    end = k + 1 + of
+    said = " ".join(t.norm for t in toks[i:end] if not t.punct)
+    return [PlaceCue(toward=toward, part="end", phrase=said)], end

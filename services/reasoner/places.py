@@ -1,0 +1,133 @@
+"""Where on a candidate's top the object lies, from the parser's place cues
+(:class:`shared.schema.PlaceCue`): a point on the top for the planner to aim its view at.
+
+A cue picks one of the top's parts (:func:`_parts`): an *end* of a long item, a *side* as
+one faces its front, any edge for a *half* or an *edge*, or a *corner*. ``left`` and
+``right`` are as one faces the item's front, ``front`` and ``back`` its own (a bed's foot
+and head), ``near`` and ``far`` from where the robot is. An anchor takes the part nearest
+it (``away``: farthest): another item named so (the nearest one of that name), a door of
+the room, a room (the door to it), the room's corner nearest the item, or its walls. Each
+cue gives an offset from the top's middle; cues along different axes add up ("the head end,
+on the left side"), a later cue along the same axis replaces an earlier one. No cue the
+home can place: no point.
+"""
+
+from __future__ import annotations
+
+import math
+
+from shared.geometry import Box, Point
+from shared.grounding import box_of, matches
+from shared.schema import FurniturePercept, PlaceCue, Pose
+from shared.world import World
+
+SQUARISH = 1.3  # a top whose sides differ less than this has no ends, only sides
+INSET = 0.8  # a part's point lies this share of the way from the middle to the edge
+
+
+def candidate_places(
+    cues: list[PlaceCue],
+    ids: set[str],
+    furniture: list[FurniturePercept],
+    view: Pose,
+    world: World,
+    room_id: str,
+) -> dict[str, Point]:
+    """The point each candidate (of ``ids``) has for the cues, where they place one."""
+    out = {}
+    for f in furniture:
+        p = place_point(cues, f, furniture, view, world, room_id) if f.id in ids else None
+        if p is not None:
+            out[f.id] = p
+    return out
+
+
+def place_point(
+    cues: list[PlaceCue],
+    f: FurniturePercept,
+    furniture: list[FurniturePercept],
+    view: Pose,
+    world: World,
+    room_id: str,
+) -> Point | None:
+    """The point on ``f``'s top the cues say, seen from ``view``; None when none applies."""
+    box = box_of(f)
+    cx, cy = box.center
+    offsets: list[Point] = []
+    for cue in cues:
+        parts = _parts(box, cue, f.front_yaw_rad)
+        want = _wanted(cue, f, furniture, view, world, room_id, box)
+        if want is None or not parts:
+            continue
+        best = max(parts, key=want)
+        off = (best[0] - cx, best[1] - cy)
+        offsets = [o for o in offsets if abs(o[0] * off[0] + o[1] * off[1]) < 1e-9] + [off]
+    if not offsets:
+        return None
+    return (cx + INSET * sum(o[0] for o in offsets), cy + INSET * sum(o[1] for o in offsets))
+
+
+def _parts(box: Box, cue: PlaceCue, front_yaw_rad: float) -> list[Point]:
+    """The points of the top's parts a cue can mean: the four corners; the two ends of a
+    long item (of a squarish one, only a side the cue names as left, right, front or back:
+    "the end" of it, by the door, is not its own); the two sides as one faces its front (a
+    bed's long sides, a counter's ends); any of the four edges for a half or an edge."""
+    cx, cy = box.center
+    hx, hy = (box.xmax - box.xmin) / 2, (box.ymax - box.ymin) / 2
+    along_x = [(cx - hx, cy), (cx + hx, cy)]
+    along_y = [(cx, cy - hy), (cx, cy + hy)]
+    if cue.part == "corner":
+        return [(cx + sx * hx, cy + sy * hy) for sx in (-1, 1) for sy in (-1, 1)]
+    if cue.part == "end":
+        if max(hx, hy) >= SQUARISH * min(hx, hy):
+            return along_x if hx > hy else along_y
+        return along_x + along_y if cue.toward in ("left", "right", "front", "back") else []
+    if cue.part == "side":
+        front_along_x = abs(math.cos(front_yaw_rad)) >= abs(math.sin(front_yaw_rad))
+        return along_y if front_along_x else along_x
+    return along_x + along_y
+
+
+def _wanted(cue, f, furniture, view, world, room_id, box):
+    """How much a part point fits the cue (the largest fits best), or None."""
+    cx, cy = box.center
+    if cue.toward:
+        fx, fy = math.cos(f.front_yaw_rad), math.sin(f.front_yaw_rad)
+        vx, vy = cx - view.x_m, cy - view.y_m  # from the robot: far is along it
+        d = {
+            "front": (fx, fy),
+            "back": (-fx, -fy),
+            "left": (fy, -fx),  # facing the front: the item's right hand is one's left
+            "right": (-fy, fx),
+            "far": (vx, vy),
+            "near": (-vx, -vy),
+        }.get(cue.toward)
+        if d is None:
+            return None
+        sign = -1.0 if cue.away else 1.0
+        return lambda p: sign * ((p[0] - cx) * d[0] + (p[1] - cy) * d[1])
+    room = world.room(room_id)
+    if cue.anchor == "wall":
+        b = room.bounds
+        edge = lambda p: min(p[0] - b.xmin, b.xmax - p[0], p[1] - b.ymin, b.ymax - p[1])  # noqa: E731
+        return (lambda p: edge(p)) if cue.away else (lambda p: -edge(p))
+    anchors = _anchor_points(cue.anchor, f, furniture, world, room_id)
+    if not anchors:
+        return None
+    a = min(anchors, key=lambda q: math.hypot(q[0] - cx, q[1] - cy))
+    sign = 1.0 if cue.away else -1.0
+    return lambda p: sign * math.hypot(p[0] - a[0], p[1] - a[1])
+
+
+def _anchor_points(
+    anchor: str, f: FurniturePercept, furniture: list[FurniturePercept], world: World, room: str
+) -> list[Point]:
+    if anchor == "door":
+        return [d.center for d in world.doors_of(room)]
+    if anchor == "corner":
+        b = world.room(room).bounds
+        return [(x, y) for x in (b.xmin, b.xmax) for y in (b.ymin, b.ymax)]
+    if any(r.id == anchor for r in world.rooms):
+        door = world.door_between(room, anchor)
+        return [door.center] if door is not None else [world.room(anchor).bounds.center]
+    return [(g.center_x_m, g.center_y_m) for g in furniture if g.id != f.id and matches(g, anchor)]

@@ -1,0 +1,79 @@
+"""Where on its support the object lies, as the parser reads it: a part phrase after the
+support is named ("the left end", "the cooker end", "the end away from the fridge", "up near
+the pillows"), never a part of a room or of another item, nor the robot's own side."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from services.parser.chunker import chunk_text
+from services.parser.node import ParserNode
+from services.parser.vocabulary import Names
+from shared import keys
+from shared.schema import Instruction
+from shared.world import load_world
+from shared.worlds import Worlds
+
+# bungalow: a kitchen counter (worktop) with a fridge at one end and the cooker by the other;
+# a bed, two nightstands and a dresser in the bedroom
+BUNGALOW = load_world(Path(__file__).resolve().parents[3] / "scenarios" / "homes" / "bungalow.yaml")
+NAMES = Names.from_world(BUNGALOW)
+
+
+def cues(text: str) -> list[tuple[str, str, bool]]:
+    return [(c.toward, c.anchor, c.away) for c in chunk_text(text, NAMES).place]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("the keys are on the counter at the left-hand end", [("left", "", False)]),
+        ("keys on the worktop, right end of it", [("right", "", False)]),
+        ("the keys are on the counter, at the far end of it", [("far", "", False)]),
+        ("the keys are on the counter, the end closest to you", [("near", "", False)]),
+        ("the book is on the bed, up near the top end", [("back", "", False)]),
+        ("the book is on the bed, near the pillows", [("back", "", False)]),
+        ("the book is on the bed, at the foot of it", [("front", "", False)]),
+        ("the keys are on the counter, down the cooker end", [("", "cooker", False)]),
+        ("the keys are on the worktop, the end by the fridge", [("", "fridge", False)]),
+        ("the keys are on the counter, the end away from the fridge", [("", "fridge", True)]),
+        ("the keys are on the counter, the end furthest from the door", [("", "door", True)]),
+        ("the keys are on the counter at the end nearest the back door", [("", "door", False)]),
+        (
+            "the keys are on the counter, on the end that's pushed against the wall",
+            [("", "wall", False)],
+        ),
+        ("the mug is on the desk, at the end of it, over in the corner", [("", "corner", False)]),
+        ("the keys are on the counter, not the end by the fridge", [("", "fridge", True)]),
+        ("the book is on the bed, not the left side, the right side", [("right", "", False)] * 2),
+    ],
+)
+def test_a_part_of_the_support_is_read_as_a_cue(text, expected):
+    assert cues(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the keys are on the counter",  # no part named
+        "the glasses are on the nightstand on the left side of the bed",  # a part of another item
+        "the keys are on the counter at the far end of the kitchen",  # a part of a room
+        "the keys are on the counter at the far end of the room",
+        "the mug is on the desk in the far corner",  # where the desk stands
+        "the keys are on the counter on your left side",  # the robot's side
+        "at the far end, the keys are on the counter",  # said before the support
+    ],
+)
+def test_no_cue_where_the_part_is_not_the_supports(text):
+    assert cues(text) == []
+
+
+def test_the_cues_reach_the_chain_through_the_parser_node():
+    node = ParserNode(Worlds.of(BUNGALOW), default_scenario="keys")
+    out = node.on_instruction(
+        Instruction(robot="r", trial="t1", text="the keys are on the worktop, the cooker end")
+    )
+    tree = dict(out)[keys.CHUNKS]
+    assert [c.anchor for c in tree.place] == ["cooker"]
