@@ -8,13 +8,15 @@ Mixed into :class:`services.planner.behaviour.FetchBehaviour`.
 from __future__ import annotations
 
 import math
-from collections.abc import Generator
+from collections.abc import Callable, Generator
+
+import numpy as np
 
 from services.planner.motions import NO_PROGRESS_TICKS
 from services.planner.viewpoints import Spot, TopView
 from shared.geometry import Point, wrap_angle
 from shared.grounding import box_of
-from shared.schema import FurniturePercept
+from shared.schema import FurniturePercept, ObjectPercept
 
 Command = tuple[float, float]
 TURN_COST_M = 0.4  # choosing a viewpoint: a radian of turning costs as much as 0.4 m
@@ -139,7 +141,34 @@ class Approach:
         cx, cy = view.top.center
         if abs(wrap_angle(math.atan2(cy - y, cx - x) - yaw)) > BACK_OFF_RAD:
             return False
-        if view.spot_at(x, y).shows >= enough:
+        detail = "stepping back to bring the top into view"
+        return (
+            yield from self._step_back(lambda px, py: view.spot_at(px, py).shows >= enough, detail)
+        )
+
+    def _bring_into_view(self, o: ObjectPercept) -> Generator[Command, None, bool]:
+        """Facing an object seen before that is out of view now (too close: below the
+        cone): step back until the sensor model shows it."""
+        if self.top_view is None:
+            return False
+        point = np.array([[o.x_m, o.y_m, o.z_m]], float)
+        sight, reach = self.top_view.sight, self.top_view.reach_m
+        yaw = self.pose[2]
+        detail = f"stepping back to bring the {o.name} into view"
+        return (
+            yield from self._step_back(
+                lambda px, py: bool(sight.in_view(point, reach, px, py, yaw)[0]), detail
+            )
+        )
+
+    def _step_back(
+        self, shows: Callable[[float, float], bool], detail: str
+    ) -> Generator[Command, None, bool]:
+        """Step straight back (at most ``BACK_OFF_M``) to the first place where ``shows``;
+        True when already there, False without moving when no place backing up reaches
+        does."""
+        x, y, yaw = self.pose
+        if shows(x, y):
             return True  # already in view: only the facing is left
         goal = None
         for k in range(1, int(BACK_OFF_M / 0.05) + 1):
@@ -147,12 +176,12 @@ class Approach:
             p = (x - d * math.cos(yaw), y - d * math.sin(yaw))
             if not self.grid.free(*p) or not self.grid.segment_free((x, y), p):
                 return False
-            if view.spot_at(*p).shows >= enough:
+            if shows(*p):
                 goal = p
                 break
         if goal is None:
             return False
-        self._set(behaviour="back_off", detail="stepping back to bring the top into view")
+        self._set(behaviour="back_off", detail=detail)
         want = math.hypot(goal[0] - x, goal[1] - y)
         for _ in range(NO_PROGRESS_TICKS):  # bounded: a bump not on the map stops it
             if math.hypot(self.pose[0] - x, self.pose[1] - y) >= want:

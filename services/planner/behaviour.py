@@ -209,6 +209,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             if cut:
                 self._set(behaviour="shortcut", detail="the route's goal is already in sight")
         tried: set[str] = set()
+        explored = False
         while True:
             self._set(Subtask.FOLLOW_DESCRIPTION if not tried else Subtask.SEARCH_TARGET)
             g = yield from self._find(room, target, entry, current, tried)
@@ -220,6 +221,10 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 fid = best.id
             else:
                 other = self._other_top(room, tried) if self.mode == "verified" else None
+                if other is None and self.mode == "verified" and not explored:
+                    explored = True  # every top seen tried: look round the rest, once
+                    if (yield from self._explore(room)):
+                        continue
                 if other is None:
                     return self._not_found(g, room, target, tried)
                 # verified mode: the object was on no candidate; look on every other top
@@ -250,6 +255,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 if self.object not in self.memory.in_view:  # seen on the way: turn to it
                     o = self.memory.objects[self.object]
                     yield from self._face(math.atan2(o.y_m - self.pose[1], o.x_m - self.pose[0]))
+                    yield from self._bring_into_view(o)
                 return Outcome(
                     Status.ARRIVED, f"{self.object} confirmed on {fid}; {why}", room.id, fid
                 )

@@ -102,3 +102,36 @@ class Search:
         g = self._grounded(room, target, entry, current)
         left = [c for c in g.ranked("intrinsic") if c.id not in tried]
         return g if left else None
+
+    def _explore(self, room: Room, until=None) -> Generator[Command, None, bool]:
+        """Verified mode, every candidate and every top seen tried in vain: look at what of
+        the room is still unseen, promising or not, as a person looks round the whole room
+        before saying it is not there (a side table behind an armchair). True when it
+        showed furniture not known before; ``until()`` stops it early."""
+        assert self.coverage is not None
+        known, failed = set(self.memory.furniture), []
+        for _ in range(MAX_LOOKOUTS):
+            if set(self.memory.furniture) - known or (until is not None and until()):
+                break
+            weight = (~self.coverage.seen).astype(float)
+            if not weight.any():
+                break
+            heading, gain = self.coverage.best_heading(*self.pose[:2], weight)
+            if gain >= MIN_GAIN:
+                self._set(behaviour="scan", detail="looking round the rest of the room")
+                yield from self._sweep(heading, room, until=until)
+            spot = self.coverage.best_lookout(
+                *self.pose[:2],
+                lambda x, y: (
+                    self.grid.free(x, y)
+                    and not any(math.hypot(x - fx, y - fy) < 0.5 for fx, fy in failed)
+                ),
+                weight,
+            )
+            if spot is None or set(self.memory.furniture) - known:
+                break
+            self._set(behaviour="look_out", detail=f"to ({spot[0]:.1f}, {spot[1]:.1f})")
+            ok = yield from self._goto(spot, tolerance_m=0.3, until=until)
+            if not ok:
+                failed.append(spot)
+        return bool(set(self.memory.furniture) - known)

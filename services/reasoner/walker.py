@@ -38,6 +38,7 @@ from shared.world import Door
 
 AHEAD_SLACK_M = 0.5  # a door this far behind the robot's shoulder still counts as ahead
 SIDE_MIN_M = 0.2  # a door this far to one side is on that side
+DOOR_AHEAD_SLACK_M = 0.15  # a walk meeting the wall this near a door's edge goes through it
 AHEAD_RAD = math.radians(60)  # "the door ahead": within this bearing
 END_GAP_M = 0.6  # "turn around" after walking along: this far before the far wall
 LONG_ASPECT = 1.5  # a room this many times longer than wide is walked along ("down the hall")
@@ -54,6 +55,7 @@ class _State:
     walked: bool = False  # walked along since the last turn or door
     at_end: bool = False  # walked to the far end of the room since then
     through: str = ""  # the last door walked through
+    turned: bool = False  # turned since the start or the last door (faces square to a wall)
     why: str = ""
 
 
@@ -108,13 +110,42 @@ def pick_door(
     return (min(ahead, key=lambda t: (t[1], t[0]))[2], "the door ahead") if ahead else (None, "")
 
 
+def _door_ahead(home: Home, s: _State, distance_m: float | None) -> Door | None:
+    """The door of the robot's room that a walk straight on from where it stands would go
+    through (the wall ahead of it has a door in its way, and no distance said stops the walk
+    short of it), or None."""
+    if not s.room:
+        return None
+    b = home.world.room(s.room).bounds
+    ux, uy = math.cos(s.yaw), math.sin(s.yaw)
+    exits = [
+        ((hi if u > 0 else lo) - v) / u
+        for v, u, lo, hi in ((s.x, ux, b.xmin, b.xmax), (s.y, uy, b.ymin, b.ymax))
+        if abs(u) > 0.5
+    ]
+    if not exits:
+        return None
+    t_wall = min(exits)  # how far ahead the walk meets the room's wall
+    if distance_m is not None and distance_m < t_wall:
+        return None
+    for door in home.world.doors_of(s.room):
+        along_x = door.axis == "x"  # the door is in a north-south wall (x = wall_m)
+        u, v, w = (ux, s.x, s.y + t_wall * uy) if along_x else (uy, s.y, s.x + t_wall * ux)
+        if abs(u) < 0.5 or abs((door.wall_m - v) / u - t_wall) > DOOR_AHEAD_SLACK_M:
+            continue
+        lo, hi = door.span_m
+        if lo - DOOR_AHEAD_SLACK_M <= w <= hi + DOOR_AHEAD_SLACK_M:
+            return door
+    return None
+
+
 def _go_through(home: Home, s: _State, door: Door, why: str) -> None:
     other = door.between[1] if door.between[0] == s.room else door.between[0]
     if s.room and s.room not in door.between:
         other = door.between[0]
     entry = home.world.entry_pose(other, door.id)
     s.x, s.y, s.yaw, s.room = entry.x_m, entry.y_m, entry.yaw_rad, other
-    s.walked, s.at_end, s.through, s.why = False, False, door.id, why
+    s.walked, s.at_end, s.through, s.why, s.turned = False, False, door.id, why, False
 
 
 def _to_far_end(home: Home, s: _State) -> None:
@@ -204,7 +235,7 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         if p.turn_around:
             if s.walked:
                 _to_far_end(home, s)
-            s.yaw, s.walked, s.at_end = _square(s.yaw + math.pi), False, False
+            s.yaw, s.walked, s.at_end, s.turned = _square(s.yaw + math.pi), False, False, True
         nxt = ordered[k + 1] if k + 1 < len(ordered) else None
         side = p.side
         if not side and p.door and not p.passing and nxt is not None and home.phrase(nxt).bare_side:
@@ -240,10 +271,14 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
                 _go_through(home, s, door, f"the turn in at {how} ({door.id}): '{c.text}'")
                 continue
             s.yaw = _square(s.yaw + (math.pi / 2 if side == "left" else -math.pi / 2))
-            s.walked, s.at_end = False, False
+            s.walked, s.at_end, s.turned = False, False, True
             if turn_first:
                 _walk(home, s, along, to_end)
             continue
         if p.forward and not s.through:
+            door = _door_ahead(home, s, p.distance_m) if s.turned else None
+            if door is not None:  # "turn to your right, keep walking forward": through it
+                _go_through(home, s, door, f"the door straight ahead ({door.id}): '{c.text}'")
+                continue
             s.walked = True
     return (s.room, s.why) if s.through else ("", "")

@@ -12,7 +12,9 @@ import pytest
 
 from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
-from services.reasoner.translator import Translator
+from services.reasoner.home import Home
+from services.reasoner.translator import Translator, preorder
+from services.reasoner.walker import walk_route
 from shared.world import World, load_world
 
 HOMES = Path(__file__).resolve().parents[3] / "scenarios" / "homes"
@@ -98,3 +100,26 @@ def test_a_room_gone_into_before_another_is_the_way():
     )
     assert _room(bungalow, routed) == "guest_room"
     assert _room(bungalow, "go into the bedroom, the pills are on the nightstand") == "bedroom"
+
+
+# home_1_11 (generated): the robot stands in the hallway with the study's door to its left
+# and the bedroom's to its right, in the walls it would face after turning
+HOME_1_11 = load_world(HOMES / "generated" / "home_1_11.yaml")
+
+
+@pytest.mark.parametrize(
+    ("text", "room"),
+    [
+        ("turn to your left. keep walking forward and it's on your right", "study"),
+        ("turn right, go straight ahead, then turn left and it's on the table", "bedroom"),
+    ],
+)
+def test_a_walk_straight_on_after_a_turn_goes_through_the_door_it_meets(text, room):
+    assert _room(HOME_1_11, text) == room
+
+
+def test_a_walk_that_meets_no_door_stays_in_the_room():
+    # turned round, the robot faces the hall's west end wall: no door in the way
+    text = "turn around and keep walking forward, it's on the table on your left"
+    seq = preorder(chunk_text(text, Names.from_world(HOME_1_11)).chunks)
+    assert walk_route(Home(HOME_1_11), seq) == ("", "")
