@@ -47,6 +47,7 @@ SEEDED = {
     "generated4": (4, 4),
     "generated5": (5, 4),
     "generated6": (6, 4),
+    "generated7": (7, 6),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
