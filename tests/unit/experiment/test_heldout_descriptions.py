@@ -31,6 +31,7 @@ HOMES = ":".join(
         "heldout/generated4",
         "heldout/generated5",
         "heldout/generated6",
+        "heldout/generated8",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -42,6 +43,7 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test4.jsonl", "paper"): (
         "held out, first run 50/84 (60%); a development set since, now 60/84"
     ),
+    ("homes/generated_test8.jsonl", "paper"): "held out, first run 64/84 (76%)",
 }
 
 

@@ -48,6 +48,7 @@ SEEDED = {
     "generated5": (5, 4),
     "generated6": (6, 4),
     "generated7": (7, 6),
+    "generated8": (8, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
