@@ -78,13 +78,18 @@ def _rooms(world: World, lex: Lexicon) -> tuple[dict[Name, str], tuple[str, ...]
     return out, tuple(sorted(missing, key=lambda n: (-len(n), n)))
 
 
-def _objects(world: World) -> dict[Name, str]:
+def _objects(world: World, lex: Lexicon) -> dict[Name, str]:
+    """Every object's names, then the lexicon's words of its kind ("tissues" for a tissue
+    box) that no other object of the home is called by."""
     out: dict[Name, str] = {}
     for s in world.scenarios:
         for n in (*s.target.names, s.target.object):
             out[_key(n)] = s.target.object
     for d in world.distractors:
         out.setdefault(_key(d.object), d.object)
+    for name, canon in list(out.items()):
+        for word in lex.objects.get(lex.object_kind(" ".join(name)), ()):
+            out.setdefault(_key(word), canon)
     return out
 
 
@@ -101,7 +106,7 @@ def home_names(world: World, lexicon: Lexicon | None = None) -> HomeNames:
     names = HomeNames(
         rooms=rooms,
         furniture=_furniture(world, lex),
-        objects=_objects(world),
+        objects=_objects(world, lex),
         missing_rooms=missing,
     )
     if len(_HOMES) > 16:

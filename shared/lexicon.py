@@ -67,6 +67,7 @@ class Lexicon:
     words: Mapping[str, frozenset[str]]  # family -> single words
     phrases: Mapping[str, tuple[Name, ...]]  # family -> multi-word phrases, in file order
     furniture: Mapping[str, tuple[str, ...]]  # kind -> names (the kind's own name first)
+    objects: Mapping[str, tuple[str, ...]]  # small object kind -> names
     rooms: Mapping[str, tuple[str, ...]]  # room kind -> names
     generic_furniture: tuple[str, ...]
     generic_objects: tuple[str, ...]
@@ -107,6 +108,10 @@ class Lexicon:
     def furniture_kind(self, name: str) -> str:
         """The kind a furniture name belongs to ("settee": couch), or ""."""
         return _kind_of(name.lower(), self.furniture)
+
+    def object_kind(self, name: str) -> str:
+        """The kind a small object's name belongs to ("tissues": tissue box), or ""."""
+        return _kind_of(name.lower(), self.objects)
 
     def room_kind(self, name: str) -> str:
         """The kind of room a name belongs to ("lounge": living room), or ""."""
@@ -302,6 +307,7 @@ def load_lexicon(path: str | Path = DEFAULT_LEXICON) -> Lexicon:
         words=fams,
         phrases=phrases,
         furniture=_kinds(r, "furniture"),
+        objects=_kinds(r, "objects"),
         rooms=_kinds(r, "rooms"),
         generic_furniture=tuple(r.strings("generic_furniture", data.get("generic_furniture"))),
         generic_objects=tuple(r.strings("generic_objects", data.get("generic_objects"))),

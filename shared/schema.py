@@ -112,8 +112,19 @@ class PlaceCue:
 
 
 @dataclass(frozen=True, kw_only=True)
+class TellingCue:
+    """A small object that tells the target item apart from others of its kind, as the
+    parser read it: "the table with the fruit bowl on it" (``negated`` False), "not the one
+    with the tissues on it", "the other one has a photo frame on it" (``negated`` True)."""
+
+    object: str  # the home's name of the object
+    negated: bool = False
+    phrase: str = ""  # the words read
+
+
+@dataclass(frozen=True, kw_only=True)
 class ChunkTree(Message):
-    SCHEMA: ClassVar[str] = "fetch.ChunkTree/4"
+    SCHEMA: ClassVar[str] = "fetch.ChunkTree/5"
 
     text: str
     world: str  # the trial's home (world id), whose names the chunks were read with
@@ -121,6 +132,7 @@ class ChunkTree(Message):
     status: str = Status.RUNNING  # RUNNING when chunks were found, else UNPARSEABLE
     message: str = ""
     place: list[PlaceCue] = field(default_factory=list)  # where on its support the object is
+    telling: list[TellingCue] = field(default_factory=list)  # what lies on the item, or not
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -154,7 +166,7 @@ class RdtNode:
 
 @dataclass(frozen=True, kw_only=True)
 class RdtChain(Message):
-    SCHEMA: ClassVar[str] = "fetch.RdtChain/3"
+    SCHEMA: ClassVar[str] = "fetch.RdtChain/4"
 
     status: str
     message: str
@@ -166,6 +178,7 @@ class RdtChain(Message):
     sources: list[str] = field(default_factory=list)  # phrases the result came from
     notes: list[str] = field(default_factory=list)  # phrases read loosely or ignored, and why
     place: list[PlaceCue] = field(default_factory=list)  # where on its support the object is
+    telling: list[TellingCue] = field(default_factory=list)  # what lies on the item, or not
 
 
 # --- motion -----------------------------------------------------------------------------
@@ -262,7 +275,7 @@ class GroundingQuery(Message):
     """Planner -> reasoner (queryable ``fetch/<robot>/ground``): rank the candidates for
     ``target`` among ``furniture`` given the chain's nodes, seen from ``entry``."""
 
-    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/3"
+    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/4"
 
     world: str  # the trial's home (world id)
     target: str
@@ -274,6 +287,8 @@ class GroundingQuery(Message):
     probe_x_m: list[float] = field(default_factory=list)  # places to rate (potential)
     probe_y_m: list[float] = field(default_factory=list)
     place: list[PlaceCue] = field(default_factory=list)  # where on the target the object is
+    telling: list[TellingCue] = field(default_factory=list)  # what lies on the target, or not
+    objects: list[ObjectPercept] = field(default_factory=list)  # small objects seen so far
 
 
 @dataclass(frozen=True, kw_only=True)

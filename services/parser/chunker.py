@@ -37,8 +37,9 @@ from services.parser import vocabulary as V
 from services.parser.clauses import Clause, clauses
 from services.parser.phrases import Phrase, phrases
 from services.parser.places import read_places
+from services.parser.telling import read_telling
 from services.parser.tokens import Tok, clean, mark_mentions, tokenize
-from shared.schema import Chunk, Instruction, PlaceCue
+from shared.schema import Chunk, Instruction, PlaceCue, TellingCue
 
 __all__ = ["ChunkResult", "chunk_text", "tokenize"]
 
@@ -49,6 +50,7 @@ class ChunkResult:
     ok: bool
     message: str
     place: list[PlaceCue] = field(default_factory=list)  # where on its support the object is
+    telling: list[TellingCue] = field(default_factory=list)  # what lies on the item, or not
 
 
 def _is_motion(clause: list[Tok]) -> bool:
@@ -330,7 +332,9 @@ def chunk_text(text: str, names: V.Names) -> ChunkResult:
         if furtp is not None:
             supports = frozenset(c for k, c in furtp.mentions if k == "furniture")
             place = read_places(toks, furtp.start, supports)
-        return ChunkResult(chunks=chunks, ok=True, message=f"{len(labelled)} chunks", place=place)
+        telling = read_telling(toks)
+        message = f"{len(labelled)} chunks"
+        return ChunkResult(chunks=chunks, ok=True, message=message, place=place, telling=telling)
     except Exception as exc:  # the contract is: never raise on any input
         return ChunkResult(
             chunks=[], ok=False, message=f"chunker fault: {type(exc).__name__}: {exc}"

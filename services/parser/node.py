@@ -108,6 +108,7 @@ class ParserNode(Node):
                     status=Status.RUNNING if result.ok else Status.UNPARSEABLE,
                     message=result.message,
                     place=result.place,
+                    telling=result.telling,
                 ),
             ),
         ]

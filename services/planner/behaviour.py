@@ -48,11 +48,21 @@ from shared.world import Room, World
 Command = tuple[float, float]
 # (target, nodes, furniture, entry, room id, current pose, probe points) -> Grounding
 GroundFn = Callable[
-    [str, list[RdtNode], list[FurniturePercept], Pose, str, Pose | None, np.ndarray | None],
+    [
+        str,
+        list[RdtNode],
+        list[FurniturePercept],
+        Pose,
+        str,
+        Pose | None,
+        np.ndarray | None,
+        list[ObjectPercept],
+    ],
     Grounding,
 ]
 INFLATION_MARGIN_M = 0.1  # planned paths keep this much clearance beyond the robot's radius
 SHORTCUT = 0.3  # a route's goal seen with this score ends the moves early
+TOLD_OFF_SHARE = 0.2  # paper mode: an item whose score falls below this share is told off
 
 
 @dataclass
@@ -214,6 +224,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             self._set(Subtask.FOLLOW_DESCRIPTION if not tried else Subtask.SEARCH_TARGET)
             g = yield from self._find(room, target, entry, current, tried)
             order = [] if g is None else [c for c in self._order(g, room) if c.id not in tried]
+            chosen = order[0].score if order else 0.0
             if order:
                 best, reasons = order[0], order[0].reasons
                 note = " (reference frames disagree)" if g.ambiguous else ""
@@ -247,6 +258,8 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 )
             why = f"facing {fid}: " + "; ".join(reasons) + note
             if self.mode != "verified":
+                if self._told_apart(room, target, entry, current, fid, chosen):
+                    continue  # what lies on it, seen now, tells it is not the one
                 return Outcome(Status.ARRIVED, why, room.id, fid)
             if not self._object_on(fid):
                 item = self.memory.furniture[fid]
@@ -259,6 +272,17 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 return Outcome(
                     Status.ARRIVED, f"{self.object} confirmed on {fid}; {why}", room.id, fid
                 )
+
+    def _told_apart(self, room, target, entry, current, fid: str, score: float) -> bool:
+        """Paper mode, facing the chosen item: the description tells its item apart by what
+        lies on it ("not the one with the tissues on it"), and what the robot sees now drops
+        the item's score below ``TOLD_OFF_SHARE`` of what it was chosen with. The object
+        itself is never looked for."""
+        if not self.chain.telling:
+            return False
+        g = self._grounded(room, target, entry, current)
+        now = next((c.score for c in g.ranked("intrinsic") if c.id == fid), 0.0)
+        return now < TOLD_OFF_SHARE * score
 
     def _not_found(self, g: Grounding | None, room: Room, target: str, tried: set[str]) -> Outcome:
         if g is None or not tried:

@@ -152,7 +152,7 @@ class PlannerNode(Node):
         the chain's place cues (where on its support the object lies)."""
         robot = chain.robot
 
-        def fn(target, nodes, furniture, entry, room_id, current, probes=None):
+        def fn(target, nodes, furniture, entry, room_id, current, probes=None, objects=()):
             q = GroundingQuery(
                 robot=robot,
                 trial=rt.trial,
@@ -166,6 +166,8 @@ class PlannerNode(Node):
                 probe_x_m=[] if probes is None else [float(v) for v in probes[:, 0]],
                 probe_y_m=[] if probes is None else [float(v) for v in probes[:, 1]],
                 place=chain.place,
+                telling=chain.telling,
+                objects=list(objects),
             )
             try:
                 reply = self.ctx.query(robot, keys.GROUND, q, GroundingReply)

@@ -26,7 +26,7 @@ class Search:
     """Grounding and the search for the best candidate (needs the behaviour's state)."""
 
     def _grounded(self, room: Room, target: str, entry: Pose, current: Pose | None) -> Grounding:
-        key = (self.map_version, current)
+        key = (self.map_version, current, len(self.memory.objects))
         if self._grounding is None or self._grounding[0] != key:
             g = self.ground_fn(
                 target,
@@ -36,6 +36,7 @@ class Search:
                 room.id,
                 current,
                 self.coverage.pts if self.coverage is not None else None,
+                list(self.memory.objects.values()),
             )
             self._grounding = (key, g)
         return self._grounding[1]

@@ -31,10 +31,11 @@ from services.reasoner.relations import (
 )
 from services.reasoner.room_walls import shared_wall_degree
 from services.reasoner.sizes import size_degree
+from services.reasoner.telling import telling_degree
 from shared.errors import GroundingRefused
 from shared.geometry import Box
 from shared.grounding import FRAMES, UNNAMED_TARGET, Candidate, Grounding, matches
-from shared.schema import FurniturePercept, Pose, RdtNode
+from shared.schema import FurniturePercept, ObjectPercept, Pose, RdtNode, TellingCue
 
 
 def ground(
@@ -49,6 +50,8 @@ def ground(
     rooms: Mapping[str, Box] | None = None,
     sensor_height_m: float = math.inf,
     deadline: float | None = None,
+    telling: list[TellingCue] | None = None,
+    objects: list[ObjectPercept] | None = None,
 ) -> Grounding:
     """Rank candidates for ``target`` among ``furniture`` in both frames; with ``probes``
     (N x 2 points), also how promising each of those places is (:func:`potential`).
@@ -56,7 +59,9 @@ def ground(
     A support the words do not name (:data:`UNNAMED_TARGET`) is any item with a top the
     sensor, at ``sensor_height_m``, looks down on (not the top of a tall bookcase).
     ``deadline`` (``time.monotonic()`` seconds): past it, :class:`GroundingRefused` is
-    raised between candidates rather than a late answer given."""
+    raised between candidates rather than a late answer given. ``telling``: what the words
+    say lies on the target (or not), judged from the small ``objects`` seen
+    (:mod:`telling`)."""
     rooms = rooms or {}
     memory = {f.id: f for f in furniture}
     nodes = [n for n in nodes if n.reference != "NONE"]
@@ -113,6 +118,10 @@ def ground(
                 dist = math.hypot(c.center_x_m - current.x_m, c.center_y_m - current.y_m)
                 score *= (0.05 + 0.95 * deg) * math.exp(-dist / 4.0)
                 reasons.append(f"ahead after the last move: {deg:.2f}")
+            for cue in telling or ():
+                deg = telling_degree(c, cue, objects or [])
+                score *= 0.05 + 0.95 * deg
+                reasons.append(f"'{cue.phrase}': {deg:.2f}")
             if not named:
                 score *= 0.3
                 reasons.append(f"not a {target}")

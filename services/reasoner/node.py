@@ -27,7 +27,8 @@ from shared.worlds import Worlds
 
 GROUND_DEADLINE_S = 3.0  # the planner waits 5 s for an answer
 MAX_NODES = 64  # RDT nodes one query may carry
-MAX_PLACE_CUES = 16  # ... and place cues
+MAX_PLACE_CUES = 16  # ... and place cues, telling cues
+MAX_OBJECTS = 256  # ... and objects seen
 
 
 class ReasonerNode(Node):
@@ -77,6 +78,8 @@ class ReasonerNode(Node):
             {r.id: r.bounds for r in world.rooms},
             world.robot.sensor.height_m,
             deadline=time.monotonic() + GROUND_DEADLINE_S,
+            telling=q.telling,
+            objects=q.objects,
         )
         if q.place:
             ids = {c.id for c in g.ranked("intrinsic")}
@@ -91,6 +94,12 @@ class ReasonerNode(Node):
             raise bounds.OutOfBounds("nodes", f"{len(q.nodes)} nodes (at most {MAX_NODES})")
         if len(q.place) > MAX_PLACE_CUES:
             raise bounds.OutOfBounds("place", f"{len(q.place)} cues (at most {MAX_PLACE_CUES})")
+        if len(q.telling) > MAX_PLACE_CUES:
+            raise bounds.OutOfBounds("telling", f"{len(q.telling)} cues (at most {MAX_PLACE_CUES})")
+        if len(q.objects) > MAX_OBJECTS:
+            raise bounds.OutOfBounds("objects", f"{len(q.objects)} (at most {MAX_OBJECTS})")
+        for i, o in enumerate(q.objects):
+            bounds.check_pose(world, o.x_m, o.y_m, f"objects[{i}]")
         for i, f in enumerate(q.furniture):
             bounds.check_footprint(
                 world, f.center_x_m, f.center_y_m, f.size_x_m, f.size_y_m, f"furniture[{i}]"
@@ -110,5 +119,7 @@ class ReasonerNode(Node):
                 t = self.translator(tree.world).translate(tree.chunks, tree.text)
             except (UnknownId, WorldFileError) as exc:
                 t = Translation(status=Status.UNGROUNDED, message=str(exc), instruction_kind="")
-        chain = replace(t.chain(tree.robot, tree.trial, tree.stamp_s), place=tree.place)
+        chain = t.chain(tree.robot, tree.trial, tree.stamp_s)
+        telling = [c for c in tree.telling if c.object != chain.object]  # not the one fetched
+        chain = replace(chain, place=tree.place, telling=telling)
         return [(keys.RDT, chain)]

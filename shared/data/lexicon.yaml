@@ -54,6 +54,24 @@ generic_furniture: [table, furniture, surface, stand, shelf, cabinet, counter]
 # Words for the object itself ("you'll find the target"): never a name of a kind.
 generic_objects: [target, object, item]
 
+# --- small objects and the words people use for them -----------------------------------------
+# kind -> names, as for furniture: a name here reaches an object of the home (a scenario's
+# target or another object lying about) whose name belongs to the same kind. People tell two
+# items apart by what lies on them ("not the one with the tissues on it").
+objects:
+  tissue box: [tissue box, tissues, box of tissues, tissue, kleenex]
+  picture frame: [picture frame, photo frame, photo, photograph, photos, photo in a frame]
+  lamp: [lamp, table lamp, reading lamp, lampshade]
+  vase: [vase, flowers, vase of flowers]
+  bowl: [bowl]
+  fruit bowl: [fruit bowl, bowl of fruit]
+  candle: [candle, candles, candlestick]
+  plant: [plant, pot plant, potted plant, houseplant, house plant]
+  jewellery box: [jewellery box, jewelry box, jewel box, trinket box]
+  remote: [remote, remote control, clicker, zapper, tv remote]
+  pill box: [pill box, pillbox, pills, pill case, tablets]
+  glasses case: [glasses case, specs case, spectacle case]
+
 # --- rooms ----------------------------------------------------------------------------------
 # room kind -> names. A name reaches the home's room of that kind (the one room whose names
 # belong to the family; when several do, the one the family's first name names).
@@ -278,7 +296,12 @@ words:
   room_holding: [with, has, having]
   # "the little table with the fruit bowl on it": an object named after one of these tells
   # an item apart; it is not the object to fetch
-  telling_apart: [with, without]
+  telling_apart: [with, without, w]
+  # ... and what an item is said to have on it ("the other one has a photo frame on it",
+  # services/parser/telling.py); "without" and "the other one" tell the target is not it
+  telling_has: [has, got, holds]
+  telling_without: [without]
+  telling_other: [other]
   # Words that cannot stand between a determiner and a furniture name that restates it.
   not_adjective_extra: [one, ones, closer, nearer, further, farther]
   # A reference to an item by its sides: "at the back of the couch" is its own back.

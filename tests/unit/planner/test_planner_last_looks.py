@@ -33,3 +33,15 @@ def test_an_object_seen_too_close_is_brought_into_view():
     )
     trial = run_local(world, "remote", text, "verified", asked="remote")
     assert trial.success, trial.message
+
+
+BUNGALOW = load_world(Path(__file__).resolve().parents[3] / "scenarios" / "homes" / "bungalow.yaml")
+
+
+def test_paper_mode_told_off_an_item_by_what_lies_on_it_goes_on_to_the_other():
+    # the nightstand nearer the bedroom door holds the lamp; the glasses are on the other
+    said = "in the bedroom, the glasses are on the bedside table nearest the door"
+    trial = run_local(BUNGALOW, "glasses", said, "paper")
+    assert not trial.success and trial.target_furniture == "nightstand_south"
+    trial = run_local(BUNGALOW, "glasses", said + ", not the one with the lamp on it", "paper")
+    assert trial.success and trial.target_furniture == "nightstand_north"
