@@ -32,18 +32,21 @@ HOMES = ":".join(
         "heldout/generated5",
         "heldout/generated6",
         "heldout/generated8",
+        "heldout/generated9",
     )
 )
 WORLDS = Worlds(homes=HOMES)
 BAR = {"paper": 0.80, "verified": 0.90}
 SETS = sorted(p.relative_to(EXAMPLES).as_posix() for p in EXAMPLES.rglob("*.jsonl"))
 SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.md)
-    ("homes/homes_c.jsonl", "paper"): "held out, first run 29/48 (60%); now 35/48",
+    ("homes/homes_c.jsonl", "paper"): "held out, first run 29/48 (60%); now 36/48",
     ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 29/45",
     ("homes/generated_test4.jsonl", "paper"): (
         "held out, first run 50/84 (60%); a development set since, now 60/84"
     ),
-    ("homes/generated_test8.jsonl", "paper"): "held out, first run 64/84 (76%)",
+    ("homes/generated_test8.jsonl", "paper"): (
+        "held out, first run 64/84 (76%); a development set since, now 65/84"
+    ),
 }
 
 

@@ -49,6 +49,7 @@ SEEDED = {
     "generated6": (6, 4),
     "generated7": (7, 6),
     "generated8": (8, 4),
+    "generated9": (9, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
