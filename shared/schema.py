@@ -109,6 +109,9 @@ class PlaceCue:
     away: bool = False  # the part away from ``anchor`` (or opposite ``toward``)
     part: str = "end"  # the word for the part: end, side, half, edge or corner
     phrase: str = ""  # the words read
+    # the part is another item's, named so ("the little table at the end of the sofa, the end
+    # by the door"): it tells which candidate, the one nearest that part; "": the support's
+    item: str = ""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -124,7 +127,7 @@ class TellingCue:
 
 @dataclass(frozen=True, kw_only=True)
 class ChunkTree(Message):
-    SCHEMA: ClassVar[str] = "fetch.ChunkTree/5"
+    SCHEMA: ClassVar[str] = "fetch.ChunkTree/6"
 
     text: str
     world: str  # the trial's home (world id), whose names the chunks were read with
@@ -166,7 +169,7 @@ class RdtNode:
 
 @dataclass(frozen=True, kw_only=True)
 class RdtChain(Message):
-    SCHEMA: ClassVar[str] = "fetch.RdtChain/4"
+    SCHEMA: ClassVar[str] = "fetch.RdtChain/5"
 
     status: str
     message: str
@@ -275,7 +278,7 @@ class GroundingQuery(Message):
     """Planner -> reasoner (queryable ``fetch/<robot>/ground``): rank the candidates for
     ``target`` among ``furniture`` given the chain's nodes, seen from ``entry``."""
 
-    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/4"
+    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/5"
 
     world: str  # the trial's home (world id)
     target: str

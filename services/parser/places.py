@@ -1,20 +1,27 @@
 """Where on its support the object lies: "the left-hand end", "the end by the cooker", "the
 cooker end", "the end away from the fridge", "the end that's pushed up against the wall",
-"the end of it, in the corner", "up near the pillows".
+"the end of it, in the corner", "up near the pillows"; and the end of another item that
+tells which candidate is meant ("the little table at the end of the sofa, the end by the
+door": ``PlaceCue.item``).
 
 Read once from the description's tokens, after the support is first named. A *part phrase*
 is a determiner (or a preposition), words saying which part (``place_left`` ...
 ``place_back``, or a name: "the cooker end", "the door end") and a part word
 (``place_parts``), then perhaps "of it" or "of" the support, "as you face it", and an anchor
 ("nearest the door", "closest to you", "away from the fridge", "that's tucked into the
-corner"). A part "of" anything else is not the support's ("the far end of the room", "the
-table at the end of the sofa"), a part of "your" is the robot's side, and a corner needs
-"of it" (a desk "in the corner" is where the desk stands). "not" before a cue turns it round
-("not the end by the door"). The cues choose where the robot looks on the item the
-reasoner grounds, never the item; ``services.reasoner.places`` puts them on its top.
+corner"). An end "of" another item is that item's, and a bare "the end by the door" said
+after it goes on naming the same item's end; a part of anything else is not the support's
+("the far end of the room", "the nightstand on the left side of the bed"), a part of
+"your" is the robot's side, and a corner needs "of it" (a desk "in the corner" is where
+the desk stands). "not" before a cue turns it round
+("not the end by the door"). The support's cues choose where the robot looks on the item
+the reasoner grounds, never the item; ``services.reasoner.places`` puts them on its top,
+and turns another item's end into how near each candidate stands to it.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 from services.parser import vocabulary as V
 from services.parser.tokens import Tok
@@ -37,6 +44,7 @@ TOWARD, AWAY = _F("place_toward"), _F("place_away")
 RELATIVE, RELATIVE_FILL = _F("place_relative"), _F("place_relative_fill")
 CORNER, WALL, YOU = _F("place_anchor_corner"), _F("place_anchor_wall"), _F("place_anchor_you")
 NOT_OF = _F("place_not_of")
+PLACED_IN = _F("place_placed_in")
 OPENERS = (V.DETERMINERS - {"your", "my", "our"}) | {"its"}
 LINKS = {"from", "to", "of", "the", "a", "an", "your"}
 FILL = {",", "over", "right", "down", "up", "just", "there"}
@@ -48,13 +56,17 @@ def read_places(toks: list[Tok], after: int, supports: frozenset[str]) -> list[P
     ``supports``: the names the support is called by."""
     out: list[PlaceCue] = []
     i = next((k for k, t in enumerate(toks) if t.start >= after), len(toks))
+    item = ""  # the item whose end was named last ("at the end of the sofa")
     while i < len(toks):
-        cues, j = _part(toks, i, supports)
+        cues, j, bare = _part(toks, i, supports)
         if not cues:
             cues, j = _bed_end(toks, i, supports)
+        if cues and bare and item and cues[0].part == "end":
+            cues = [replace(c, item=item) for c in cues]  # "..., the end by the door"
         if cues and _negated(toks, i):
             cues = [_turned(c) for c in cues]
-        out += cues
+        item = cues[-1].item if cues else item
+        out += [c for c in cues if c.toward or c.anchor]
         i = max(j, i + 1)
     return out
 
@@ -69,8 +81,8 @@ def _negated(toks: list[Tok], i: int) -> bool:
 
 def _turned(c: PlaceCue) -> PlaceCue:
     if c.anchor:
-        return PlaceCue(toward="", anchor=c.anchor, away=not c.away, part=c.part, phrase=c.phrase)
-    return PlaceCue(toward=OPPOSITE[c.toward], part=c.part, phrase=c.phrase)
+        return replace(c, away=not c.away)
+    return replace(c, toward=OPPOSITE.get(c.toward, c.toward))
 
 
 def _name_at(toks: list[Tok], k: int) -> tuple[str, int]:
@@ -87,19 +99,21 @@ def _name_at(toks: list[Tok], k: int) -> tuple[str, int]:
     return "", 0
 
 
-def _of_support(toks: list[Tok], k: int, supports: frozenset[str]) -> int:
-    """Words of an "of ..." after a part at ``k`` that keeps it the support's ("of it", "of
-    the desk"); 0 without one; -1 for a part of something else."""
+def _of(toks: list[Tok], k: int, supports: frozenset[str]) -> tuple[int, str]:
+    """(words, item) of an "of ..." after a part at ``k``: (0, "") without one; the support's
+    ("of it", "of the desk"): (words, ""); another item's ("of the sofa"): (words, its
+    name); a part of something else (a room): (-1, "")."""
     if _word(toks, k) != "of":
-        return 0
+        return 0, ""
     j = k + 1
     if _word(toks, j) in V.ANAPHORS:
-        return 2
+        return 2, ""
     j += _word(toks, j) in V.DETERMINERS
     t = toks[j] if j < len(toks) else None
-    if t is not None and t.mention and t.mention[0] == "furniture" and t.mention[1] in supports:
-        return j - k + max(t.mention_len, 1)
-    return -1
+    if t is not None and t.mention and t.mention[0] == "furniture":
+        n = j - k + max(t.mention_len, 1)
+        return n, ("" if t.mention[1] in supports else t.mention[1])
+    return -1, ""
 
 
 def _anchor(toks: list[Tok], k: int) -> tuple[str, bool, int]:
@@ -120,6 +134,8 @@ def _anchor(toks: list[Tok], k: int) -> tuple[str, bool, int]:
     while _word(toks, j) in LINKS:
         j += 1
     name, n = _name_at(toks, j)
+    if name and w in PLACED_IN and toks[j].mention and toks[j].mention[0] == "room":
+        return "", False, k  # "the end of the settee in the lounge": where it stands
     if not name and _word(toks, j + 1) in V.DOORS:
         name, n = "door", 2  # "the study door", "the back door"
     if not name:
@@ -127,14 +143,15 @@ def _anchor(toks: list[Tok], k: int) -> tuple[str, bool, int]:
     return name, away, j + n
 
 
-def _part(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[PlaceCue], int]:
+def _part(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[PlaceCue], int, bool]:
+    """(cues, end, bare) of a part phrase at ``i``; ``bare``: it says no "of ..."."""
     w = _word(toks, i)
     if w in OPENERS:
         k = i + 1
-    elif w in TOWARD_WORDS and _word(toks, i - 1) in TOWARD | V.ON_WORDS | {","}:
-        k = i  # "at left end of desk", ", right end of it"
+    elif (w in TOWARD_WORDS or w in PARTS) and _word(toks, i - 1) in TOWARD | V.ON_WORDS | {","}:
+        k = i  # "at left end of desk", ", right end of it", "at end of sofa"
     else:
-        return [], i
+        return [], i, False
     towards: list[str] = []
     before = ""
     while k < len(toks) and k < i + 4:
@@ -151,13 +168,13 @@ def _part(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[Place
             before, k = name, k + n  # "the cooker end", "the door end"
     part = _word(toks, k)
     if part not in PARTS:
-        return [], i
+        return [], i, False
     k += 1
-    of = _of_support(toks, k, supports)
+    of, item = _of(toks, k, supports)
     if of < 0 or _word(toks, k + 2) in NOT_OF or _word(toks, k + 1) in NOT_OF:
-        return [], k
-    if part == "corner" and not of:
-        return [], k  # the desk "in the corner": where the item stands
+        return [], k, False
+    if (part == "corner" and not of) or (item and part != "end"):
+        return [], k, False  # the desk "in the corner": where it stands; "the side of the bed"
     k += of
     phrase_end = k
     anchor, away, end = _anchor(toks, k)
@@ -169,9 +186,12 @@ def _part(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[Place
     if anchor == "you":
         towards, anchor = ["far" if away else "near"], ""
     if anchor:
-        return [PlaceCue(toward="", anchor=anchor, away=away, part=part, phrase=said)], k
-    cues = [PlaceCue(toward=t, part=part, phrase=said) for t in dict.fromkeys(towards)]
-    return cues, (k if cues else phrase_end)
+        cue = PlaceCue(toward="", anchor=anchor, away=away, part=part, phrase=said, item=item)
+        return [cue], k, not of
+    cues = [PlaceCue(toward=t, part=part, phrase=said, item=item) for t in dict.fromkeys(towards)]
+    if item and not cues:  # "at the end of the sofa": which end, said next ("the end by ...")
+        cues = [PlaceCue(toward="", part=part, phrase=said, item=item)]
+    return cues, (k if cues else phrase_end), not of
 
 
 def _bed_end(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[PlaceCue], int]:
@@ -183,9 +203,9 @@ def _bed_end(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[Pl
     w = _word(toks, k)
     if w not in BACK_NOUNS and w not in FRONT_NOUNS:
         return [], i
-    of = _of_support(toks, k + 1, supports)
-    if of < 0:
-        return [], k + 1
+    of, item = _of(toks, k + 1, supports)
+    if of < 0 or item:
+        return [], k + 1  # "at the head of the bed" for a nightstand: a relation
     toward = "back" if w in BACK_NOUNS else "front"
     end = k + 1 + of
     said = " ".join(t.norm for t in toks[i:end] if not t.punct)

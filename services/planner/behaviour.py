@@ -30,7 +30,7 @@ from services.planner.search import Search
 from services.planner.viewpoints import TopView
 from shared.errors import GroundingRefused, QueryError, UnknownId
 from shared.geometry import pose_of
-from shared.grounding import Candidate, Grounding, box_of, candidate_order
+from shared.grounding import TIE_SHARE, Candidate, Grounding, box_of, candidate_order
 from shared.occupancy import world_grid
 from shared.schema import (
     FurniturePercept,
@@ -46,7 +46,8 @@ from shared.schema import (
 from shared.world import Room, World
 
 Command = tuple[float, float]
-# (target, nodes, furniture, entry, room id, current pose, probe points) -> Grounding
+# (target, nodes, furniture, entry, room id, current pose, probe points, objects seen)
+# -> Grounding
 GroundFn = Callable[
     [
         str,
@@ -225,6 +226,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             g = yield from self._find(room, target, entry, current, tried)
             order = [] if g is None else [c for c in self._order(g, room) if c.id not in tried]
             chosen = order[0].score if order else 0.0
+            seen_at_choice = (self.map_version, len(self.memory.objects))
             if order:
                 best, reasons = order[0], order[0].reasons
                 note = " (reference frames disagree)" if g.ambiguous else ""
@@ -258,8 +260,9 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 )
             why = f"facing {fid}: " + "; ".join(reasons) + note
             if self.mode != "verified":
-                if self._told_apart(room, target, entry, current, fid, chosen):
-                    continue  # what lies on it, seen now, tells it is not the one
+                seen_more = (self.map_version, len(self.memory.objects)) != seen_at_choice
+                if seen_more and self._outranked(room, target, entry, current, fid, chosen, tried):
+                    continue  # what it saw since, on the way or on it, puts another first
                 return Outcome(Status.ARRIVED, why, room.id, fid)
             if not self._object_on(fid):
                 item = self.memory.furniture[fid]
@@ -273,16 +276,22 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                     Status.ARRIVED, f"{self.object} confirmed on {fid}; {why}", room.id, fid
                 )
 
-    def _told_apart(self, room, target, entry, current, fid: str, score: float) -> bool:
-        """Paper mode, facing the chosen item: the description tells its item apart by what
-        lies on it ("not the one with the tissues on it"), and what the robot sees now drops
-        the item's score below ``TOLD_OFF_SHARE`` of what it was chosen with. The object
-        itself is never looked for."""
-        if not self.chain.telling:
-            return False
+    def _outranked(
+        self, room, target, entry, current, fid: str, score: float, tried: set[str]
+    ) -> bool:
+        """Paper mode, facing the chosen item: what the robot saw since it chose tells it
+        is not the one. Its score fell below ``TOLD_OFF_SHARE`` of what it was chosen with
+        (the description tells its item apart by what lies on it: "not the one with the
+        tissues on it"), or an item seen on the way fits the words clearly better (it
+        scores more than the chosen one over ``TIE_SHARE``). The object itself is never
+        looked for."""
         g = self._grounded(room, target, entry, current)
-        now = next((c.score for c in g.ranked("intrinsic") if c.id == fid), 0.0)
-        return now < TOLD_OFF_SHARE * score
+        ranked = g.ranked("intrinsic")
+        now = next((c.score for c in ranked if c.id == fid), 0.0)
+        if self.chain.telling and now < TOLD_OFF_SHARE * score:
+            return True
+        best = max((c.score for c in ranked if c.id not in tried), default=0.0)
+        return best * TIE_SHARE > now
 
     def _not_found(self, g: Grounding | None, room: Room, target: str, tried: set[str]) -> Outcome:
         if g is None or not tried:

@@ -149,7 +149,7 @@ class PlannerNode(Node):
 
     def _grounder(self, rt: RobotTrial, chain: RdtChain) -> GroundFn:
         """Grounding asked of the reasoner's queryable (``local`` only when it fails), with
-        the chain's place cues (where on its support the object lies)."""
+        the chain's place and telling cues and the small objects seen so far."""
         robot = chain.robot
 
         def fn(target, nodes, furniture, entry, room_id, current, probes=None, objects=()):

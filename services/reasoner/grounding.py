@@ -20,6 +20,7 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
+from services.reasoner.places import end_degree
 from services.reasoner.potential import potential
 from services.reasoner.relations import (
     FRAME_FREE,
@@ -52,6 +53,7 @@ def ground(
     deadline: float | None = None,
     telling: list[TellingCue] | None = None,
     objects: list[ObjectPercept] | None = None,
+    ends: list[tuple[str, tuple[float, float]]] | None = None,
 ) -> Grounding:
     """Rank candidates for ``target`` among ``furniture`` in both frames; with ``probes``
     (N x 2 points), also how promising each of those places is (:func:`potential`).
@@ -61,7 +63,9 @@ def ground(
     ``deadline`` (``time.monotonic()`` seconds): past it, :class:`GroundingRefused` is
     raised between candidates rather than a late answer given. ``telling``: what the words
     say lies on the target (or not), judged from the small ``objects`` seen
-    (:mod:`telling`)."""
+    (:mod:`telling`). ``ends``: another item's ends the words name ("at the end of the
+    sofa, the end by the door"): a candidate, and an unseen place, is rated by how near it
+    stands to one (:func:`places.end_degree`)."""
     rooms = rooms or {}
     memory = {f.id: f for f in furniture}
     nodes = [n for n in nodes if n.reference != "NONE"]
@@ -118,6 +122,10 @@ def ground(
                 dist = math.hypot(c.center_x_m - current.x_m, c.center_y_m - current.y_m)
                 score *= (0.05 + 0.95 * deg) * math.exp(-dist / 4.0)
                 reasons.append(f"ahead after the last move: {deg:.2f}")
+            if ends:
+                deg = float(end_degree(np.array([[c.center_x_m, c.center_y_m]]), ends)[0])
+                score *= 0.05 + 0.95 * deg
+                reasons.append(f"by the end of the {ends[0][0]} said: {deg:.2f}")
             for cue in telling or ():
                 deg = telling_degree(c, cue, objects or [])
                 score *= 0.05 + 0.95 * deg
@@ -140,6 +148,10 @@ def ground(
             )[0]
         )
         approx *= 1.0 if named else 0.3
+        if ends:
+            approx *= 0.05 + 0.95 * float(
+                end_degree(np.array([[c.center_x_m, c.center_y_m]]), ends)[0]
+            )
         for frame in FRAMES:
             scored[frame].append(
                 Candidate(
@@ -163,7 +175,10 @@ def ground(
     probe_scores = (
         []
         if probes is None or not len(probes)
-        else potential(target, nodes, furniture, entry, room, current, probes, rooms).tolist()
+        else (
+            potential(target, nodes, furniture, entry, room, current, probes, rooms)
+            * (0.05 + 0.95 * end_degree(np.asarray(probes, float), ends or []))
+        ).tolist()
     )
     return Grounding(
         by_frame=scored,

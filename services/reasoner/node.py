@@ -16,7 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from services.reasoner.grounding import ground
-from services.reasoner.places import candidate_places
+from services.reasoner.places import candidate_places, named_ends
 from services.reasoner.translator import Translation, Translator
 from shared import bounds, keys
 from shared.errors import UnknownId, WorldFileError
@@ -27,7 +27,7 @@ from shared.worlds import Worlds
 
 GROUND_DEADLINE_S = 3.0  # the planner waits 5 s for an answer
 MAX_NODES = 64  # RDT nodes one query may carry
-MAX_PLACE_CUES = 16  # ... and place cues, telling cues
+MAX_PLACE_CUES = 16  # ... and place cues, and telling cues
 MAX_OBJECTS = 256  # ... and objects seen
 
 
@@ -66,6 +66,10 @@ class ReasonerNode(Node):
             )
         self._check_bounds(world, q)
         probes = np.column_stack([q.probe_x_m, q.probe_y_m]) if q.probe_x_m else None
+        view = q.current or q.entry
+        support = [c for c in q.place if not c.item]  # where on the target the object is
+        ends = [c for c in q.place if c.item]  # another item's end, telling which target
+        named = named_ends(ends, q.furniture, view, world, room.id) if ends else None
         g = ground(
             q.target,
             q.nodes,
@@ -80,11 +84,11 @@ class ReasonerNode(Node):
             deadline=time.monotonic() + GROUND_DEADLINE_S,
             telling=q.telling,
             objects=q.objects,
+            ends=named,
         )
-        if q.place:
+        if support:
             ids = {c.id for c in g.ranked("intrinsic")}
-            view = q.current or q.entry
-            g = replace(g, places=candidate_places(q.place, ids, q.furniture, view, world, room.id))
+            g = replace(g, places=candidate_places(support, ids, q.furniture, view, world, room.id))
         return to_reply(g, q.robot, q.trial, q.stamp_s)
 
     @staticmethod
@@ -111,7 +115,8 @@ class ReasonerNode(Node):
             bounds.check_pose(world, x, y, f"probe[{i}]")
 
     def on_chunks(self, tree: ChunkTree) -> list[Out]:
-        """The chain, with the tree's place cues (where on its support the object is)."""
+        """The chain, with the tree's place cues (where on its support the object is) and its
+        telling cues (what lies on the item, or not), the object fetched not among them."""
         if tree.status != Status.RUNNING:
             t = Translation(status=tree.status, message=tree.message, instruction_kind="")
         else:

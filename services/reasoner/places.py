@@ -9,12 +9,16 @@ it (``away``: farthest): another item named so (the nearest one of that name), a
 the room, a room (the door to it), the room's corner nearest the item, or its walls. Each
 cue gives an offset from the top's middle; cues along different axes add up ("the head end,
 on the left side"), a later cue along the same axis replaces an earlier one. No cue the
-home can place: no point.
+home can place: no point. A cue naming another item's end (``PlaceCue.item``) tells which
+candidate is meant instead: the one nearest that end (:func:`named_ends`, :func:`end_degree`).
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
+
+import numpy as np
 
 from shared.geometry import Box, Point
 from shared.grounding import box_of, matches
@@ -23,6 +27,7 @@ from shared.world import World
 
 SQUARISH = 1.3  # a top whose sides differ less than this has no ends, only sides
 INSET = 0.8  # a part's point lies this share of the way from the middle to the edge
+REFERENCE_SCALE_M = 0.75  # a candidate this far from another item's end named scores half
 
 
 def candidate_places(
@@ -40,6 +45,38 @@ def candidate_places(
         if p is not None:
             out[f.id] = p
     return out
+
+
+def named_ends(
+    cues: list[PlaceCue],
+    furniture: list[FurniturePercept],
+    view: Pose,
+    world: World,
+    room_id: str,
+) -> list[tuple[str, Point]]:
+    """(name, point) of each end of another item the cues name ("the little table at the
+    end of the sofa, the end by the door"): one per item of that name seen."""
+    by_item: dict[str, list[PlaceCue]] = {}
+    for c in cues:
+        if c.item:
+            by_item.setdefault(c.item, []).append(replace(c, item=""))
+    out = []
+    for name, its in by_item.items():
+        for g in furniture:
+            p = place_point(its, g, furniture, view, world, room_id) if matches(g, name) else None
+            if p is not None:
+                out.append((name, p))
+    return out
+
+
+def end_degree(points: np.ndarray, ends: list[tuple[str, Point]]) -> np.ndarray:
+    """(n,) how near each of the points (n x 2) stands to the nearest end named: 1 at it,
+    1/2 at ``REFERENCE_SCALE_M`` from it; 1 everywhere without an end."""
+    if not ends:
+        return np.ones(len(points))
+    e = np.array([p for _, p in ends], float)
+    d = np.hypot(points[:, None, 0] - e[None, :, 0], points[:, None, 1] - e[None, :, 1]).min(axis=1)
+    return 1.0 / (1.0 + (d / REFERENCE_SCALE_M) ** 2)
 
 
 def place_point(

@@ -208,6 +208,8 @@ words:
   place_anchor_you: [you]  # "the end closest to you": the near end
   # words of a place that belong to a room, not the item: "the far end of the room"
   place_not_of: [room, house, flat, home, hall, hallway, passage, corridor, place]
+  # before a room's name, where an item stands, not which end of it: "in the lounge"
+  place_placed_in: [in, into, at]
   # A side phrase of only these words: "on your left", "to the right-hand side of you".
   bare_side_words: [on, to, your, the, left, right, hand, side, of, you]
   # after a room's name: the side or wall of the room the robot is in that faces that room

@@ -77,3 +77,22 @@ def test_the_cues_reach_the_chain_through_the_parser_node():
     )
     tree = dict(out)[keys.CHUNKS]
     assert [c.anchor for c in tree.place] == ["cooker"]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # an end of another item, and a bare end said next goes on naming it
+        ("the remote is on the side table at the end of the sofa nearest the kitchen",
+         [("", "kitchen", False, "sofa")]),
+        ("the remote is on the little table at the end of the couch, the end by the door",
+         [("", "door", False, "couch")]),
+        ("it's on the side table at the end of the couch, not the end by the bookcase",
+         [("", "bookcase", True, "couch")]),
+        # where the couch stands is not which end: "in the lounge"
+        ("it's on the side table at the end of the couch in the lounge", []),
+    ],
+)  # fmt: skip
+def test_an_end_of_another_item_is_read_as_that_items(text, expected):
+    got = [(c.toward, c.anchor, c.away, c.item) for c in chunk_text(text, NAMES).place]
+    assert got == expected

@@ -7,9 +7,12 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from services.reasoner.places import candidate_places, place_point
+from services.reasoner.grounding import ground
+from services.reasoner.places import candidate_places, named_ends, place_point
+from shared.geometry import Box
 from shared.schema import PlaceCue, Pose
 from shared.world import load_world
 from tests.factories import furniture
@@ -116,3 +119,21 @@ def test_no_point_without_a_cue_the_home_can_place():
     assert point([], COUNTER) is None
     places = candidate_places([cue("left")], {"counter"}, ITEMS, IN_KITCHEN, BUNGALOW, "kitchen")
     assert set(places) == {"counter"}
+
+
+def test_the_end_of_another_item_tells_which_candidate():
+    # a couch facing north with a side table at each end; "the table at the left end of the
+    # couch as you face it" is the east one (one faces the couch looking south)
+    couch = furniture("couch", id="couch", x_m=3.0, y_m=1.0, size_x_m=2.0, size_y_m=0.9,
+                      front_yaw_rad=math.pi / 2)  # fmt: skip
+    west = furniture("side table", id="west", x_m=1.7, y_m=1.0, size_x_m=0.5, size_y_m=0.5)
+    east = furniture("side table", id="east", x_m=4.3, y_m=1.0, size_x_m=0.5, size_y_m=0.5)
+    items, view = [couch, west, east], Pose(x_m=3.0, y_m=3.5, yaw_rad=-math.pi / 2)
+    ends = named_ends([PlaceCue(toward="left", item="couch")], items, view, BUNGALOW, "living_room")
+    assert len(ends) == 1 and ends[0][1][0] > 3.5
+    g = ground("side table", [], items, view, Box(0.0, 0.0, 6.0, 4.0), ends=ends)
+    assert [c.id for c in g.ranked("intrinsic")] == ["east", "west"]
+    # an unseen place by that end promises more than one by the other
+    probes = np.array([[4.4, 1.0], [1.6, 1.0]])
+    low = ground("side table", [], [couch], view, Box(0.0, 0.0, 6.0, 4.0), probes=probes, ends=ends)
+    assert low.probe_scores[0] > 2 * low.probe_scores[1]

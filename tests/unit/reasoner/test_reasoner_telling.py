@@ -1,13 +1,20 @@
 """Items told apart by what lies on them: an object seen on an item makes it the one "with"
-the object, and not the one a negated cue names; an object never seen tells nothing."""
+the object, and not the one a negated cue names; an object never seen tells nothing. A
+query carrying more cues than the reasoner takes, or an object off the home's map, is
+refused."""
 
 from __future__ import annotations
 
+import pytest
+
 from services.reasoner.grounding import ground
+from services.reasoner.node import MAX_PLACE_CUES, ReasonerNode
 from services.reasoner.telling import telling_degree
+from shared.errors import OutOfBounds
 from shared.geometry import Box
-from shared.schema import ObjectPercept, Pose, TellingCue
-from tests.factories import furniture
+from shared.schema import ObjectPercept, PlaceCue, Pose, TellingCue
+from shared.worlds import Worlds
+from tests.factories import furniture, grounding_query
 
 WEST = furniture("side table", id="west", x_m=1.0, y_m=2.0, size_x_m=0.5, size_y_m=0.5)
 EAST = furniture("side table", id="east", x_m=4.0, y_m=2.0, size_x_m=0.5, size_y_m=0.5)
@@ -35,3 +42,15 @@ def test_not_the_one_with_the_lamp_is_the_other_one():
         g = ground("side table", [], [WEST, EAST], ENTRY, ROOM, telling=cue, objects=[lamp])
         assert g.ranked("intrinsic")[0].id == best
         assert g.ranked("intrinsic")[1].score < 0.1 * g.ranked("intrinsic")[0].score
+
+
+def test_a_query_with_too_many_cues_or_an_object_off_the_map_is_refused():
+    node = ReasonerNode(Worlds())
+    many = [TellingCue(object="lamp")] * (MAX_PLACE_CUES + 1)
+    with pytest.raises(OutOfBounds, match="telling"):
+        node.answer_ground(grounding_query(telling=many))
+    with pytest.raises(OutOfBounds, match="place"):
+        node.answer_ground(grounding_query(place=[PlaceCue(toward="left")] * (MAX_PLACE_CUES + 1)))
+    with pytest.raises(OutOfBounds, match="objects"):
+        node.answer_ground(grounding_query(objects=[lamp_at(500.0, 2.0)]))
+    assert node.answer_ground(grounding_query(objects=[lamp_at(1.0, 2.0)])).status == "ok"
