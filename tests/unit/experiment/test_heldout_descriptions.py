@@ -33,6 +33,7 @@ HOMES = ":".join(
         "heldout/generated6",
         "heldout/generated8",
         "heldout/generated9",
+        "heldout/generated10",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -42,11 +43,12 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/homes_c.jsonl", "paper"): "held out, first run 29/48 (60%); now 36/48",
     ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 29/45",
     ("homes/generated_test4.jsonl", "paper"): (
-        "held out, first run 50/84 (60%); a development set since, now 60/84"
+        "held out, first run 50/84 (60%); a development set since, now 61/84"
     ),
     ("homes/generated_test8.jsonl", "paper"): (
-        "held out, first run 64/84 (76%); a development set since, now 65/84"
+        "held out, first run 64/84 (76%); a development set since, now 66/84"
     ),
+    ("homes/generated_test10.jsonl", "paper"): "held out, first run 70/88 (79.5%)",
 }
 
 

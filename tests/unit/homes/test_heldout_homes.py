@@ -50,6 +50,7 @@ SEEDED = {
     "generated7": (7, 6),
     "generated8": (8, 4),
     "generated9": (9, 4),
+    "generated10": (10, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
