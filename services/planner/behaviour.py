@@ -243,7 +243,7 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 # verified mode: the object was on no candidate; look on every other top
                 fid, reasons, note = other, ("the last place left that can hold it",), ""
                 self._set(Subtask.SEARCH_TARGET, "approach", f"{fid} (any top)")
-            place = g.places.get(fid) if order and g is not None else None
+            place = g.places.get(fid) if order else None  # order: g is not None
             in_view = None
             if self.mode == "verified":  # no need to go on once the object is in view on it
 

@@ -86,53 +86,51 @@ class Search:
                 yield from self._sweep(heading, room, until=sure)
                 continue
             scans = 0
-            spot = self.coverage.best_lookout(
-                *self.pose[:2],
-                lambda x, y: (
-                    self.grid.free(x, y)
-                    and not any(math.hypot(x - fx, y - fy) < 0.5 for fx, fy in failed)
-                ),
-                weight,
-            )
-            if spot is None:
+            if not (yield from self._look_out(weight, failed, until=sure)):
                 break
-            self._set(behaviour="look_out", detail=f"to ({spot[0]:.1f}, {spot[1]:.1f})")
-            ok = yield from self._goto(spot, tolerance_m=0.3, until=sure)
-            if not ok:
-                failed.append(spot)
         g = self._grounded(room, target, entry, current)
         left = [c for c in g.ranked("intrinsic") if c.id not in tried]
         return g if left else None
 
-    def _explore(self, room: Room, until=None) -> Generator[Command, None, bool]:
+    def _look_out(
+        self, weight: np.ndarray, failed: list[tuple[float, float]], until=None
+    ) -> Generator[Command, None, bool]:
+        """Go to the lookout showing the most ``weight`` not seen yet (none near a lookout
+        that could not be reached, which ``failed`` collects); False when there is none."""
+        spot = self.coverage.best_lookout(
+            *self.pose[:2],
+            lambda x, y: (
+                self.grid.free(x, y)
+                and not any(math.hypot(x - fx, y - fy) < 0.5 for fx, fy in failed)
+            ),
+            weight,
+        )
+        if spot is None:
+            return False
+        self._set(behaviour="look_out", detail=f"to ({spot[0]:.1f}, {spot[1]:.1f})")
+        if not (yield from self._goto(spot, tolerance_m=0.3, until=until)):
+            failed.append(spot)
+        return True
+
+    def _explore(self, room: Room) -> Generator[Command, None, bool]:
         """Verified mode, every candidate and every top seen tried in vain: look at what of
         the room is still unseen, promising or not, as a person looks round the whole room
         before saying it is not there (a side table behind an armchair). True when it
-        showed furniture not known before; ``until()`` stops it early."""
+        showed furniture not known before."""
         assert self.coverage is not None
         known, failed = set(self.memory.furniture), []
+
+        def found() -> bool:
+            return bool(set(self.memory.furniture) - known)
+
         for _ in range(MAX_LOOKOUTS):
-            if set(self.memory.furniture) - known or (until is not None and until()):
-                break
             weight = (~self.coverage.seen).astype(float)
-            if not weight.any():
+            if found() or not weight.any():
                 break
             heading, gain = self.coverage.best_heading(*self.pose[:2], weight)
             if gain >= MIN_GAIN:
                 self._set(behaviour="scan", detail="looking round the rest of the room")
-                yield from self._sweep(heading, room, until=until)
-            spot = self.coverage.best_lookout(
-                *self.pose[:2],
-                lambda x, y: (
-                    self.grid.free(x, y)
-                    and not any(math.hypot(x - fx, y - fy) < 0.5 for fx, fy in failed)
-                ),
-                weight,
-            )
-            if spot is None or set(self.memory.furniture) - known:
+                yield from self._sweep(heading, room)
+            if found() or not (yield from self._look_out(weight, failed)):
                 break
-            self._set(behaviour="look_out", detail=f"to ({spot[0]:.1f}, {spot[1]:.1f})")
-            ok = yield from self._goto(spot, tolerance_m=0.3, until=until)
-            if not ok:
-                failed.append(spot)
-        return bool(set(self.memory.furniture) - known)
+        return found()

@@ -90,6 +90,9 @@ def ground(
             raise GroundingRefused(
                 f"grounding deadline passed after {done} of {len(cands)} candidates"
             )
+        # what tells the target apart whatever the frame: another item's end, what lies on it
+        near_end = float(end_degree(np.array([[c.center_x_m, c.center_y_m]]), ends or [])[0])
+        told = [(telling_degree(c, cue, objects or []), cue.phrase) for cue in telling or ()]
         per_frame: dict[str, tuple[float, list[str]]] = {}
         for frame in FRAMES:
             score, reasons = 1.0, []
@@ -123,13 +126,11 @@ def ground(
                 score *= (0.05 + 0.95 * deg) * math.exp(-dist / 4.0)
                 reasons.append(f"ahead after the last move: {deg:.2f}")
             if ends:
-                deg = float(end_degree(np.array([[c.center_x_m, c.center_y_m]]), ends)[0])
+                score *= 0.05 + 0.95 * near_end
+                reasons.append(f"by the end of the {ends[0][0]} said: {near_end:.2f}")
+            for deg, phrase in told:
                 score *= 0.05 + 0.95 * deg
-                reasons.append(f"by the end of the {ends[0][0]} said: {deg:.2f}")
-            for cue in telling or ():
-                deg = telling_degree(c, cue, objects or [])
-                score *= 0.05 + 0.95 * deg
-                reasons.append(f"'{cue.phrase}': {deg:.2f}")
+                reasons.append(f"'{phrase}': {deg:.2f}")
             if not named:
                 score *= 0.3
                 reasons.append(f"not a {target}")
@@ -148,10 +149,7 @@ def ground(
             )[0]
         )
         approx *= 1.0 if named else 0.3
-        if ends:
-            approx *= 0.05 + 0.95 * float(
-                end_degree(np.array([[c.center_x_m, c.center_y_m]]), ends)[0]
-            )
+        approx *= (0.05 + 0.95 * near_end) if ends else 1.0
         for frame in FRAMES:
             scored[frame].append(
                 Candidate(

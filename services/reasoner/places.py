@@ -145,9 +145,8 @@ def _wanted(cue, f, furniture, view, world, room_id, box):
         return lambda p: sign * ((p[0] - cx) * d[0] + (p[1] - cy) * d[1])
     room = world.room(room_id)
     if cue.anchor == "wall":
-        b = room.bounds
-        edge = lambda p: min(p[0] - b.xmin, b.xmax - p[0], p[1] - b.ymin, b.ymax - p[1])  # noqa: E731
-        return (lambda p: edge(p)) if cue.away else (lambda p: -edge(p))
+        b, sign = room.bounds, 1.0 if cue.away else -1.0
+        return lambda p: sign * min(p[0] - b.xmin, b.xmax - p[0], p[1] - b.ymin, b.ymax - p[1])
     anchors = _anchor_points(cue.anchor, f, furniture, world, room_id)
     if not anchors:
         return None

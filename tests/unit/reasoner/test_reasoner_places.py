@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from services.experiment.grounding_eval import percepts_of
 from services.reasoner.grounding import ground
 from services.reasoner.places import candidate_places, named_ends, place_point
 from shared.geometry import Box
@@ -20,22 +21,7 @@ from tests.factories import furniture
 BUNGALOW = load_world(Path(__file__).resolve().parents[3] / "scenarios" / "homes" / "bungalow.yaml")
 
 
-def percept(fid: str):
-    f = BUNGALOW.furniture_by_id(fid)
-    return furniture(
-        f.category,
-        id=fid,
-        names=list(f.names),
-        x_m=f.center_m[0],
-        y_m=f.center_m[1],
-        size_x_m=f.size_m[0],
-        size_y_m=f.size_m[1],
-        front_yaw_rad=f.front_yaw_rad,
-        height_m=f.height_m,
-    )
-
-
-ITEMS = [percept(f.id) for f in BUNGALOW.furniture]
+ITEMS = [p for room in BUNGALOW.rooms for p in percepts_of(BUNGALOW, room.id)]
 BY_ID = {f.id: f for f in ITEMS}
 COUNTER = BY_ID["counter"]  # along the kitchen's east wall (x 8.7), y 0.2 .. 3.0, facing west
 BED = BY_ID["bed"]  # head against the west wall, foot (its front) east, y 5.7 .. 7.3
