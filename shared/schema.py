@@ -107,7 +107,10 @@ class PlaceCue:
     toward: str
     anchor: str = ""  # a furniture name, a room id, "door", "corner" or "wall"; "" for none
     away: bool = False  # the part away from ``anchor`` (or opposite ``toward``)
-    part: str = "end"  # the word for the part: end, side, half, edge or corner
+    # the word for the part: end, side, half, edge or corner; "item": the cue tells which
+    # item is meant, the one by (or away from) ``anchor``, a door or a room's door ("the
+    # bedside table nearest the kitchen door"), not where on it
+    part: str = "end"
     phrase: str = ""  # the words read
     # the part is another item's, named so ("the little table at the end of the sofa, the end
     # by the door"): it tells which candidate, the one nearest that part; "": the support's
@@ -127,7 +130,7 @@ class TellingCue:
 
 @dataclass(frozen=True, kw_only=True)
 class ChunkTree(Message):
-    SCHEMA: ClassVar[str] = "fetch.ChunkTree/6"
+    SCHEMA: ClassVar[str] = "fetch.ChunkTree/7"
 
     text: str
     world: str  # the trial's home (world id), whose names the chunks were read with
@@ -165,11 +168,14 @@ class RdtNode:
     viewer_object: str = ""
     slight: bool = False  # only a little toward ``direction`` ("slightly to the right")
     height_m: float = -1.0  # SIZE height: the top's height said ("waist high"), < 0: none
+    # the words deny it ("not the one in the corner, the other one"): a candidate scores
+    # one less the degree it would have
+    negated: bool = False
 
 
 @dataclass(frozen=True, kw_only=True)
 class RdtChain(Message):
-    SCHEMA: ClassVar[str] = "fetch.RdtChain/5"
+    SCHEMA: ClassVar[str] = "fetch.RdtChain/6"
 
     status: str
     message: str
@@ -278,7 +284,7 @@ class GroundingQuery(Message):
     """Planner -> reasoner (queryable ``fetch/<robot>/ground``): rank the candidates for
     ``target`` among ``furniture`` given the chain's nodes, seen from ``entry``."""
 
-    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/5"
+    SCHEMA: ClassVar[str] = "fetch.GroundingQuery/6"
 
     world: str  # the trial's home (world id)
     target: str

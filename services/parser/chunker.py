@@ -328,11 +328,11 @@ def chunk_text(text: str, names: V.Names) -> ChunkResult:
                 chunks=[], ok=False, message="no spatial chunk found in the description"
             )
         furtp = next((p for p in labelled if p.kind == "FURTP"), None)
-        place = []
+        place, supports = [], frozenset()
         if furtp is not None:
             supports = frozenset(c for k, c in furtp.mentions if k == "furniture")
             place = read_places(toks, furtp.start, supports)
-        telling = read_telling(toks)
+        telling = read_telling(toks, supports)
         message = f"{len(labelled)} chunks"
         return ChunkResult(chunks=chunks, ok=True, message=message, place=place, telling=telling)
     except Exception as exc:  # the contract is: never raise on any input

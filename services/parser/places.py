@@ -45,6 +45,8 @@ RELATIVE, RELATIVE_FILL = _F("place_relative"), _F("place_relative_fill")
 CORNER, WALL, YOU = _F("place_anchor_corner"), _F("place_anchor_wall"), _F("place_anchor_you")
 NOT_OF = _F("place_not_of")
 PLACED_IN = _F("place_placed_in")
+ITEM_NEAR, ITEM_ONES = _F("place_near") | _F("place_item_near"), _F("place_item_ones")
+ITEM_FAR = _F("place_far") | AWAY
 OPENERS = (V.DETERMINERS - {"your", "my", "our"}) | {"its"}
 LINKS = {"from", "to", "of", "the", "a", "an", "your"}
 FILL = {",", "over", "right", "down", "up", "just", "there"}
@@ -61,6 +63,8 @@ def read_places(toks: list[Tok], after: int, supports: frozenset[str]) -> list[P
         cues, j, bare = _part(toks, i, supports)
         if not cues:
             cues, j = _bed_end(toks, i, supports)
+        if not cues:
+            cues, j = _item_anchor(toks, i)
         if cues and bare and item and cues[0].part == "end":
             cues = [replace(c, item=item) for c in cues]  # "..., the end by the door"
         if cues and _negated(toks, i):
@@ -210,3 +214,57 @@ def _bed_end(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[Pl
     end = k + 1 + of
     said = " ".join(t.norm for t in toks[i:end] if not t.punct)
     return [PlaceCue(toward=toward, part="end", phrase=said)], end
+
+
+def _item_anchor(toks: list[Tok], i: int) -> tuple[list[PlaceCue], int]:
+    """ "the bedside table nearest the kitchen door", "the one by the door", "not the one
+    next to the door": right after the support's name (or "the one"), a door or a room (its
+    door) the item stands near, or away from. It tells which item (``part`` "item"), not
+    where on it; "not" before the item's phrase turns it round."""
+    start = _item_before(toks, i)
+    if start is None:
+        return [], i
+    anchor, away, end = _anchor(toks, i)
+    j = next((k for k in range(i, end) if _word(toks, k) in ITEM_NEAR | ITEM_FAR), None)
+    if j is None or not (anchor == "door" or _is_room(toks, end, anchor)):
+        return [], i
+    end += anchor != "door" and _word(toks, end) in V.DOORS  # "the kitchen door"
+    away = _word(toks, j) in ITEM_FAR
+    if anchor == "door":  # "the door to the hall", "the door in from the spare room"
+        anchor, end = _door_to(toks, end)
+    if any(_word(toks, k) in V.NEGATIONS for k in (start - 1, start - 2)):
+        away = not away
+    said = " ".join(t.norm for t in toks[i:end] if not t.punct)
+    return [PlaceCue(toward="", anchor=anchor, away=away, part="item", phrase=said)], end
+
+
+def _item_before(toks: list[Tok], i: int) -> int | None:
+    """Where the item's phrase ending just before ``i`` starts (its determiner): the
+    support's name, "one", or an item the support stands by ("on the side of the bed
+    nearest the door": near the door too); None when no such phrase ends there."""
+    k = i - 1
+    if _word(toks, k) in ITEM_ONES:
+        return k - (_word(toks, k - 1) in OPENERS)
+    for k in range(max(0, i - 4), i):
+        t = toks[k]
+        m = t.mention
+        if m and m[0] == "furniture" and k + max(t.mention_len, 1) == i:
+            return k - (_word(toks, k - 1) in OPENERS)
+    return None
+
+
+def _is_room(toks: list[Tok], end: int, anchor: str) -> bool:
+    """The anchor read up to ``end`` is a room's name (not an item's)."""
+    return any(t.mention == ("room", anchor) for t in toks[max(0, end - 4) : end])
+
+
+def _door_to(toks: list[Tok], end: int) -> tuple[str, int]:
+    """(anchor, end) of a door said with the room it leads to ("the door to the hall", "the
+    door in from the spare room"): that room; else ("door", end)."""
+    k = end
+    while _word(toks, k) in {"to", "into", "in", "from", "of", "for", "the", "that", "goes"}:
+        k += 1
+    t = toks[k] if k < len(toks) else None
+    if k > end and t is not None and t.mention and t.mention[0] == "room":
+        return t.mention[1], k + max(t.mention_len, 1)
+    return "door", end

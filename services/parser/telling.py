@@ -6,7 +6,9 @@ Read once from the description's tokens: a small object the home has, named with
 words after a word of ``telling_apart`` ("with", "without") or of ``telling_has`` ("has",
 "got"). The cue is negated after a negation just before ("not the one with", "NOT the one w
 the remote"), after "without", and when the item that has the object is "the other one".
-The object the description fetches is never a cue (the reasoner drops it).
+The object the description fetches is never a cue (the reasoner drops it), nor what is said
+right after another item's name than the support's ("go past the coffee table with the lamp
+on it": that item's).
 """
 
 from __future__ import annotations
@@ -23,10 +25,15 @@ REACH = 4  # words from the telling word to the object's name, at most
 BEFORE = 4  # words before it a negation or "other" may stand
 
 
-def read_telling(toks: list[Tok]) -> list[TellingCue]:
+def read_telling(toks: list[Tok], supports: frozenset[str] = frozenset()) -> list[TellingCue]:
+    """The cues of ``toks``; ``supports``: the names the support is called by, when named
+    (a cue right after another item's name tells that item apart: "past the coffee table
+    with the lamp on it")."""
     out: list[TellingCue] = []
     for i, t in enumerate(toks):
         if t.norm not in TELLING and t.norm not in HAS:
+            continue
+        if supports and (other := _item_ending(toks, i)) and other not in supports:
             continue
         k = next(
             (k for k in range(i + 1, min(i + 1 + REACH, len(toks))) if _object(toks[k])),
@@ -47,3 +54,12 @@ def read_telling(toks: list[Tok]) -> list[TellingCue]:
 
 def _object(t: Tok) -> bool:
     return t.mention is not None and t.mention[0] == "object"
+
+
+def _item_ending(toks: list[Tok], i: int) -> str:
+    """The furniture name whose mention ends just before ``i``, or ""."""
+    for k in range(max(0, i - 4), i):
+        t = toks[k]
+        if t.mention and t.mention[0] == "furniture" and k + max(t.mention_len, 1) == i:
+            return t.mention[1]
+    return ""

@@ -17,6 +17,9 @@ from services.parser.spelling import Spelling, compound, lexicon
 
 _TOKEN = re.compile(r"\d+(?:st|nd|rd|th)\b|[A-Za-z]+|'[A-Za-z]+|\d+(?:\.\d+)?|[^\sA-Za-z\d]", re.I)
 _APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'"})
+# marks that set an aside or a list apart, read as a comma: "the big bedroom, not the spare
+# room \u2014 on the nightstand", "main bedroom (door off kitchen), bedside table", "Book: ..."
+_ASIDES = str.maketrans(dict.fromkeys("\u2014\u2013():", ","))
 CLOSE_PUNCT = ".;!?"
 LEFT_VERB = "left~"  # "I left it on the table": not a direction
 
@@ -39,7 +42,7 @@ def word_at(toks: list[Tok], i: int) -> str:
 
 
 def tokenize(text: str) -> list[Tok]:
-    norm_text = text.translate(_APOSTROPHES)
+    norm_text = text.translate(_APOSTROPHES).translate(_ASIDES)
     toks = []
     for m in _TOKEN.finditer(norm_text):
         s = m.group(0)

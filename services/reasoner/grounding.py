@@ -20,7 +20,7 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
-from services.reasoner.places import end_degree
+from services.reasoner.places import Anchor, end_degree
 from services.reasoner.potential import potential
 from services.reasoner.relations import (
     FRAME_FREE,
@@ -53,7 +53,7 @@ def ground(
     deadline: float | None = None,
     telling: list[TellingCue] | None = None,
     objects: list[ObjectPercept] | None = None,
-    ends: list[tuple[str, tuple[float, float]]] | None = None,
+    ends: list[Anchor] | None = None,
 ) -> Grounding:
     """Rank candidates for ``target`` among ``furniture`` in both frames; with ``probes``
     (N x 2 points), also how promising each of those places is (:func:`potential`).
@@ -63,9 +63,10 @@ def ground(
     ``deadline`` (``time.monotonic()`` seconds): past it, :class:`GroundingRefused` is
     raised between candidates rather than a late answer given. ``telling``: what the words
     say lies on the target (or not), judged from the small ``objects`` seen
-    (:mod:`telling`). ``ends``: another item's ends the words name ("at the end of the
-    sofa, the end by the door"): a candidate, and an unseen place, is rated by how near it
-    stands to one (:func:`places.end_degree`)."""
+    (:mod:`telling`). ``ends``: the points the words say the target stands near, or away
+    from (another item's end, "at the end of the sofa, the end by the door"; a door, "the
+    nightstand nearest the kitchen door"): a candidate, and an unseen place, is rated by
+    where it stands from them (:func:`places.end_degree`)."""
     rooms = rooms or {}
     memory = {f.id: f for f in furniture}
     nodes = [n for n in nodes if n.reference != "NONE"]
@@ -117,6 +118,8 @@ def ground(
                     )
                 else:
                     continue
+                if node.negated:
+                    deg, why = 1.0 - deg, f"not {why}"
                 score *= 0.05 + 0.95 * deg
                 reasons.append(f"{why}: {deg:.2f}")
             robot_nodes = any(n.reference == "ROBOT" for n in nodes)
@@ -127,7 +130,9 @@ def ground(
                 reasons.append(f"ahead after the last move: {deg:.2f}")
             if ends:
                 score *= 0.05 + 0.95 * near_end
-                reasons.append(f"by the end of the {ends[0][0]} said: {near_end:.2f}")
+                reasons.append(
+                    f"where {', '.join(sorted({a.name for a in ends}))} said: {near_end:.2f}"
+                )
             for deg, phrase in told:
                 score *= 0.05 + 0.95 * deg
                 reasons.append(f"'{phrase}': {deg:.2f}")

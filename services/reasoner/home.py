@@ -10,10 +10,14 @@ chunk itself.
 
 from __future__ import annotations
 
+import itertools
+
 from shared.lexicon import Lexicon
 from shared.phrase_reader import PhraseReader
 from shared.schema import Chunk, Phrase
 from shared.world import Furniture, Room, World
+
+SIZES = ("small", "large", "long", "narrow")  # the lexicon's size_* families
 
 
 def reading(c: Chunk) -> str:
@@ -66,6 +70,22 @@ class Home:
 
     def rooms_holding(self, furniture_name: str) -> set[str]:
         return {f.room for f in self.items_named(furniture_name)}
+
+    def rooms_answering(self, furniture_name: str) -> set[str]:
+        """The rooms holding an item of the name, or of the name said with other words of
+        the same size ("little table": the kitchen's table the world file calls the small
+        table, as well as the hall's it calls little; the lexicon's ``size_*`` families)."""
+        out = self.rooms_holding(furniture_name)
+        *said, head = furniture_name.split() or [""]
+        if not said:
+            return out
+        sizes = [self.lex.family(f"size_{size}") for size in SIZES]
+        alike = [next((list(f) for f in sizes if w in f), None) for w in said]
+        if any(a is None for a in alike):
+            return out
+        for words in itertools.product(*alike):
+            out |= self.rooms_holding(" ".join((*words, head)))
+        return out
 
     def tells_apart(self, c: Chunk, text: str) -> bool:
         """The chunk comes right after "with" ("the table with the fruit bowl on it", "the

@@ -16,7 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from services.reasoner.grounding import ground
-from services.reasoner.places import candidate_places, named_ends
+from services.reasoner.places import candidate_places, item_anchors, named_ends
 from services.reasoner.translator import Translation, Translator
 from shared import bounds, keys
 from shared.errors import UnknownId, WorldFileError
@@ -67,9 +67,12 @@ class ReasonerNode(Node):
         self._check_bounds(world, q)
         probes = np.column_stack([q.probe_x_m, q.probe_y_m]) if q.probe_x_m else None
         view = q.current or q.entry
-        support = [c for c in q.place if not c.item]  # where on the target the object is
-        ends = [c for c in q.place if c.item]  # another item's end, telling which target
-        named = named_ends(ends, q.furniture, view, world, room.id) if ends else None
+        # where on the target the object is; what tells which item is meant: another item's
+        # end, or a door the item stands by
+        support = [c for c in q.place if not c.item and c.part != "item"]
+        ends = [c for c in q.place if c.item]
+        named = named_ends(ends, q.furniture, view, world, room.id) if ends else []
+        named += item_anchors(q.place, world, room.id)
         g = ground(
             q.target,
             q.nodes,

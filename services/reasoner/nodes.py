@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from services.reasoner.home import Home
+from services.reasoner.home import SIZES, Home
 from shared.schema import Chunk, Phrase, RdtNode
 from shared.world import ENTRY_DEPTH_M
 
@@ -24,6 +24,8 @@ def furniture_node(home: Home, c: Chunk, target: str) -> RdtNode | None:
         return None  # "the room with the tv": which room, not where the object is
     if p.keeping:
         return None  # "keeping the bed on your left": guidance for the walk
+    if not p.relation and refs[0] == target:
+        return None  # the support named again ("Table just inside. Remote in middle of table")
     direction = p.relation or "side"
     return RdtNode(
         reference="FURNITURE",
@@ -61,9 +63,6 @@ def sides_as_called(home: Home, n: RdtNode) -> RdtNode:
     ):
         return replace(n, direction=MIRRORED[n.direction], frame="intrinsic")
     return n
-
-
-SIZES = ("small", "large", "long", "narrow")
 
 
 def size_nodes(home: Home, c: Chunk, target: str, words: list[str] | None = None) -> list[RdtNode]:
@@ -111,13 +110,19 @@ def _furniture_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
 
 
 def region_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
-    """One node per direction a region phrase names ("the back right corner": two); a
-    phrase that only states the viewpoint ("as you look in from the door") is no region."""
+    """One node per direction a region phrase names ("the back right corner": two), denied
+    when the phrase is ("not the one in the corner"); a phrase that only states the
+    viewpoint ("as you look in from the door") is no region."""
     p = home.phrase(c)
-    if p.negated or p.frame or p.way_in or p.keeping:
-        return []  # no constraint, a viewpoint, the way in, or guidance for the walk
+    if p.frame or p.way_in or p.keeping:
+        return []  # a viewpoint, the way in, or guidance for the walk
+    denied = p.relation_negated
+    if p.negated and not denied:
+        return []  # "not far from the door": its "not" and "far" are its relation's words
     if p.room_wall and p.rooms:  # "the kitchen side of the bed", "near the lounge wall"
-        return [room_wall_node(p, c, target)]
+        return [replace(room_wall_node(p, c, target), negated=denied)]
+    if denied and len(p.region) != 1:
+        return []  # "not the back left corner": which of its parts is denied is not said
     return [
         RdtNode(
             reference=p.reference,
@@ -126,6 +131,7 @@ def region_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
             phrase=c.text,
             chunk_type=c.type,
             slight=p.slight,
+            negated=denied,  # "not the one in the corner": away from it
         )
         for x in p.region
     ]

@@ -10,13 +10,15 @@ the room, a room (the door to it), the room's corner nearest the item, or its wa
 cue gives an offset from the top's middle; cues along different axes add up ("the head end,
 on the left side"), a later cue along the same axis replaces an earlier one. No cue the
 home can place: no point. A cue naming another item's end (``PlaceCue.item``) tells which
-candidate is meant instead: the one nearest that end (:func:`named_ends`, :func:`end_degree`).
+candidate is meant instead: the one nearest that end (:func:`named_ends`, :func:`end_degree`),
+as does a cue naming a door the item stands by, or away from ("the bedside table nearest
+the kitchen door", "not the one by the door": ``PlaceCue.part`` "item", :func:`item_anchors`).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -28,6 +30,7 @@ from shared.world import World
 SQUARISH = 1.3  # a top whose sides differ less than this has no ends, only sides
 INSET = 0.8  # a part's point lies this share of the way from the middle to the edge
 REFERENCE_SCALE_M = 0.75  # a candidate this far from another item's end named scores half
+DOOR_SCALE_M = 1.5  # ... and this far from a door it is said to stand by
 
 
 def candidate_places(
@@ -47,15 +50,27 @@ def candidate_places(
     return out
 
 
+@dataclass(frozen=True, kw_only=True)
+class Anchor:
+    """A point the words say the target stands near ("the little table at the end of the
+    sofa, the end by the door": that end; "the nightstand nearest the kitchen door": that
+    door), or away from (``away``: "not the one by the door")."""
+
+    name: str  # what the words named: an item's name, a room id or "door"
+    point: Point
+    away: bool = False
+    scale_m: float = REFERENCE_SCALE_M  # this far from the point, "near" is half true
+
+
 def named_ends(
     cues: list[PlaceCue],
     furniture: list[FurniturePercept],
     view: Pose,
     world: World,
     room_id: str,
-) -> list[tuple[str, Point]]:
-    """(name, point) of each end of another item the cues name ("the little table at the
-    end of the sofa, the end by the door"): one per item of that name seen."""
+) -> list[Anchor]:
+    """Each end of another item the cues name ("the little table at the end of the sofa,
+    the end by the door"): one per item of that name seen."""
     by_item: dict[str, list[PlaceCue]] = {}
     for c in cues:
         if c.item:
@@ -65,18 +80,44 @@ def named_ends(
         for g in furniture:
             p = place_point(its, g, furniture, view, world, room_id) if matches(g, name) else None
             if p is not None:
-                out.append((name, p))
+                out.append(Anchor(name=name, point=p))
     return out
 
 
-def end_degree(points: np.ndarray, ends: list[tuple[str, Point]]) -> np.ndarray:
-    """(n,) how near each of the points (n x 2) stands to the nearest end named: 1 at it,
-    1/2 at ``REFERENCE_SCALE_M`` from it; 1 everywhere without an end."""
-    if not ends:
-        return np.ones(len(points))
-    e = np.array([p for _, p in ends], float)
-    d = np.hypot(points[:, None, 0] - e[None, :, 0], points[:, None, 1] - e[None, :, 1]).min(axis=1)
-    return 1.0 / (1.0 + (d / REFERENCE_SCALE_M) ** 2)
+def item_anchors(cues: list[PlaceCue], world: World, room_id: str) -> list[Anchor]:
+    """The doors an item-choosing cue (``part`` "item") names: "nearest the door" (each door
+    of the room), "closest to the kitchen door", "the door in from the spare room" (the door
+    to that room; its middle when no door joins them)."""
+    out = []
+    for c in cues:
+        if c.part != "item":
+            continue
+        if c.anchor == "door":
+            points = [d.center for d in world.doors_of(room_id)]
+        elif any(r.id == c.anchor for r in world.rooms) and c.anchor != room_id:
+            door = world.door_between(room_id, c.anchor)
+            points = [door.center if door is not None else world.room(c.anchor).bounds.center]
+        else:
+            points = []
+        out += [Anchor(name=c.anchor, point=p, away=c.away, scale_m=DOOR_SCALE_M) for p in points]
+    return out
+
+
+def end_degree(points: np.ndarray, anchors: list[Anchor]) -> np.ndarray:
+    """(n,) how well each of the points (n x 2) stands where the anchors say: for each name,
+    near its nearest point (1 at it, 1/2 at the anchor's ``scale_m``), or away from it (one
+    less that); the product over the names. 1 everywhere without an anchor."""
+    out = np.ones(len(points))
+    groups: dict[tuple[str, bool], list[Anchor]] = {}
+    for a in anchors:
+        groups.setdefault((a.name, a.away), []).append(a)
+    for (_, away), its in groups.items():
+        e = np.array([a.point for a in its], float)
+        dx = points[:, None, 0] - e[None, :, 0]
+        d = np.hypot(dx, points[:, None, 1] - e[None, :, 1]).min(axis=1)
+        near = 1.0 / (1.0 + (d / its[0].scale_m) ** 2)
+        out *= 1.0 - near if away else near
+    return out
 
 
 def place_point(
@@ -92,6 +133,8 @@ def place_point(
     cx, cy = box.center
     offsets: list[Point] = []
     for cue in cues:
+        if cue.part == "item":
+            continue  # which item, not where on it (:func:`item_anchors`)
         parts = _parts(box, cue, f.front_yaw_rad)
         want = _wanted(cue, f, furniture, view, world, room_id, box)
         if want is None or not parts:

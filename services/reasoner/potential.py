@@ -66,7 +66,7 @@ def potential(
             deg = room_degree(probes, node, entry, room, node.reference == "WALL")
         else:
             continue
-        score = score * soft(deg)
+        score = score * soft(1.0 - deg if node.negated else deg)
     if current is not None and not any(n.reference == "ROBOT" for n in nodes):
         score = score * ahead_factor(probes, current)
     return score

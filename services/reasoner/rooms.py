@@ -45,7 +45,7 @@ def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = F
 def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") -> tuple[str, str]:
     """(room id, why) of the description's chunks, or ("", "") when none can be derived;
     ``target`` names the furniture the object is on ("" when the description names none)."""
-    holding = home.rooms_holding(target) if target else None
+    holding = home.rooms_answering(target) if target else None
 
     def fits(room: str) -> bool:
         return holding is None or room in holding
@@ -94,7 +94,7 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     named = [n for c in seq if c.type in ("FURTP", "FURRP") for n in home.phrase(c).furniture]
     candidates = None
     for n in named:
-        rooms = home.rooms_holding(n)
+        rooms = home.rooms_answering(n)
         candidates = rooms if candidates is None else candidates & rooms
     if candidates and len(candidates) == 1:
         return next(iter(candidates)), f"the only room with {', '.join(named)}"

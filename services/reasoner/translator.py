@@ -169,7 +169,7 @@ class Translator:
         found = nodes.wall_named([nodes.sides_as_called(home, n) for n in found])
         found, on_the_way = routes.way_landmarks(home, seq, found, room)
         said = [guidance[id(c)] for c in seq if id(c) in guidance] + on_the_way
-        said += notes.notes(home, placed, found)
+        said += notes.notes(home, placed, found, target_name)
         if imagined:
             said.append(f"'your' left and right are those of someone in the {imagined}")
         if frame and any(n.frame for n in found):

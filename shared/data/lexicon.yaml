@@ -210,6 +210,12 @@ words:
   place_not_of: [room, house, flat, home, hall, hallway, passage, corridor, place]
   # before a room's name, where an item stands, not which end of it: "in the lounge"
   place_placed_in: [in, into, at]
+  # Which item, by a door it stands near (besides place_near): "the bedside table nearest
+  # the kitchen door", "the one by the door", "not the one next to the door, the other one";
+  # "the one away from the door" takes place_away or place_far
+  place_item_near: [by, next, beside]
+  # an item named for the item-choosing cue above: "the one", "the ones"
+  place_item_ones: [one, ones]
   # A side phrase of only these words: "on your left", "to the right-hand side of you".
   bare_side_words: [on, to, your, the, left, right, hand, side, of, you]
   # after a room's name: the side or wall of the room the robot is in that faces that room
@@ -399,7 +405,8 @@ continuers:
   ahead: [straight, right, directly, just, up, dead]
 
 # Words typed or heard for others, as they are meant.
-shorthands: {u: you, ur: your, thru: through, nxt: next, abt: about}
+shorthands: {u: you, ur: your, thru: through, nxt: next, abt: about, approx: about, rm: room,
+             bdrm: bedroom, bedrm: bedroom, rt: right}
 split_contractions:  # typed without the apostrophe
   youll: [you, "'ll"]
   youre: [you, "'re"]
@@ -422,6 +429,9 @@ confusions:
   - {word: font, meant: front, before: [in, the], after: [of]}  # "in font of the sofa"
   - {word: write, meant: right, before: ["@side_before"]}  # "turn write", "on your write"
   - {word: rite, meant: right, before: ["@side_before"]}
+  # a note's letters for the sides: "last door on R", "the table at L end of the settee"
+  - {word: r, meant: right, before: [turn, your, to, hang, bear, veer, "on", at]}
+  - {word: l, meant: left, before: [turn, your, to, hang, bear, veer, "on", at]}
   - {word: waste, meant: waist, after: ["@height_words"]}  # "about waste high"
   # "turn lift", not "take the lift"
   - {word: lift, meant: left, before: [turn, your, to, hang, bear, veer, "on"]}

@@ -48,7 +48,6 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test8.jsonl", "paper"): (
         "held out, first run 64/84 (76%); a development set since, now 66/84"
     ),
-    ("homes/generated_test10.jsonl", "paper"): "held out, first run 70/88 (79.5%)",
 }
 
 

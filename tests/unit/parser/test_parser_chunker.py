@@ -132,3 +132,17 @@ def test_never_raises_on_arbitrary_unicode(text):
     assert r.ok or r.message
     for c in _all(r.chunks):
         assert text[c.start : c.end] == c.text
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the fork is in the living room, not the bedroom \u2014 on the table behind the couch",
+        "the fork is in the living room, not the bedroom \u2013 on the table behind the couch",
+        "Fork: living room (not the bedroom) on the table behind the couch",
+    ],
+)
+def test_dashes_brackets_and_colons_set_an_aside_apart(text):
+    # "not the bedroom" is an aside: the support after it is still the fork's
+    got = [(t, x) for _, t, x in flat(chunk_text(text, NAMES).chunks)]
+    assert ("FURTP", "on the table") in got, got

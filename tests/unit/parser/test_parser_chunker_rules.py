@@ -462,3 +462,16 @@ def test_a_door_with_a_side_before_entering_is_the_rooms_side():
     assert (0, "ORMRP", "its the first door on the right") in got
     # a door as a place ("by the door") is no way in
     assert ("IRMRP", "on the left") in chunks("the mug is on the table by the door on the left")
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("last door on R = dining rm", ["last", "door", "on", "right", "dining", "room"]),
+        ("small table at L end of settee", ["small", "table", "at", "left", "end", "of", "settee"]),
+        ("main bdrm approx 4m", ["main", "bedroom", "about", "4", "m"]),
+        ("the L shaped room", ["the", "l", "shaped", "room"]),  # a letter that is no side
+    ],
+)
+def test_a_notes_short_words_and_side_letters(text, expected):
+    assert [t.norm for t in clean(tokenize(text), NAMES) if not t.punct] == expected

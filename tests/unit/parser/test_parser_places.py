@@ -96,3 +96,39 @@ def test_the_cues_reach_the_chain_through_the_parser_node():
 def test_an_end_of_another_item_is_read_as_that_items(text, expected):
     got = [(c.toward, c.anchor, c.away, c.item) for c in chunk_text(text, NAMES).place]
     assert got == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # which item: a door (or a room's door) it stands by, right after its name
+        ("the glasses are on the bedside table nearest the spare room door",
+         [("guest_room", False)]),
+        ("the glasses are on the nightstand closest to the door", [("door", False)]),
+        ("the glasses are in the bedroom on the nightstand. It's the one right by the door",
+         [("door", False)]),
+        ("they're on the bedside table nearest the door in from the spare room",
+         [("guest_room", False)]),
+        ("on the nightstand, not the one next to the door, the other one", [("door", True)]),
+        ("it's on the nightstand farthest from the door", [("door", True)]),
+        # by the bed's side nearest the door: by the door too
+        ("it's on the bedside table on the side of the bed nearest the spare room door",
+         [("guest_room", False)]),
+    ],
+)  # fmt: skip
+def test_a_door_the_item_stands_by_tells_which_item(text, expected):
+    got = [(c.anchor, c.away) for c in chunk_text(text, NAMES).place if c.part == "item"]
+    assert got == expected
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the keys are on the worktop, at the end nearest the door",  # where on it
+        "the glasses are on the nightstand by the bed",  # another item: a relation
+        "the glasses are on the nightstand in the bedroom",  # where it stands
+        "the glasses are on the nightstand closest to you",
+    ],
+)
+def test_no_item_cue_without_a_door_right_after_the_items_name(text):
+    assert [c for c in chunk_text(text, NAMES).place if c.part == "item"] == []

@@ -51,3 +51,9 @@ def test_an_object_on_the_item_tells_it_apart(text, expected):
 )
 def test_no_cue_without_an_object_after_the_telling_word(text):
     assert cues(text) == []
+
+
+def test_what_lies_on_another_item_named_just_before_tells_that_item():
+    text = "go past the coffee table with the lamp on it, the glasses are on the little table"
+    assert cues(text) == []
+    assert cues("the glasses are on the table with the lamp on it") == [("lamp", False)]

@@ -149,6 +149,20 @@ def test_in_the_corner_prefers_items_in_a_corner():
     assert scores["side_table"] > 2 * scores["sofa_table"]
 
 
+def test_not_the_one_in_the_corner_prefers_items_out_of_it():
+    denied = [RdtNode(reference="ROOM", direction="corner", target="table", negated=True)]
+    g = ground("table", denied, LIVING, ENTRY, ROOM.bounds)
+    scores = {c.id: c.score for c in g.ranked("intrinsic")}
+    assert scores["sofa_table"] > 2 * scores["side_table"]
+    assert any(r.startswith("not corner") for r in g.ranked("intrinsic")[0].reasons)
+    # an unseen place in the corner promises less than one mid-room
+    side = next(f for f in LIVING if f.id == "side_table")
+    sofa = next(f for f in LIVING if f.id == "sofa_table")
+    probes = [[side.center_x_m, side.center_y_m], [sofa.center_x_m, sofa.center_y_m]]
+    low = ground("table", denied, [], ENTRY, ROOM.bounds, probes=probes)
+    assert low.probe_scores[1] > 2 * low.probe_scores[0]
+
+
 def test_against_the_wall_is_any_wall():
     wall = [RdtNode(reference="WALL", direction="any", target="table")]
     g = ground("table", wall, LIVING, ENTRY, ROOM.bounds)

@@ -12,7 +12,7 @@ import pytest
 
 from services.experiment.grounding_eval import percepts_of
 from services.reasoner.grounding import ground
-from services.reasoner.places import candidate_places, named_ends, place_point
+from services.reasoner.places import candidate_places, item_anchors, named_ends, place_point
 from shared.geometry import Box
 from shared.schema import PlaceCue, Pose
 from shared.world import load_world
@@ -116,10 +116,36 @@ def test_the_end_of_another_item_tells_which_candidate():
     east = furniture("side table", id="east", x_m=4.3, y_m=1.0, size_x_m=0.5, size_y_m=0.5)
     items, view = [couch, west, east], Pose(x_m=3.0, y_m=3.5, yaw_rad=-math.pi / 2)
     ends = named_ends([PlaceCue(toward="left", item="couch")], items, view, BUNGALOW, "living_room")
-    assert len(ends) == 1 and ends[0][1][0] > 3.5
+    assert len(ends) == 1 and ends[0].point[0] > 3.5
     g = ground("side table", [], items, view, Box(0.0, 0.0, 6.0, 4.0), ends=ends)
     assert [c.id for c in g.ranked("intrinsic")] == ["east", "west"]
     # an unseen place by that end promises more than one by the other
     probes = np.array([[4.4, 1.0], [1.6, 1.0]])
     low = ground("side table", [], [couch], view, Box(0.0, 0.0, 6.0, 4.0), probes=probes, ends=ends)
     assert low.probe_scores[0] > 2 * low.probe_scores[1]
+
+
+def test_a_door_the_item_stands_by_tells_which_item():
+    # the bedroom's doors: to the lounge at (3.25, 4.5), to the guest room at (4.0, 7.45);
+    # its nightstands at (0.225, 5.45) (south) and (0.225, 7.55) (north)
+    stands = [BY_ID["nightstand_south"], BY_ID["nightstand_north"]]
+    room = BUNGALOW.room("bedroom").bounds
+
+    def ranked(anchor: str, away: bool = False) -> list[str]:
+        cue = PlaceCue(toward="", anchor=anchor, away=away, part="item")
+        anchors = item_anchors([cue], BUNGALOW, "bedroom")
+        g = ground("nightstand", [], stands, IN_BEDROOM, room, ends=anchors)
+        return [c.id for c in g.ranked("intrinsic")]
+
+    assert ranked("living_room") == ["nightstand_south", "nightstand_north"]
+    assert ranked("guest_room") == ["nightstand_north", "nightstand_south"]
+    assert ranked("living_room", away=True) == ["nightstand_north", "nightstand_south"]
+    # "the door": the nearer of the room's doors; "the kitchen door" the bedroom has not:
+    # the kitchen's middle
+    assert len(item_anchors([PlaceCue(toward="", anchor="door", part="item")], BUNGALOW,
+                            "bedroom")) == 2  # fmt: skip
+    (kitchen,) = item_anchors([PlaceCue(toward="", anchor="kitchen", part="item")], BUNGALOW,
+                              "bedroom")  # fmt: skip
+    assert kitchen.point == BUNGALOW.room("kitchen").bounds.center
+    # an item cue is no place on the top
+    assert point([PlaceCue(toward="", anchor="door", part="item")], COUNTER) is None

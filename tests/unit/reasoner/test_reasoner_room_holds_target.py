@@ -10,6 +10,7 @@ import pytest
 
 from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
+from services.reasoner.home import Home
 from services.reasoner.translator import Translation, Translator
 from shared.schema import Status
 from shared.world import load_world
@@ -70,3 +71,11 @@ def test_a_name_said_as_two_words_is_one():
 def test_a_place_said_without_a_room_is_where_the_robot_is():
     t = translate("it's just a few steps ahead of you, on your right")
     assert t.status == Status.RUNNING and t.room == "hallway"
+
+
+def test_a_name_said_with_another_size_word_answers_as_the_world_files():
+    # the kitchen's table is "small table" in its world file; "the little table" is it too
+    home = Home(load_world(HOMES / "generated" / "home_1_12.yaml"))
+    assert home.rooms_holding("little table") == set()
+    assert home.rooms_answering("little table") == home.rooms_answering("tiny table") == {"kitchen"}
+    assert home.rooms_answering("low table") == set()  # not a size word

@@ -167,7 +167,7 @@ def _step(phrase: str) -> tuple[float, str]:
     return (-1.0 if p.distance_m is None else p.distance_m), p.until
 
 
-def test_a_negated_phrase_states_no_constraint():
+def test_a_negated_region_is_denied_and_a_negated_relation_states_no_constraint():
     t = T.translate(
         [
             Chunk(type="ORMTP", text="the bedroom", start=0, end=11),
@@ -175,8 +175,12 @@ def test_a_negated_phrase_states_no_constraint():
             Chunk(type="FURRP", text="not by the bed", start=34, end=48),
         ]
     )
-    assert t.status == Status.RUNNING and t.nodes == []
-    assert len([n for n in t.notes if "negated" in n]) == 2
+    assert t.status == Status.RUNNING
+    assert [(n.reference, n.direction, n.negated) for n in t.nodes] == [("WALL", "any", True)]
+    assert [n for n in t.notes if "negated" in n] == [
+        "'not against the wall' is negated: read as away from it",
+        "'not by the bed' is negated: it states no constraint, ignored",
+    ]
     near = translate("the mug is in the bedroom on the table not far from the bed")
     assert [(n.reference, n.direction, n.reference_object) for n in near.nodes] == [
         ("FURNITURE", "side", "bed")
@@ -405,3 +409,9 @@ def test_a_room_this_home_lacks_is_said():
     t = translate("the fork is in the kitchen on the counter")
     assert t.status == Status.UNGROUNDED
     assert t.message.startswith("this home has no kitchen") and "living room" in t.message
+
+
+def test_the_support_named_again_is_no_relation():
+    t = translate("the mug is in the bedroom on the table. it's in middle of table")
+    assert [n for n in t.nodes if n.reference == "FURNITURE"] == []
+    assert "'in middle of table' names the support again: no relation" in t.notes
