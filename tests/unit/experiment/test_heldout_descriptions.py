@@ -34,6 +34,7 @@ HOMES = ":".join(
         "heldout/generated8",
         "heldout/generated9",
         "heldout/generated10",
+        "heldout/generated11",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -48,6 +49,7 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test8.jsonl", "paper"): (
         "held out, first run 64/84 (76%); a development set since, now 66/84"
     ),
+    ("homes/generated_test11.jsonl", "verified"): "held out, first run 91/104 (87.5%)",
 }
 
 

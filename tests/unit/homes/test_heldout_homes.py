@@ -51,6 +51,7 @@ SEEDED = {
     "generated8": (8, 4),
     "generated9": (9, 4),
     "generated10": (10, 4),
+    "generated11": (11, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
