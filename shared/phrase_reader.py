@@ -313,7 +313,7 @@ class PhraseReader:
             "door_count": bool(wset & (self.doors | fam("door_counts"))),
             "counts_one": counts_one,
             "passing": bool(wset & (fam("passing") | fam("passing_verbs") | fam("leaving_words"))),
-            "through": "through" in wset,
+            "through": bool(wset & fam("through_words")),
             "into": bool(wset & fam("going_into")),
             "path": bool(wset & fam("path_prepositions")),
             "forward": bool(wset & fam("forward_words")),

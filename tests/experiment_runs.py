@@ -32,7 +32,7 @@ def run_experiment(corpus: Path, out: Path, *extra: str, timeout_s: float = 600)
     cmd = [sys.executable, "-m", "services.experiment", "--corpus", str(corpus)]
     cmd += ["--mode", "both", "--out", str(out), "--no-progress", *extra]
     done = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=timeout_s)
-    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.returncode == 0, f"exit status {done.returncode}\n{done.stdout}{done.stderr}"
     return done.stdout
 
 

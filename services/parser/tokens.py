@@ -133,7 +133,7 @@ def _in_context(toks: list[Tok]) -> list[Tok]:
 
 def clean(toks: list[Tok], names: V.Names) -> list[Tok]:
     """The tokens the rules read: spelling corrected, fillers and false starts dropped."""
-    toks = _respell(toks, lexicon(names))
+    toks = _elided_verbs(_respell(toks, lexicon(names)))  # before fillers: "Right, so ..."
     n = -1
     while n != len(toks):  # "i uh, think", "you you know know": a filler inside a filler
         n = len(toks)
@@ -141,6 +141,35 @@ def clean(toks: list[Tok], names: V.Names) -> list[Tok]:
     toks = _drop_false_starts(toks)
     toks = _tidy_commas(toks)
     return _disambiguate(toks)
+
+
+ELIDED_MOVES, ELIDED_TURN_NEXT = V.LEX.family("elided_moves"), V.LEX.family("elided_turn_next")
+SIDES = {"left", "right"}
+
+
+def _elided_verbs(toks: list[Tok]) -> list[Tok]:
+    """The verbs a terse route leaves out, put back (as words of no width): "Left, through
+    the door" is "turn left, go through the door". A clause is said to open where the text
+    does or after a mark; a side alone in it is a turn when a move follows ("Right, so ..."
+    is no turn); "through" or "into" a door opening it is a move."""
+    out: list[Tok] = []
+    for k, t in enumerate(toks):
+        opens = k == 0 or toks[k - 1].punct
+        alone = k + 1 < len(toks) and toks[k + 1].punct  # "Left," "Left."
+        after = toks[k + 2].norm if k + 2 < len(toks) else ""
+        if opens and t.norm in SIDES and alone and after in ELIDED_TURN_NEXT:
+            out.append(Tok(norm="turn", start=t.start, end=t.start))
+        elif opens and t.norm in ELIDED_MOVES and _opens_door(toks, k + 1):
+            out.append(Tok(norm="go", start=t.start, end=t.start))
+        out.append(t)
+    return out
+
+
+def _opens_door(toks: list[Tok], k: int) -> bool:
+    """A door phrase at ``k``: "the door", "the doorway on your left"."""
+    while k < len(toks) and toks[k].norm in V.DETERMINERS:
+        k += 1
+    return k < len(toks) and toks[k].norm in V.DOORS
 
 
 def _match(words: list[str], i: int, phrases: list[tuple[str, ...]]) -> int:

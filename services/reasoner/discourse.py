@@ -68,17 +68,23 @@ def resolve_pronouns(seq: list[Chunk], target: str, home: Home) -> list[Chunk]:
 def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
     """The item the object is said to be on, when its phrase ends in a support preposition
     ("the keys are on"): the furniture phrase right after it ("... the worktop"), or, when
-    the words after it are a pronoun ("the mug's on that", "on top of it"), the item named
-    last before it (not one passed on the way). "" when the description does not say so."""
+    the words after it are a pronoun ("the mug's on that", "on top of it") or none ("the mug
+    is on top."), or a part of one ("on the end closest to you"), the item named last before
+    it (not one passed on the way). "" when the description does not say so."""
     lex = home.lex
     supports = lex.family("support_prepositions")
     pronouns = lex.family("anaphors") | lex.family("anaphoric_places")
     words = reading(obj).lower().split()
     if not words or words[-1] not in supports or not text:
         return ""
-    after = re.findall(r"[a-z']+", text[obj.end :].lower())[:4]
-    after = [w for w in after if w not in supports and w != "of"]  # "on top of it"
-    if after and after[0] in pronouns:
+    sentence = re.split(r"[.;!?]", text[obj.end :], maxsplit=1)[0]
+    said = re.findall(r"[a-z']+", sentence.lower())
+    after = [w for w in said[:4] if w not in supports and w != "of"]  # "on top of it"
+    if not after or after[0] in pronouns:  # "... on top of it", "... is on top."
+        return _antecedent(obj, seq, text, home)
+    # "the purse is on the end closest to you": a part of the item named before
+    bare = [w for w in said if w not in lex.family("determiners")]
+    if bare and bare[0] in lex.family("place_parts") and bare[1:2] != ["of"]:
         return _antecedent(obj, seq, text, home)
     nxt = min((d for d in seq if d.start >= obj.end), key=lambda d: d.start, default=None)
     if (

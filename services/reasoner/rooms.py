@@ -61,13 +61,23 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
         and not home.phrase(c).passing
         and not home.phrase(c).relation
     ]
-    # "go through the kitchen into the dining room": a room walked through is the way, as
-    # is one gone into before the route goes into another ("into the spare room, then the
-    # door on your left into the family room ... into the study")
+    # "go through the kitchen into the dining room", "across the spare room to the door":
+    # a room walked through is the way, as is one gone into before the route goes into
+    # another ("into the spare room, then the door on your left into the family room ...
+    # into the study")
     goals.sort(key=lambda g: g[1].start)
-    into = [c for _, c in goals if home.phrase(c).into or home.phrase(c).motion]
+    into = [(room, c) for room, c in goals if home.phrase(c).into or home.phrase(c).motion]
     ways = {id(c) for _, c in goals[:-1] if home.phrase(c).through}
-    ways |= {id(c) for c in into[:-1]}
+    ways |= {id(c) for _, c in into[:-1]}
+    if goals:  # "the door to the spare room ... into the main bedroom": the way
+        last_room, last = goals[-1]
+        ways |= {
+            id(c)
+            for room, c in goals
+            if c.start < last.start
+            and (home.phrase(c).door or home.phrase(c).toward)
+            and room != last_room
+        }
     goals = [(room, c) for room, c in goals if id(c) not in ways] or goals
     for room, c in [g for g in goals if fits(g[0])]:
         return room, f"named in '{c.text}'"

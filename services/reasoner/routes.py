@@ -48,13 +48,16 @@ def way_landmarks(
 ) -> tuple[list[RdtNode], list[str]]:
     """(nodes kept, notes): a furniture reference said on the way, before the description
     enters its last room ("with the dining table on your left, take the door on your right
-    into the guest room"), that the goal room lacks but another room holds is a landmark of
-    the way, not of the goal: its node is dropped. Any other reference the room lacks stays
-    (and the translation is refused for it)."""
+    into the guest room", "a doorway with the bookcase beside it; go through"), that the
+    goal room lacks but another room holds is a landmark of the way, not of the goal: its
+    node is dropped. Any other reference the room lacks stays (and the translation is
+    refused for it)."""
     entries = [
         c.start
         for c in seq
-        if c.type == "ORMTP" or (home.phrase(c).motion and home.phrase(c).rooms)
+        if c.type == "ORMTP"
+        or (home.phrase(c).motion and home.phrase(c).rooms)
+        or (home.phrase(c).motion and home.phrase(c).through)  # "go through", into the room
     ]
     if not room or not entries:
         return found, []

@@ -161,6 +161,13 @@ words:
   into_words: [in, inside, through, into]
   # going into a room, not being in it ("into the study", "thru to the kitchen")
   going_into: [into, through, thru]
+  # going through a room on the way to another ("through the kitchen into the dining room",
+  # "walk straight across the spare room to the door in the far wall", "cross the bedroom")
+  through_words: [through, thru, across, cross, crossing]
+  # a terse route leaves its verbs out: "Left, through the door": a side said alone, then
+  # one of these, is a turn; a clause opening with "through" or "into" a door is a move
+  elided_moves: [through, into]
+  elided_turn_next: [through, into, go, walk, head, then, and, take, "on"]
   # walking along, which makes the next bare turn the turn in at a door ("walk down the
   # hall and take a right")
   forward_words: [straight, forward, forwards, ahead, down, along, up, continue, keep, end]

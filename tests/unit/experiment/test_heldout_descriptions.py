@@ -49,7 +49,6 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test8.jsonl", "paper"): (
         "held out, first run 64/84 (76%); a development set since, now 66/84"
     ),
-    ("homes/generated_test11.jsonl", "verified"): "held out, first run 91/104 (87.5%)",
 }
 
 

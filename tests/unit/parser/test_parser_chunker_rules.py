@@ -475,3 +475,21 @@ def test_a_door_with_a_side_before_entering_is_the_rooms_side():
 )
 def test_a_notes_short_words_and_side_letters(text, expected):
     assert [t.norm for t in clean(tokenize(text), NAMES) if not t.punct] == expected
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Left, through the door", ["turn", "left", ",", "go", "through", "the", "door"]),
+        (
+            "Turn left. Through the doorway",
+            ["turn", "left", ".", "go", "through", "the", "doorway"],
+        ),  # fmt: skip
+        ("Right, so go in", ["right", ",", "go", "in"]),  # "Right, so ...": no turn
+        ("go through the door", ["go", "through", "the", "door"]),
+    ],
+)
+def test_the_verbs_a_terse_route_leaves_out(text, expected):
+    toks = clean(tokenize(text), NAMES)
+    assert [t.norm for t in toks] == expected
+    assert all(t.start <= t.end for t in toks)

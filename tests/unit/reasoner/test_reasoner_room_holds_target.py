@@ -79,3 +79,50 @@ def test_a_name_said_with_another_size_word_answers_as_the_world_files():
     assert home.rooms_holding("little table") == set()
     assert home.rooms_answering("little table") == home.rooms_answering("tiny table") == {"kitchen"}
     assert home.rooms_answering("low table") == set()  # not a size word
+
+
+BUNGALOW = load_world(HOMES / "bungalow.yaml")  # starts in the lounge, facing north
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a room whose door is taken before another room is named is the way
+        "the kitchen door is on your right. go in and over to the door in the far wall, "
+        "that's the spare room. the book is on the table",
+        "the doorway to the kitchen is on your right, the spare room is through there. "
+        "the book is on the table",
+        # a room crossed is the way
+        "go into the kitchen and cross the kitchen to the far door. the spare room's through "
+        "there. the book is on the table",
+    ],
+)
+def test_a_room_whose_door_is_taken_or_that_is_crossed_is_the_way(text):
+    assert translate(text, BUNGALOW).room == "guest_room"
+
+
+@pytest.mark.parametrize(
+    ("text", "room", "target"),
+    [
+        ("the door is in the same wall as the bookshelf. go through into the spare room. the "
+         "desk is on your right and the book is on top.", "guest_room", "desk"),
+        ("turn right, there's a doorway with the armchair beside it. go through into the "
+         "kitchen and you'll see the table. the book is on the end closest to you",
+         "kitchen", "table"),
+    ],
+)  # fmt: skip
+def test_on_top_or_on_an_end_said_alone_is_the_item_named_before(text, room, target):
+    t = translate(text, BUNGALOW)
+    assert (t.status, t.room, t.target) == (Status.RUNNING, room, target)
+
+
+def test_a_landmark_by_the_door_gone_through_is_the_ways():
+    # the armchair stands in the lounge, by the way out: not a relation of the kitchen's table
+    text = (
+        "the book's in the kitchen. turn right, there's a doorway with the armchair beside it. "
+        "go through and the book is on the table"
+    )
+    t = translate(text, BUNGALOW)
+    assert t.status == Status.RUNNING and t.room == "kitchen"
+    assert not any(n.reference_object == "armchair" for n in t.nodes)
+    assert any("a landmark on the way" in n for n in t.notes)
