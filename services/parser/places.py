@@ -72,7 +72,26 @@ def read_places(toks: list[Tok], after: int, supports: frozenset[str]) -> list[P
         item = cues[-1].item if cues else item
         out += [c for c in cues if c.toward or c.anchor]
         i = max(j, i + 1)
-    return out
+    return _as_sat_on(out, toks)
+
+
+# "if you were sitting on it", "as you sit on it": the frame of the item itself
+SAT_ON = [p for p, frame in V.LEX.frame_cues if frame == "intrinsic" and p[-1:] == ("it",)]
+
+
+def _as_sat_on(cues: list[PlaceCue], toks: list[Tok]) -> list[PlaceCue]:
+    """Left and right said as one sits on (or lies in) the item ("the right-hand end of the
+    couch, as you sit on it") are its own: the other way round from facing its front."""
+    said = [t.norm for t in toks if not t.punct]
+    if not any(_contains(said, p) for p in SAT_ON):
+        return cues
+    flip = {"left": "right", "right": "left"}
+    return [replace(c, toward=flip.get(c.toward, c.toward)) for c in cues]
+
+
+def _contains(words: list[str], phrase: tuple[str, ...]) -> bool:
+    n = len(phrase)
+    return any(tuple(words[k : k + n]) == phrase for k in range(len(words) - n + 1))
 
 
 def _word(toks: list[Tok], i: int) -> str:
@@ -175,6 +194,8 @@ def _part(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[Place
         return [], i, False
     k += 1
     of, item = _of(toks, k, supports)
+    if _word(toks, i) == "its" and not of:
+        item = _its_owner(toks, i)  # "the little table's at its left-hand end"
     if of < 0 or _word(toks, k + 2) in NOT_OF or _word(toks, k + 1) in NOT_OF:
         return [], k, False
     if (part == "corner" and not of) or (item and part != "end"):
@@ -268,3 +289,25 @@ def _door_to(toks: list[Tok], end: int) -> tuple[str, int]:
     if k > end and t is not None and t.mention and t.mention[0] == "room":
         return t.mention[1], k + max(t.mention_len, 1)
     return "door", end
+
+
+def _its_owner(toks: list[Tok], i: int) -> str:
+    """The item "its" at ``i`` stands for when an item is the subject ("there's the settee;
+    the little table's at its left-hand end": the settee's end, as a thing is not at its
+    own): the last other item named before that one; "" otherwise."""
+    j = i - 1
+    while _word(toks, j) in TOWARD | V.ON_WORDS:
+        j -= 1
+    if _word(toks, j) not in V.COPULAS | {"'s", "sits", "stands"}:
+        return ""
+    subject = _item_before(toks, j)
+    first = subject + (_word(toks, subject) in OPENERS) if subject is not None else -1
+    named = toks[first].mention if first >= 0 else None
+    if not named or named[0] != "furniture":
+        return ""
+    others = [
+        t.mention[1]
+        for t in toks[:first]
+        if t.mention and t.mention[0] == "furniture" and t.mention[1] != named[1]
+    ]
+    return others[-1] if others else ""

@@ -116,7 +116,8 @@ def _antecedent(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
         if home.tells_apart(d, text):
             continue
         words = reading(d).lower().split()
-        described = p.introduces or (bool(words) and words[-1] in subjects)
+        # "the chest of drawers is on your left", "the nightstand is there": its copula
+        described = p.introduces or any(w in subjects for w in words[1:])
         for n in p.furniture:
             if home.holds_things(n):
                 named.append((n, described))

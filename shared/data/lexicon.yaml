@@ -558,7 +558,9 @@ frame_cues:
               "if you were in it", "if you were in bed", "lying in bed", "sitting on the couch",
               "sitting on the sofa", "its own left", "its own right", "from its point of view",
               "its left", "its right", "lying in it", "lying on it", "sitting in it",
-              "sitting on it", "sat in it", "sat on it", "lie in it", "lie on it"]
+              "sitting on it", "sat in it", "sat on it", "lie in it", "lie on it",
+              "as you sit on it", "as you sit in it", "when you sit on it", "when you sit in it",
+              "as you lie in it", "as you lie on it", "when you're sitting on it"]
 
 # Distance cues for a dynamic step: metres (negative = until the next cue or an obstacle),
 # or `until`: middle (of the room), wall (the structure, not furniture, stops you).

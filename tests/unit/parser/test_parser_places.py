@@ -132,3 +132,20 @@ def test_a_door_the_item_stands_by_tells_which_item(text, expected):
 )
 def test_no_item_cue_without_a_door_right_after_the_items_name(text):
     assert [c for c in chunk_text(text, NAMES).place if c.part == "item"] == []
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        # as one sits on it, its right is what facing it is its left
+        ("the remote is on the side table at the right-hand end of the couch, as you sit on it",
+         [("left", "couch")]),
+        ("the remote is on the side table at the right-hand end of the couch",
+         [("right", "couch")]),
+        # "its" of a subject that is not the support's: the item named before
+        ("there's the couch; the little table's at its left-hand end", [("left", "couch")]),
+        ("the keys are on the worktop, at its left-hand end", [("left", "")]),
+    ],
+)  # fmt: skip
+def test_sides_said_sitting_on_it_and_its_end_of_another_item(text, expected):
+    assert [(c.toward, c.item) for c in chunk_text(text, NAMES).place] == expected

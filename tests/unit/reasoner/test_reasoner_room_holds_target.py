@@ -126,3 +126,11 @@ def test_a_landmark_by_the_door_gone_through_is_the_ways():
     assert t.status == Status.RUNNING and t.room == "kitchen"
     assert not any(n.reference_object == "armchair" for n in t.nodes)
     assert any("a landmark on the way" in n for n in t.notes)
+
+
+def test_on_it_is_the_item_said_to_be_there_not_one_named_after_it():
+    text = (
+        "go into the bedroom. the nightstand is there, beside the head of the bed. the book's on it"
+    )
+    t = translate(text, BUNGALOW)
+    assert (t.room, t.target) == ("bedroom", "nightstand")
