@@ -35,6 +35,7 @@ HOMES = ":".join(
         "heldout/generated9",
         "heldout/generated10",
         "heldout/generated11",
+        "heldout/generated12",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -49,6 +50,8 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test8.jsonl", "paper"): (
         "held out, first run 64/84 (76%); a development set since, now 66/84"
     ),
+    ("homes/generated_test12.jsonl", "paper"): "held out, first run 69/96 (72%)",
+    ("homes/generated_test12.jsonl", "verified"): "held out, first run 84/96 (87.5%)",
 }
 
 

@@ -52,6 +52,7 @@ SEEDED = {
     "generated9": (9, 4),
     "generated10": (10, 4),
     "generated11": (11, 4),
+    "generated12": (12, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
