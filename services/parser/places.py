@@ -14,9 +14,14 @@ after it goes on naming the same item's end; a part of anything else is not the 
 ("the far end of the room", "the nightstand on the left side of the bed"), a part of
 "your" is the robot's side, and a corner needs "of it" (a desk "in the corner" is where
 the desk stands). "not" before a cue turns it round
-("not the end by the door"). The support's cues choose where the robot looks on the item
-the reasoner grounds, never the item; ``services.reasoner.places`` puts them on its top,
-and turns another item's end into how near each candidate stands to it.
+("not the end by the door"). "its" of an item said to be at its own end stands for the
+item named before ("there's the settee; the little table's at its left-hand end"); left and
+right said sitting on the item ("as you sit on it") are its own. The support's cues choose
+where the robot looks on the item the reasoner grounds, never the item;
+``services.reasoner.places`` puts them on its top, and turns another item's end into how
+near each candidate stands to it. A door (or a room's door) said right after the item's
+name tells which item instead ("the bedside table nearest the kitchen door", "not the one
+by the door": ``part`` "item").
 """
 
 from __future__ import annotations
@@ -47,6 +52,7 @@ NOT_OF = _F("place_not_of")
 PLACED_IN = _F("place_placed_in")
 ITEM_NEAR, ITEM_ONES = _F("place_near") | _F("place_item_near"), _F("place_item_ones")
 ITEM_FAR = _F("place_far") | AWAY
+DOOR_TO = _F("place_door_to")
 OPENERS = (V.DETERMINERS - {"your", "my", "our"}) | {"its"}
 LINKS = {"from", "to", "of", "the", "a", "an", "your"}
 FILL = {",", "over", "right", "down", "up", "just", "there"}
@@ -283,7 +289,7 @@ def _door_to(toks: list[Tok], end: int) -> tuple[str, int]:
     """(anchor, end) of a door said with the room it leads to ("the door to the hall", "the
     door in from the spare room"): that room; else ("door", end)."""
     k = end
-    while _word(toks, k) in {"to", "into", "in", "from", "of", "for", "the", "that", "goes"}:
+    while _word(toks, k) in DOOR_TO:
         k += 1
     t = toks[k] if k < len(toks) else None
     if k > end and t is not None and t.mention and t.mention[0] == "room":
@@ -298,7 +304,7 @@ def _its_owner(toks: list[Tok], i: int) -> str:
     j = i - 1
     while _word(toks, j) in TOWARD | V.ON_WORDS:
         j -= 1
-    if _word(toks, j) not in V.COPULAS | {"'s", "sits", "stands"}:
+    if _word(toks, j) not in V.COPULAS:
         return ""
     subject = _item_before(toks, j)
     first = subject + (_word(toks, subject) in OPENERS) if subject is not None else -1

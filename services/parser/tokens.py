@@ -144,7 +144,7 @@ def clean(toks: list[Tok], names: V.Names) -> list[Tok]:
 
 
 ELIDED_MOVES, ELIDED_TURN_NEXT = V.LEX.family("elided_moves"), V.LEX.family("elided_turn_next")
-SIDES = {"left", "right"}
+SIDES = V.LEX.family("elided_turn_sides")
 
 
 def _elided_verbs(toks: list[Tok]) -> list[Tok]:

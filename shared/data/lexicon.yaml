@@ -167,6 +167,7 @@ words:
   # a terse route leaves its verbs out: "Left, through the door": a side said alone, then
   # one of these, is a turn; a clause opening with "through" or "into" a door is a move
   elided_moves: [through, into]
+  elided_turn_sides: [left, right]
   elided_turn_next: [through, into, go, walk, head, then, and, take, "on"]
   # walking along, which makes the next bare turn the turn in at a door ("walk down the
   # hall and take a right")
@@ -223,6 +224,9 @@ words:
   place_item_near: [by, next, beside]
   # an item named for the item-choosing cue above: "the one", "the ones"
   place_item_ones: [one, ones]
+  # between a door and the room it leads to: "the door to the hall", "the door in from the
+  # spare room", "the door that goes into the kitchen"
+  place_door_to: [to, into, in, from, of, for, the, that, goes]
   # A side phrase of only these words: "on your left", "to the right-hand side of you".
   bare_side_words: [on, to, your, the, left, right, hand, side, of, you]
   # after a room's name: the side or wall of the room the robot is in that faces that room
