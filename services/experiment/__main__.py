@@ -28,6 +28,7 @@ import argparse
 import json
 import os
 import queue
+import signal
 import socket
 import sys
 import tempfile
@@ -394,5 +395,12 @@ def main(argv: list[str] | None = None) -> int:
     return 0 if failures == 0 else 1
 
 
+def _unwind_on_sigterm(signum: int, _frame: object) -> None:
+    """SIGTERM ends the runner as Ctrl-C does: main() unwinds, and the mesh it started and
+    its supervisor are stopped, not left running."""
+    raise SystemExit(128 + signum)
+
+
 if __name__ == "__main__":
+    signal.signal(signal.SIGTERM, _unwind_on_sigterm)
     raise SystemExit(main())
