@@ -29,7 +29,8 @@ from __future__ import annotations
 from dataclasses import replace
 
 from services.parser import vocabulary as V
-from services.parser.tokens import Tok
+from services.parser.tokens import Tok, furniture_ending
+from shared.lexicon import contains
 from shared.schema import PlaceCue
 
 _F = V.LEX.family
@@ -89,15 +90,10 @@ def _as_sat_on(cues: list[PlaceCue], toks: list[Tok]) -> list[PlaceCue]:
     """Left and right said as one sits on (or lies in) the item ("the right-hand end of the
     couch, as you sit on it") are its own: the other way round from facing its front."""
     said = [t.norm for t in toks if not t.punct]
-    if not any(_contains(said, p) for p in SAT_ON):
+    if not any(contains(said, p) >= 0 for p in SAT_ON):
         return cues
     flip = {"left": "right", "right": "left"}
     return [replace(c, toward=flip.get(c.toward, c.toward)) for c in cues]
-
-
-def _contains(words: list[str], phrase: tuple[str, ...]) -> bool:
-    n = len(phrase)
-    return any(tuple(words[k : k + n]) == phrase for k in range(len(words) - n + 1))
 
 
 def _word(toks: list[Tok], i: int) -> str:
@@ -269,15 +265,8 @@ def _item_before(toks: list[Tok], i: int) -> int | None:
     """Where the item's phrase ending just before ``i`` starts (its determiner): the
     support's name, "one", or an item the support stands by ("on the side of the bed
     nearest the door": near the door too); None when no such phrase ends there."""
-    k = i - 1
-    if _word(toks, k) in ITEM_ONES:
-        return k - (_word(toks, k - 1) in OPENERS)
-    for k in range(max(0, i - 4), i):
-        t = toks[k]
-        m = t.mention
-        if m and m[0] == "furniture" and k + max(t.mention_len, 1) == i:
-            return k - (_word(toks, k - 1) in OPENERS)
-    return None
+    k = i - 1 if _word(toks, i - 1) in ITEM_ONES else furniture_ending(toks, i)
+    return None if k is None else k - (_word(toks, k - 1) in OPENERS)
 
 
 def _is_room(toks: list[Tok], end: int, anchor: str) -> bool:

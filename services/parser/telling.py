@@ -14,7 +14,7 @@ on it": that item's).
 from __future__ import annotations
 
 from services.parser import vocabulary as V
-from services.parser.tokens import Tok
+from services.parser.tokens import Tok, furniture_ending
 from shared.schema import TellingCue
 
 TELLING = V.LEX.family("telling_apart")
@@ -33,7 +33,8 @@ def read_telling(toks: list[Tok], supports: frozenset[str] = frozenset()) -> lis
     for i, t in enumerate(toks):
         if t.norm not in TELLING and t.norm not in HAS:
             continue
-        if supports and (other := _item_ending(toks, i)) and other not in supports:
+        other = furniture_ending(toks, i) if supports else None
+        if other is not None and toks[other].mention[1] not in supports:
             continue
         k = next(
             (k for k in range(i + 1, min(i + 1 + REACH, len(toks))) if _object(toks[k])),
@@ -54,12 +55,3 @@ def read_telling(toks: list[Tok], supports: frozenset[str] = frozenset()) -> lis
 
 def _object(t: Tok) -> bool:
     return t.mention is not None and t.mention[0] == "object"
-
-
-def _item_ending(toks: list[Tok], i: int) -> str:
-    """The furniture name whose mention ends just before ``i``, or ""."""
-    for k in range(max(0, i - 4), i):
-        t = toks[k]
-        if t.mention and t.mention[0] == "furniture" and k + max(t.mention_len, 1) == i:
-            return t.mention[1]
-    return ""

@@ -389,3 +389,12 @@ def mark_mentions(toks: list[Tok], names: V.Names) -> None:
             i += n
         else:
             i += 1
+
+
+def furniture_ending(toks: list[Tok], i: int) -> int | None:
+    """The first token of the furniture mention that ends just before ``i``, or None."""
+    for k in range(max(0, i - 4), i):
+        t = toks[k]
+        if t.mention and t.mention[0] == "furniture" and k + max(t.mention_len, 1) == i:
+            return k
+    return None
