@@ -28,8 +28,13 @@ class OccupancyGrid:
         resolution_m: float = 0.1,
         inflation_m: float = 0.3,
         comfort_m: float = 0.6,
+        tight_m: float | None = None,
     ) -> None:
+        """``tight_m`` (at most ``inflation_m``): the clearance a path may squeeze down to
+        where no path keeps ``inflation_m`` (a gap between a bed and a dresser a robot fits
+        through, slowly); None keeps every path ``inflation_m`` clear."""
         self.res = resolution_m
+        self.tight_m = inflation_m if tight_m is None else min(tight_m, inflation_m)
         pad = 2 * resolution_m  # walls on the bounds must fall inside the raster
         self.x0, self.y0 = bounds.xmin - pad, bounds.ymin - pad
         self.w = int(math.ceil((bounds.xmax - bounds.xmin + 2 * pad) / resolution_m))
@@ -76,6 +81,7 @@ class OccupancyGrid:
         k = self._k
         self.clearance = dist_fine[k // 2 :: k, k // 2 :: k][: self.h, : self.w].astype(np.float32)
         self.blocked = self.clearance < self.inflation_m
+        self.impassable = self.clearance < self.tight_m
         comfort = np.clip((self.comfort_m - self.clearance) / self.comfort_m, 0.0, 1.0)
         self.extra_cost = (2.0 * comfort**2).astype(np.float32)
         self._labels: np.ndarray | None = None  # connected free space, labelled when asked
@@ -88,14 +94,15 @@ class OccupancyGrid:
 
     def reachable_from(self, start: Point):
         """A test ``(x, y) -> bool``: is the point's cell free and joined to ``start``'s
-        (the nearest free cell to it) by free cells, on the map as it is now."""
+        (the nearest free cell to it) by cells a path may take (squeezing to ``tight_m``
+        where it must), on the map as it is now."""
         s = self.nearest_free(self.cell(*start))
         if s is None:
             return lambda x, y: False
         if self._labels is None:  # 4-connected, as A* cuts no blocked corner
-            free = (~self.blocked).astype(np.uint8)
-            self._labels = cv2.connectedComponents(free, connectivity=4)[1]
-        mine = self._labels == self._labels[s]
+            passable = (~self.impassable).astype(np.uint8)
+            self._labels = cv2.connectedComponents(passable, connectivity=4)[1]
+        mine = (self._labels == self._labels[s]) & ~self.blocked
         return lambda x, y: bool(mine[self.cell(x, y)])
 
     # --- planning ----------------------------------------------------------------------
@@ -121,7 +128,9 @@ class OccupancyGrid:
         g = self.nearest_free(self.cell(*goal))
         if s is None or g is None:
             return None
-        came = self._astar(s, g)
+        came = self._astar(s, g, self.blocked)
+        if came is None and self.tight_m < self.inflation_m:
+            came = self._astar(s, g, self.impassable)  # only through a tight gap
         if came is None:
             return None
         cells = [g]
@@ -134,8 +143,8 @@ class OccupancyGrid:
             pts[-1] = goal
         return pts
 
-    def _astar(self, s: tuple[int, int], g: tuple[int, int]) -> dict | None:
-        blocked, extra, h, w = self.blocked, self.extra_cost, self.h, self.w
+    def _astar(self, s: tuple[int, int], g: tuple[int, int], blocked: np.ndarray) -> dict | None:
+        extra, h, w = self.extra_cost, self.h, self.w
         gr, gc = g
         best = {s: 0.0}
         came: dict[tuple[int, int], tuple[int, int]] = {}
@@ -202,6 +211,7 @@ def world_grid(
     resolution_m: float = 0.1,
     furniture: bool = False,
     pad_m: float = 0.0,
+    tight_m: float | None = None,
 ) -> OccupancyGrid:
     """The grid of a world's walls (and, with ``furniture``, every footprint), covering
     every room plus ``pad_m``: the one place a world's map is built."""
@@ -212,6 +222,7 @@ def world_grid(
         list(world.walls),
         resolution_m=resolution_m,
         inflation_m=inflation_m,
+        tight_m=tight_m,
     )
     if furniture:
         for f in world.furniture:

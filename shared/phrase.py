@@ -57,6 +57,7 @@ class Phrase:
     door_count: bool = False  # names a door or counts one ("take the second one")
     counts_one: bool = False  # an ordinal and "one" ("the second one on the left")
     passing: bool = False  # passing or leaving ("past", "pass", "exit")
+    doors_passed: bool = False  # the doors it names are passed ("past all the doors")
     through: bool = False  # a way through ("through the kitchen")
     into: bool = False  # going into somewhere ("into the study", "through the kitchen")
     path: bool = False  # a path preposition ("down", "through", "along")

@@ -139,6 +139,20 @@ class PhraseReader:
             found = sides  # "left of the middle", "to the right of center"
         return reference, found, bool(whole)
 
+    def _doors_passed(self, ws: list[str]) -> bool:
+        """Whether every door the words name is passed, not counted from ("past all the
+        doors", "you'll pass two doorways"; not "past the first door": the one after it)."""
+        fam = self.lex.family
+        passing = fam("passing") | fam("passing_verbs")
+        doors = [i for i, w in enumerate(ws) if w in self.doors]
+        if not doors:
+            return False
+        for i in doors:
+            before = ws[max(0, i - 3) : i]
+            if not set(before) & passing or set(ws[max(0, i - 2) : i]) & fam("ordinals"):
+                return False
+        return True
+
     def _ordinal(self, ws: list[str], furniture: dict[int, str]) -> tuple[int | None, str]:
         """(place, what it counts): a door ("past the first door": the one after it), "one",
         or an item; the first ordinal counting a door wins."""
@@ -193,6 +207,8 @@ class PhraseReader:
             whole = _number(lex, toks[i - 4]) if i >= 4 else None
             if count == "half" and toks[i - 3 : i - 1] == ["and", "a"] and whole is not None:
                 n = whole + 0.5  # "about four and a half metres"
+            elif toks[i + 1 : i + 4] == ["and", "a", "half"]:
+                n += 0.5  # "a metre and a half", "two metres and a half"
             return n * lex.distance_units[unit]
         return -1.0
 
@@ -313,6 +329,7 @@ class PhraseReader:
             "door_count": bool(wset & (self.doors | fam("door_counts"))),
             "counts_one": counts_one,
             "passing": bool(wset & (fam("passing") | fam("passing_verbs") | fam("leaving_words"))),
+            "doors_passed": self._doors_passed(ws),
             "through": bool(wset & fam("through_words")),
             "into": bool(wset & fam("going_into")),
             "path": bool(wset & fam("path_prepositions")),

@@ -130,7 +130,7 @@ class TellingCue:
 
 @dataclass(frozen=True, kw_only=True)
 class ChunkTree(Message):
-    SCHEMA: ClassVar[str] = "fetch.ChunkTree/7"
+    SCHEMA: ClassVar[str] = "fetch.ChunkTree/8"
 
     text: str
     world: str  # the trial's home (world id), whose names the chunks were read with

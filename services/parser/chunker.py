@@ -108,6 +108,8 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             words = p.reading or p.words()
             if described and not kinds:
                 continue  # where that item is, not where the object is
+            if labelled and labelled[-1].negated and _about_the_denied(words):
+                continue  # "not the one with the plant on it, that's the near one"
             if p.negated:
                 p.kind = _negated_kind(p)
             elif "object" in kinds:
@@ -167,6 +169,15 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             referent = item
     targets.choose(labelled, referent)
     return labelled
+
+
+def _about_the_denied(words: list[str]) -> bool:
+    """A phrase opening with a demonstrative and a copula ("that's the near one", "that one's
+    by the door"): after a denied item, it says where the denied item is."""
+    if not words or words[0] not in V.DEMONSTRATIVES:
+        return False
+    rest = words[2:] if words[1:2] == ["one"] else words[1:]
+    return bool(rest) and rest[0] in V.COPULAS
 
 
 def _relation_to_pronoun(words: list[str]) -> bool:

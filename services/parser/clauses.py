@@ -6,7 +6,9 @@ A clause ends at a sentence mark, at a conjunction that starts a new move ("and 
 find ..."). A clause about the addressee's own arrival ("when you walk in", "once you get
 there") is a perspective clause: no chunk, no move; one of a posture ("if you sat in the
 recliner", "if you were lying in bed") is an imagined viewpoint, kept apart. A clause's
-phrases are found in ``phrases``.
+phrases are found in ``phrases``. A condition whose consequence is an overshoot ("if you
+hit the wall at the bottom you went way too far") bounds the walk beyond the target: both
+clauses are dropped.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from dataclasses import dataclass
 
 from services.parser import vocabulary as V
 from services.parser.tokens import CLOSE_PUNCT, Tok, word_at
+from shared.lexicon import contains
 
 
 @dataclass
@@ -167,12 +170,36 @@ def clauses(toks: list[Tok]) -> list[Clause]:
         out[-1].toks.append(t)
         i += 1
     result: list[Clause] = []
-    for c in out:
+    for c in _without_overshoots(out):
         if c.subordinate:
             result.extend(_perspective(c))
         else:
             result.append(c)
     return [c for c in result if any(not t.punct for t in c.toks)]
+
+
+def _overshoots(c: Clause) -> bool:
+    """The clause says the walk went too far ("you went way too far"; not "not too far")."""
+    words = [t.norm for t in c.toks]
+    for cue in V.OVERSHOOT:
+        i = contains(words, cue)
+        if i >= 0 and (i == 0 or words[i - 1] not in V.NEGATIONS):
+            return True
+    return False
+
+
+def _without_overshoots(out: list[Clause]) -> list[Clause]:
+    """The clauses without a condition that says where the walk has gone too far, nor its
+    consequence ("if you reach the window, you've gone too far")."""
+    drop: set[int] = set()
+    for k, c in enumerate(out):
+        if not _overshoots(c):
+            continue
+        if c.subordinate:
+            drop.add(k)
+        elif k and out[k - 1].subordinate and c.after != ".":
+            drop |= {k - 1, k}
+    return [c for k, c in enumerate(out) if k not in drop]
 
 
 def _perspective(c: Clause) -> list[Clause]:

@@ -147,8 +147,8 @@ def _is_path(p: Phrase) -> bool:
 def join_appositives(ps: list[Phrase]) -> list[Phrase]:
     """A furniture name after a comma, without a preposition or verb of its own, restates
     the item before it and joins its phrase: "go past the chair, the desk chair", "on the
-    table, the round table" (not "the one closer to the desk", a relation, nor "the couch is
-    behind it", a statement of its own)."""
+    table, the round table", "on the table, the tall skinny one" (not "the one closer to the
+    desk", a relation, nor "the couch is behind it", a statement of its own)."""
     out: list[Phrase] = []
     for p in ps:
         prev = out[-1] if out else None
@@ -168,12 +168,15 @@ def join_appositives(ps: list[Phrase]) -> list[Phrase]:
 
 
 def _restates(p: Phrase) -> bool:
-    """A determiner, adjectives and one furniture name, nothing after it: "the desk chair"."""
+    """A determiner, adjectives and one furniture name, nothing after it: "the desk chair";
+    or adjectives and "one": "the tall skinny one"."""
     own = [t.norm for t in p.toks if not t.in_mention]
+    if not own or own[0] not in V.DETERMINERS:
+        return False
+    if not p.mentions:  # "one" is a word of no adjective: only its last
+        return len(own) > 2 and own[-1] == "one" and not set(own[1:-1]) & V.NOT_ADJECTIVES
     return (
-        bool(own)
-        and own[0] in V.DETERMINERS
+        not set(own) & V.NOT_ADJECTIVES
         and [m[0] for m in p.mentions] == ["furniture"]
         and p.toks[-1].in_mention == "furniture"
-        and not set(own) & V.NOT_ADJECTIVES
     )

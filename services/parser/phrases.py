@@ -81,6 +81,12 @@ def phrases(clause: list[Tok]) -> list[Phrase]:
             comma = True
             i += 1
             continue
+        n = _litotes(clause, i)
+        if n:
+            close()
+            cur.extend(clause[i : i + n])
+            i += n
+            continue
         n = _negation(clause, i)
         if n:
             close()
@@ -132,7 +138,8 @@ def _negation(clause: list[Tok], i: int) -> int:
     """Length of the negated phrase at ``i``: "not" (or "never", "nowhere") or an auxiliary
     with "n't" ("isn't"), and the words after it up to a comma, a self-repair, "but",
     "and" (not in "between the bed and ...") or the clause's end; 0 if none. A "not" before
-    a comma ("no, not, the one in the back") negates nothing after it."""
+    a comma ("no, not, the one in the back") negates nothing after it, nor does a relation
+    that opens with "not" ("not far from the door")."""
     t = clause[i]
     if t.punct or t.in_mention:
         return 0
@@ -142,6 +149,8 @@ def _negation(clause: list[Tok], i: int) -> int:
     j = i + head
     if not word_at(clause, j):
         return 0
+    if _litotes(clause, i):
+        return 0  # "not far from the door", "not too far from": a relation, no negation
     between = False
     while j < len(clause):
         w = clause[j]
@@ -150,6 +159,15 @@ def _negation(clause: list[Tok], i: int) -> int:
         between = between or w.norm == "between"
         j += 1
     return j - i
+
+
+def _litotes(clause: list[Tok], i: int) -> int:
+    """Length of a relation opening with a negation at ``i`` ("not far from", "not too far
+    from"), 0 if none: it opens a phrase of its own, as any relation does."""
+    if clause[i].norm not in V.NEGATIONS:
+        return 0
+    ahead = tuple(c.norm for c in clause[i : i + 5])
+    return next((len(r) for r in V.RELATION_PHRASES if ahead[: len(r)] == r), 0)
 
 
 def _ends_noun_phrase(cur: list[Tok]) -> bool:

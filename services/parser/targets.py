@@ -51,8 +51,13 @@ def is_support(words: list[str]) -> bool:
     """Whether a furniture phrase names what the object is on ("on the table", "on top of
     the desk", "look on the round table"), not a relation to it ("at the foot of the bed")."""
     h = head(words)
+    verbs = 0
     while h and (h[0] in V.MOTION_VERBS or h[0] in V.FIND_VERBS):
         h.pop(0)  # "look on the table", "find it on the desk"
+        verbs += 1
+    rest = tuple(words[verbs:])
+    if any(rest[: len(r)] == r for r in V.RELATION_PHRASES):
+        return False  # "on the other side of the bed", "at the foot of the bed"
     if not h or h == ["in"]:
         return True
     return h[0] in V.SUPPORT_PREPOSITIONS and not (set(h) & V.RELATION_WORDS)

@@ -62,6 +62,7 @@ GroundFn = Callable[
     Grounding,
 ]
 INFLATION_MARGIN_M = 0.1  # planned paths keep this much clearance beyond the robot's radius
+TIGHT_MARGIN_M = 0.03  # ... or this much, through a gap no path passes otherwise
 SHORTCUT = 0.3  # a route's goal seen with this score ends the moves early
 TOLD_OFF_SHARE = 0.2  # paper mode: an item whose score falls below this share is told off
 
@@ -117,7 +118,11 @@ class FetchBehaviour(Route, Search, Approach, Motions):
         self.ground_fn = ground_fn
         self.r = world.robot
         self.v_max, self.w_max = self.r.max_linear_speed_mps, self.r.max_angular_speed_radps
-        self.grid = world_grid(world, inflation_m=self.r.radius_m + INFLATION_MARGIN_M)
+        self.grid = world_grid(
+            world,
+            inflation_m=self.r.radius_m + INFLATION_MARGIN_M,
+            tight_m=self.r.radius_m + TIGHT_MARGIN_M,
+        )
         self.memory = Memory()
         self.view = BehaviourView()
         self.outcome: Outcome | None = None
@@ -194,6 +199,8 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             self.r.sensor.furniture_recognition_range_m,
             self.r.sensor.height_m,
             inside=room.contains,
+            min_range_m=self.r.sensor.min_range_m,
+            vfov_rad=math.radians(self.r.sensor.vertical_fov_deg),
         )
         for f in self.memory.furniture.values():
             self.coverage.add_furniture(box_of(f), f.height_m)

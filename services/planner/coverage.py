@@ -20,6 +20,16 @@ import numpy as np
 from shared.geometry import Box, Point
 
 
+def near_limit_m(drop_m: float, min_range_m: float, vfov_rad: float) -> float:
+    """The horizontal distance inside which a point ``drop_m`` below (or above) the sensor
+    is out of sight: nearer than the minimum range, or outside the vertical field of view."""
+    dz = abs(drop_m)
+    by_range = math.sqrt(max(min_range_m * min_range_m - dz * dz, 0.0))
+    half = vfov_rad / 2
+    by_cone = dz / math.tan(half) if half < math.pi / 2 else 0.0
+    return max(by_range, by_cone)
+
+
 class Coverage:
     def __init__(
         self,
@@ -32,11 +42,15 @@ class Coverage:
         probe_height_m: float = 0.6,
         min_item_half_m: float = 0.2,
         inside=None,
+        min_range_m: float = 0.0,
+        vfov_rad: float = math.pi,
     ) -> None:
         """``inside(x, y)``: whether a point is in the room (an L-shaped room's bounds hold
-        other space: nothing there to look for)."""
+        other space: nothing there to look for). ``min_range_m`` and ``vfov_rad`` are the
+        sensor's: a probe too close, or below the cone's lower edge, is not seen."""
         self.room, self.fov, self.range = room, fov_rad, range_m
         self.h_sensor, self.h_probe = sensor_height_m, probe_height_m
+        self.near_m = near_limit_m(sensor_height_m - probe_height_m, min_range_m, vfov_rad)
         xs = np.arange(room.xmin + cell_m / 2, room.xmax, cell_m)
         ys = np.arange(room.ymin + cell_m / 2, room.ymax, cell_m)
         gx, gy = np.meshgrid(xs, ys)
@@ -111,7 +125,7 @@ class Coverage:
         d = self.pts - (x, y)
         dist = np.hypot(d[:, 0], d[:, 1])
         bearing = np.abs((np.arctan2(d[:, 1], d[:, 0]) - yaw + math.pi) % (2 * math.pi) - math.pi)
-        cand = ~self.seen & (dist <= self.range) & (bearing <= self.fov / 2)
+        cand = ~self.seen & (dist >= self.near_m) & (dist <= self.range) & (bearing <= self.fov / 2)
         if not cand.any():
             return 0
         idx = np.flatnonzero(cand)
@@ -127,7 +141,8 @@ class Coverage:
         """The heading whose cone would show the most unseen weight from here, and it."""
         live = ~self.seen & (weight > 0)
         d = self.pts - (x, y)
-        live &= np.hypot(d[:, 0], d[:, 1]) <= self.range
+        dist = np.hypot(d[:, 0], d[:, 1])
+        live &= (dist >= self.near_m) & (dist <= self.range)
         if not live.any():
             return 0.0, 0.0
         idx = np.flatnonzero(live)
@@ -168,7 +183,7 @@ class Coverage:
                 if self.inside is not None and not self.inside(gx, gy):
                     continue
                 d = np.hypot(pts[:, 0] - gx, pts[:, 1] - gy)
-                near = (d <= self.range * 0.9) & (d >= 0.6)
+                near = (d <= self.range * 0.9) & (d >= max(0.6, self.near_m))
                 if not near.any():
                     continue
                 vis = self._visible(gx, gy, pts[near])

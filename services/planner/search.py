@@ -73,7 +73,7 @@ class Search:
         def sure() -> bool:
             return self._promise(self._grounded(room, target, entry, current), tried, room)[0]
 
-        scans, failed = 0, []
+        scans, visited = 0, []
         for _ in range(3 * MAX_LOOKOUTS):
             g = self._grounded(room, target, entry, current)
             done, weight = self._promise(g, tried, room)
@@ -86,30 +86,35 @@ class Search:
                 yield from self._sweep(heading, room, until=sure)
                 continue
             scans = 0
-            if not (yield from self._look_out(weight, failed, until=sure)):
+            if not (yield from self._look_out(weight, visited, room, until=sure)):
                 break
         g = self._grounded(room, target, entry, current)
         left = [c for c in g.ranked("intrinsic") if c.id not in tried]
         return g if left else None
 
     def _look_out(
-        self, weight: np.ndarray, failed: list[tuple[float, float]], until=None
+        self, weight: np.ndarray, visited: list[tuple[float, float]], room: Room, until=None
     ) -> Generator[Command, None, bool]:
-        """Go to the lookout showing the most ``weight`` not seen yet (none near a lookout
-        that could not be reached, which ``failed`` collects); False when there is none."""
+        """Go to the lookout showing the most ``weight`` not seen yet, and look where that
+        weight is; none near a lookout gone to or tried before (``visited`` collects them:
+        a lookout that showed nothing shows nothing the second time). False when there is
+        none."""
         spot = self.coverage.best_lookout(
             *self.pose[:2],
             lambda x, y: (
                 self.grid.free(x, y)
-                and not any(math.hypot(x - fx, y - fy) < 0.5 for fx, fy in failed)
+                and not any(math.hypot(x - fx, y - fy) < 0.5 for fx, fy in visited)
             ),
             weight,
         )
         if spot is None:
             return False
+        visited.append(spot)
         self._set(behaviour="look_out", detail=f"to ({spot[0]:.1f}, {spot[1]:.1f})")
-        if not (yield from self._goto(spot, tolerance_m=0.3, until=until)):
-            failed.append(spot)
+        if (yield from self._goto(spot, tolerance_m=0.3, until=until)):
+            heading, gain = self.coverage.best_heading(*self.pose[:2], weight)
+            if gain > 0 and not (until is not None and until()):
+                yield from self._sweep(heading, room, until=until)
         return True
 
     def _explore(self, room: Room) -> Generator[Command, None, bool]:
@@ -118,7 +123,7 @@ class Search:
         before saying it is not there (a side table behind an armchair). True when it
         showed furniture not known before."""
         assert self.coverage is not None
-        known, failed = set(self.memory.furniture), []
+        known, visited = set(self.memory.furniture), []
 
         def found() -> bool:
             return bool(set(self.memory.furniture) - known)
@@ -131,6 +136,6 @@ class Search:
             if gain >= MIN_GAIN:
                 self._set(behaviour="scan", detail="looking round the rest of the room")
                 yield from self._sweep(heading, room)
-            if found() or not (yield from self._look_out(weight, failed)):
+            if found() or not (yield from self._look_out(weight, visited, room)):
                 break
         return found()

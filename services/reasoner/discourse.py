@@ -41,16 +41,22 @@ def _pronoun(text: str) -> bool:
     return bool(PRONOUN.search(text) or ITS.search(text))
 
 
-def resolve_pronouns(seq: list[Chunk], target: str, home: Home) -> list[Chunk]:
+def resolve_pronouns(
+    seq: list[Chunk], target: str, home: Home, on_part_of: Chunk | None = None
+) -> list[Chunk]:
     """ "along the back of it", "on its left-hand side", "right behind it": in a relation
     or region phrase naming no furniture, "it" is the furniture named last before it in
     the text (never the target itself: "the little table on its left" is left of
     something else). Such a phrase is then a furniture reference (FURRP) whose reading
     (``norm``) names the item, and whose typed phrase is that reading's; its text stays as
-    said."""
+    said. ``on_part_of``: the object's phrase when the object is said to be on a part of
+    its support ("the case is at its far end"): that part is the support's, no reference."""
     resolved: dict[int, Chunk] = {}
     last = ""
+    part = _said_part(seq, on_part_of) if on_part_of is not None else None
     for c in sorted(seq, key=lambda c: c.start):
+        if c is part:
+            continue
         names = home.phrase(c).furniture
         text = reading(c)
         if c.type in ("FURRP", "IRMRP") and not names and last and _pronoun(text):
@@ -62,14 +68,22 @@ def resolve_pronouns(seq: list[Chunk], target: str, home: Home) -> list[Chunk]:
         for n in names:
             if n != target:
                 last = n
-    return [resolved.get(id(c), c) for c in seq]
+    return [resolved.get(id(c), c) for c in seq if c is not part]
+
+
+def _said_part(seq: list[Chunk], obj: Chunk) -> Chunk | None:
+    """The chunk right after the object's phrase when it names a part of "its" support."""
+    after = [c for c in seq if c.start >= obj.end]
+    nxt = min(after, key=lambda c: c.start, default=None)
+    return nxt if nxt is not None and ITS.match(reading(nxt)) else None
 
 
 def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
     """The item the object is said to be on, when its phrase ends in a support preposition
     ("the keys are on"): the furniture phrase right after it ("... the worktop"), or, when
-    the words after it are a pronoun ("the mug's on that", "on top of it") or none ("the mug
-    is on top."), or a part of one ("on the end closest to you"), the item named last before
+    the words after it are a pronoun ("the mug's on that", "on top of it", "on its left
+    end") or none ("the mug is on top."), or a part of one ("on the end closest to you"),
+    the item named last before
     it (not one passed on the way). "" when the description does not say so."""
     lex = home.lex
     supports = lex.family("support_prepositions")
@@ -80,7 +94,8 @@ def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
     sentence = re.split(r"[.;!?]", text[obj.end :], maxsplit=1)[0]
     said = re.findall(r"[a-z']+", sentence.lower())
     after = [w for w in said[:4] if w not in supports and w != "of"]  # "on top of it"
-    if not after or after[0] in pronouns:  # "... on top of it", "... is on top."
+    # "... on top of it", "... is on top.", "... on its right-hand end"
+    if not after or after[0] in pronouns | lex.family("item_possessives"):
         return _antecedent(obj, seq, text, home)
     # "the purse is on the end closest to you": a part of the item named before
     bare = [w for w in said if w not in lex.family("determiners")]
@@ -104,8 +119,9 @@ def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
 def _antecedent(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
     """The item "it"/"that" stands for in "the keys are on top of it": of the items named
     before, one that can hold things (not one passed on the way, nor one that only tells
-    another apart: "the one with the chair in front of it"), the last one described ("the
-    chest of drawers is on your left") or else the last one named."""
+    another apart: "the one with the chair in front of it", nor the reference of a relation:
+    "the small table before the dresser"), the last one described ("the chest of drawers is
+    on your left") or else the last one named."""
     lex = home.lex
     subjects = lex.family("subject_verbs")
     named: list[tuple[str, bool]] = []
@@ -118,6 +134,8 @@ def _antecedent(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
         words = reading(d).lower().split()
         # "the chest of drawers is on your left", "the nightstand is there": its copula
         described = p.introduces or any(w in subjects for w in words[1:])
+        if d.type == "FURRP" and p.relation and not described:
+            continue  # "before the dresser": the reference of a relation
         for n in p.furniture:
             if home.holds_things(n):
                 named.append((n, described))

@@ -117,8 +117,10 @@ def region_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
     if p.frame or p.way_in or p.keeping:
         return []  # a viewpoint, the way in, or guidance for the walk
     denied = p.relation_negated
-    if p.negated and not denied:
-        return []  # "not far from the door": its "not" and "far" are its relation's words
+    if p.negated and not denied and not p.room_place:
+        # "not far from the cabinet": its "not" and "far" are its relation's words (a whole
+        # region phrase, "not far from the door", reads them as a region)
+        return []
     if p.room_wall and p.rooms:  # "the kitchen side of the bed", "near the lounge wall"
         return [replace(room_wall_node(p, c, target), negated=denied)]
     if denied and len(p.region) != 1:

@@ -2,8 +2,8 @@
 one passed on the way or left, nor the start room, nor one walked through on the way to
 another, nor one that only tells where in another room: "the end nearest the hall"), else
 the room the route's doors lead into, walked from the start
-(:mod:`services.reasoner.walker`), else the one room holding every furniture item it
-names, else the room the robot is in.
+(:mod:`services.reasoner.walker`), else, for a route that takes no door, the room it starts
+in, else the one room holding every furniture item it names, else the room the robot is in.
 
 A room that cannot hold what the object is said to be on is not the goal ("through the
 kitchen door, then the door at the far end, that's the spare room; it's on the desk" when
@@ -84,10 +84,15 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     walked = walk_route(home, seq)
     if walked[0] and fits(walked[0]):
         return walked
+    start = home.start.id if home.start is not None else ""
+    stays = start and not walked[0] and not goals and _walks(home, seq)
+    if stays and _holds_kind(home, start, target):
+        # "go straight down the hall to the end, the phone's on the little table there": a
+        # route that takes no door and names no room ends in the room it starts in
+        return start, "the route takes no door (the room the robot is in)"
     for room, c in _item_rooms(home, seq):  # "on the guest bed", "the kitchen table"
         if fits(room):
             return room, f"the room of the item in '{c.text}'"
-    start = home.start.id if home.start is not None else ""
     for room, c in named_rooms:  # "it's in the kitchen" said in the kitchen
         if room == start and fits(room):
             return room, f"named in '{c.text}' (the room the robot is in)"
@@ -131,6 +136,25 @@ def _item_rooms(home: Home, seq: list[Chunk]) -> list[tuple[str, Chunk]]:
         holding = home.rooms_holding(p.furniture[0])
         out += [(room, c) for room in p.rooms if room in holding]
     return out
+
+
+def _walks(home: Home, seq: list[Chunk]) -> bool:
+    """The description walks somewhere: a move along, through or a distance (not only a
+    turn)."""
+    for c in seq:
+        p = home.phrase(c)
+        if p.motion and not p.turn and (p.forward or p.path or p.to_end or p.distance_m):
+            return True
+    return False
+
+
+def _holds_kind(home: Home, room: str, target: str) -> bool:
+    """The room holds an item of the target's name or of its kind's head word ("the
+    little table": a table), or the description names no support."""
+    if not target:
+        return True
+    head = target.split()[-1]
+    return room in home.rooms_answering(target) or room in home.rooms_holding(head)
 
 
 def _says_where(p: Phrase) -> bool:

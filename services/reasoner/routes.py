@@ -48,10 +48,11 @@ def way_landmarks(
 ) -> tuple[list[RdtNode], list[str]]:
     """(nodes kept, notes): a furniture reference said on the way, before the description
     enters its last room ("with the dining table on your left, take the door on your right
-    into the guest room", "a doorway with the bookcase beside it; go through"), that the
-    goal room lacks but another room holds is a landmark of the way, not of the goal: its
-    node is dropped. Any other reference the room lacks stays (and the translation is
-    refused for it)."""
+    into the guest room", "a doorway with the bookcase beside it; go through"), or a move
+    toward one ("walk up the dining room nearly to the sideboard, then ... into the
+    office"), that the goal room lacks but another room holds is a landmark of the way, not
+    of the goal: its node is dropped. Any other reference the room lacks stays (and the
+    translation is refused for it)."""
     entries = [
         c.start
         for c in seq
@@ -69,7 +70,7 @@ def way_landmarks(
         lacking = [r for r in refs if room not in home.rooms_holding(r)]
         on_the_way = starts.get(n.phrase, last_entry) < last_entry
         if (
-            n.reference == "FURNITURE"
+            (n.reference == "FURNITURE" or n.direction == "toward")
             and lacking
             and on_the_way
             and all(home.rooms_holding(r) for r in lacking)

@@ -134,11 +134,14 @@ class Translator:
         held = [c for c in held if c not in passed] or introduced or passed
         target = home.phrase(held[0]).furniture[:1] if held else [DEFAULT_TARGET]
         sized = nodes.size_nodes(home, held[0], (target or [DEFAULT_TARGET])[0]) if held else []
-        if fetched and (said_on := discourse.said_support(fetched[0], seq, text, home)):
+        said_on = discourse.said_support(fetched[0], seq, text, home) if fetched else ""
+        if said_on and [said_on] != target:  # the sizes said are of another item
             target, sized = [said_on], []
         obj_name, target_name = (obj or [""])[0], (target or [DEFAULT_TARGET])[0]
 
-        seq = discourse.resolve_pronouns(seq, target_name, home)
+        seq = discourse.resolve_pronouns(
+            seq, target_name, home, fetched[0] if said_on and fetched else None
+        )
         room, why = rooms.choose_room(
             home, seq, text, target_name if target_name != DEFAULT_TARGET else ""
         )

@@ -255,7 +255,11 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         # a door the route takes: with a verb, a way through, a side or a count ("the
         # door in it" only describes a wall)
         taken = p.motion or p.path
-        if (p.door or p.counts_one) and (taken or side or ordinal != 0 or p.behind):
+        if (
+            (p.door or p.counts_one)
+            and not p.doors_passed  # "past all the doors": none of them is taken
+            and (taken or side or ordinal != 0 or p.behind)
+        ):
             door, how = pick_door(home, s, side, ordinal, p.behind)
             if door is not None:
                 _go_through(home, s, door, f"{how} ({door.id}): '{c.text}'")

@@ -114,7 +114,7 @@ words:
   # Words that open a new spatial phrase.
   phrase_starters: [in, on, at, to, into, onto, inside, behind, beside, besides, next, near,
                     by, between, across, against, under, underneath, beneath, past, through,
-                    toward, towards, around, along, beyond, opposite, facing, halfway, close,
+                    toward, towards, before, around, along, beyond, opposite, facing, halfway, close,
                     nearby, over, up, down, from, off, all, above, below, via, out,
                     nearest, closest, nearer, closer,
                     # viewer-relative adverbs open a phrase too: "you'll see it straight ahead"
@@ -155,9 +155,9 @@ words:
   # Words of a move or clause that takes the addressee into a room.
   entering: ["@doors", through, enter, into, inside, room]
   # A move of only a verb and these words is the entering itself ("go in", "step inside",
-  # "go through that door"): the robot has just done it.
+  # "go through that door", "go in a step"): the robot has just done it.
   entering_only: [in, inside, just, then, and, now, on, right, through, into, that, it, the,
-                  "@doors", there, room]
+                  "@doors", there, room, a, step, little, bit]
   into_words: [in, inside, through, into]
   # going into a room, not being in it ("into the study", "thru to the kitchen")
   going_into: [into, through, thru]
@@ -292,6 +292,8 @@ words:
   introducing_verbs: [see, notice]
   anaphors: [it, that, this, them, one]
   pronouns_of_items: [it, that, them]
+  demonstratives: [that, those]  # "not the one with the plant, that's the near one"
+  item_possessives: [its]  # "the phone is on its right-hand end": a part of the item named
   anaphoric_places: [there, here]
   left_verb_subjects: [i, we, he, she, they, "'ve", have, had]  # "I left it": a verb
   # Words before a move's end: "until you reach the wall".
@@ -376,11 +378,15 @@ words:
 
 # Multi-word families, matched word by word (first match wins, so longer first).
 phrases:
-  filler_phrases: [i think, you know, i guess, let me see, kind of, sort of, i believe]
+  filler_phrases: [i think, you know, i guess, let me see, kind of, sort of, i believe,
+                   i suppose, "she 's right", "he 's right", "you 're right"]  # right: correct
   # Self-repairs: the phrase after the marker replaces one before it ("I mean by the
   # armchair"). Markers chain ("no, sorry, I mean").
   repair_markers: [i mean, i meant, or rather, no wait, wait no, sorry, wrong way]
   subordinator_phrases: [as soon as, the moment]
+  # An overshoot: "if you hit the wall, you've gone too far" bounds the walk; the place it
+  # names is beyond the target, so neither clause says where the target is.
+  overshoot: [too far, overshot, overshoot, gone past it, gone past them, missed it]
   # the robot faces back the way it came: later sides swap
   turn_around: [turn around, turn round, turn back, about turn, about face, u turn]
   # before these, "right" intensifies wherever it stands ("go past it, right to the end")
@@ -501,7 +507,7 @@ body_heights: {ankle: 0.1, shin: 0.3, knee: 0.5, thigh: 0.65, hip: 0.8, waist: 0
 furniture_relations:
   front: ["in front of", "in the front of", "at the front of", "facing", "across from",
           "opposite", "opposite of", "on the near side of", "on this side of",
-          "the near side of"]
+          "the near side of", "before", "just before"]
   back: ["behind", "in back of", "at the back of", "back of", "in the back of",
          "on the other side of", "on the far side of", "the far side of", "far side of",
          "beyond"]
@@ -541,6 +547,7 @@ region_references:
 region_phrases:
   back: ["across from the door", "opposite the door", "facing the door", "far from the door",
          "across the room from the door", "away from the door"]
+  front: ["not far from the door", "not too far from the door", "no distance from the door"]
 
 # A region phrase naming no direction: the word that stands for one ("against the side
 # wall": either side wall; "in the corner": any of the room's corners; "against the wall":

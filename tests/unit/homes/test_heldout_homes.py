@@ -53,6 +53,7 @@ SEEDED = {
     "generated10": (10, 4),
     "generated11": (11, 4),
     "generated12": (12, 4),
+    "generated13": (13, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 

@@ -247,13 +247,12 @@ def test_is_support(words, support):
     assert T.is_support(words.split()) is support
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="is_support's docstring names 'at the foot of the bed' "
-    "a relation, but 'at' is a support preposition and the part is not read",
+@pytest.mark.parametrize(
+    "words",
+    ["at the foot of the bed", "on the other side of the bed", "look on the far side of the desk"],
 )
-def test_at_the_foot_of_the_bed_is_a_relation_not_a_support():
-    assert not T.is_support(["at", "the", "foot", "of", "the", "bed"])
+def test_a_relation_of_several_words_is_no_support(words):
+    assert not T.is_support(words.split())
 
 
 def test_introduced_and_existential():

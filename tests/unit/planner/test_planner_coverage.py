@@ -83,3 +83,17 @@ def test_best_lookout_is_a_free_point_that_shows_the_unseen_weight():
     blocked = c.best_lookout(0.5, 0.5, lambda x, y: x < 2.0, weight)  # only the west is free
     assert blocked is None or blocked[0] < 2.0
     assert c.best_lookout(0.5, 0.5, lambda x, y: True, np.zeros(len(c.pts))) is None
+
+
+def test_what_is_too_near_for_the_sensor_stays_unseen():
+    """A probe 0.4 m below a Kinect-like sensor (43 deg vertical field, 0.8 m minimum range)
+    is out of sight within about 1 m: the cone's lower edge passes over it."""
+    c = coverage(min_range_m=0.8, vfov_rad=math.radians(43))
+    assert c.near_m == pytest.approx(0.4 / math.tan(math.radians(21.5)))
+    c.observe(0.5, 2.0, 0.0)
+    assert not c.seen[cell(c, 1.1, 2.0)]  # 0.6 m ahead: below the cone
+    assert c.seen[cell(c, 2.5, 2.0)]
+    near = coverage(min_range_m=0.8, vfov_rad=math.radians(43))
+    near.seen[:] = True
+    near.seen[cell(near, 1.1, 2.0)] = False  # only a cell too near is left
+    assert near.best_heading(0.5, 2.0, np.ones(len(near.pts)))[1] == 0.0

@@ -163,7 +163,7 @@ def test_typed_phrases_round_trip():
     assert back.chunks[0].phrase.ordinal == 2 and back.chunks[1].phrase.distance_m == 1.0
     assert back.chunks[1].phrase.ordinal is None and back.chunks[2].phrase is None
     assert back.place[1].anchor == "door" and back.place[1].away
-    assert ChunkTree.SCHEMA == "fetch.ChunkTree/7"
+    assert ChunkTree.SCHEMA == "fetch.ChunkTree/8"
 
 
 @pytest.mark.parametrize(

@@ -1,0 +1,109 @@
+"""Words around a route that are not the route: an overshoot that bounds the walk, an aside
+about a person ("she's right"), what is said of a denied item, a litotes by the door, a
+restated item ("the tall skinny one"), doors passed and not taken, and halves of a unit."""
+
+from __future__ import annotations
+
+import pytest
+
+from services.parser.chunker import chunk_text
+from services.parser.vocabulary import Names
+from shared.schema import Chunk
+from shared.world import load_world
+
+NAMES = Names.from_world(load_world())
+
+
+def _chunks(text: str) -> list[Chunk]:
+    result = chunk_text(text, NAMES)
+    assert result.ok, result.message
+    out: list[Chunk] = []
+    for c in result.chunks:
+        out += [c, *c.children]
+    return out
+
+
+def _said(text: str) -> str:
+    return " | ".join(c.norm for c in _chunks(text))
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "go into the bedroom and turn left, the monitor is ahead on your right, "
+        "if you hit the wall at the bottom you went way too far",
+        "go into the bedroom, the monitor is on the table. If you reach the wall you've "
+        "gone too far.",
+    ],
+)
+def test_an_overshoot_and_its_condition_say_nothing_of_the_place(text):
+    assert "wall" not in _said(text) and "far" not in _said(text)
+
+
+def test_not_too_far_is_no_overshoot():
+    text = "the monitor is in the bedroom, when you walk in, not too far from the door"
+    assert "not too far from the door" in _said(text)
+
+
+def test_a_person_being_right_is_no_side():
+    said = _said("the mug is in the bedroom on the desk, my daughter says so and she's right")
+    assert "right" not in said
+
+
+def test_what_is_said_of_a_denied_item_is_not_said_of_the_target():
+    said = _said(
+        "the mug is in the bedroom on the nightstand, not the one by the window, "
+        "that's the near one"
+    )
+    assert "near one" not in said
+
+
+def test_a_litotes_by_the_door_is_the_rooms_near_side():
+    (c,) = [
+        c
+        for c in _chunks("the mug is in the bedroom, not too far from the door")
+        if c.type == "IRMRP"
+    ]
+    assert c.phrase.region == ["front"] and c.norm == "not too far from the door"
+
+
+def test_an_item_restated_by_its_looks_joins_the_support():
+    (furtp,) = [
+        c
+        for c in _chunks("the fork's on the table there, the tall skinny one")
+        if c.type == "FURTP"
+    ]
+    assert {"tall", "skinny"} <= set(furtp.phrase.modifiers)
+
+
+def test_before_an_item_is_a_relation_to_it():
+    text = "go into the bedroom, stop at the small table before the dresser, the monitor's on it"
+    (furrp,) = [c for c in _chunks(text) if c.type == "FURRP"]
+    assert (furrp.phrase.relation, furrp.phrase.furniture) == ("front", ["dresser"])
+
+
+@pytest.mark.parametrize(
+    ("words", "passed"),
+    [
+        ("go all the way down the hall, past all the doors", True),
+        ("you'll pass two doorways on your left", True),
+        ("go past the first door, take the next one", False),
+        ("take the door on your right", False),
+    ],
+)
+def test_doors_passed_are_told_from_doors_taken(words, passed):
+    phrases = [c.phrase for c in _chunks(f"{words}, the mug is on the table") if c.phrase.door]
+    assert phrases and phrases[0].doors_passed is passed
+
+
+@pytest.mark.parametrize(
+    ("text", "metres"),
+    [
+        ("go down a metre and a half", 1.5),
+        ("walk two metres and a half", 2.5),
+        ("walk four and a half metres", 4.5),
+    ],
+)
+def test_halves_of_a_unit(text, metres):
+    (c,) = [c for c in _chunks(f"{text}, the mug is on the table") if c.phrase.distance_m]
+    assert c.phrase.distance_m == pytest.approx(metres)

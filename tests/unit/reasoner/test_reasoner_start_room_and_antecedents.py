@@ -1,0 +1,69 @@
+"""A route that takes no door ends in the room it starts in; "on it" and "on its end" refer
+to the item the route stopped at or described, not to a relation's reference; the size said
+of the support stays with it when the object is said to be on it; "go in a step" is the
+entering itself."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from services.parser.chunker import chunk_text
+from services.parser.vocabulary import Names
+from services.reasoner.translator import Translator
+from shared.world import World, load_world
+
+HOMES = Path(__file__).resolve().parents[3] / "scenarios" / "homes"
+# flat_hallway: an east-west hallway, a console table at its east end; the robot at its west
+# end facing east, doors on both sides
+FLAT = load_world(HOMES / "flat_hallway.yaml")
+PAPER = load_world()
+
+
+def _translate(world: World, text: str):
+    return Translator(world).translate(chunk_text(text, Names.from_world(world)).chunks, text)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "go straight down the hall to the end, past all the doors, the keys are on the "
+        "little table there",
+        "just go all the way down the hall, the keys are on the table at the end",
+    ],
+)
+def test_a_route_that_takes_no_door_ends_in_the_start_room(text):
+    assert _translate(FLAT, text).room == "hallway"
+
+
+def test_a_door_taken_still_leads_out_of_the_start_room():
+    text = "go down the hall and take the last door on your left, the keys are on the table"
+    assert _translate(FLAT, text).room == "living_room"
+
+
+def test_on_it_is_the_item_stopped_at_not_the_relations_reference():
+    text = (
+        "go into the bedroom, walk toward the dresser, stop at the small table before the "
+        "dresser; the monitor's on it"
+    )
+    t = _translate(PAPER, text)
+    assert t.target == "small table"
+
+
+def test_on_its_end_is_the_item_described():
+    text = (
+        "go into the bedroom, you'll pass a bookcase on your left. The desk is against the "
+        "far wall; the monitor is on its right-hand end."
+    )
+    assert _translate(PAPER, text).target == "desk"
+
+
+def test_a_size_said_of_the_support_is_kept():
+    t = _translate(PAPER, "the fork's in the living room on the table there, the tall skinny one")
+    assert [n.direction for n in t.nodes if n.reference == "SIZE"] == ["narrow"]
+
+
+def test_going_in_a_step_is_the_entering_itself():
+    t = _translate(PAPER, "go into the bedroom, go in a step and turn left, the mug is ahead")
+    assert not [n for n in t.nodes if n.reference == "NONE" and n.direction == "front"]
