@@ -36,22 +36,19 @@ HOMES = ":".join(
         "heldout/generated10",
         "heldout/generated11",
         "heldout/generated12",
+        "heldout/generated13",
     )
 )
 WORLDS = Worlds(homes=HOMES)
 BAR = {"paper": 0.80, "verified": 0.90}
 SETS = sorted(p.relative_to(EXAMPLES).as_posix() for p in EXAMPLES.rglob("*.jsonl"))
 SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.md)
-    ("homes/homes_c.jsonl", "paper"): "held out, first run 29/48 (60%); now 36/48",
-    ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 29/45",
+    ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 32/45",
     ("homes/generated_test4.jsonl", "paper"): (
-        "held out, first run 50/84 (60%); a development set since, now 61/84"
+        "held out, first run 50/84 (60%); a development set since, now 65/84"
     ),
-    ("homes/generated_test8.jsonl", "paper"): (
-        "held out, first run 64/84 (76%); a development set since, now 66/84"
-    ),
-    ("homes/generated_test12.jsonl", "paper"): "held out, first run 69/96 (72%)",
-    ("homes/generated_test12.jsonl", "verified"): "held out, first run 84/96 (87.5%)",
+    ("homes/generated_test13.jsonl", "paper"): "held out, first run 71/102 (70%)",
+    ("homes/generated_test13.jsonl", "verified"): "held out, first run 91/102 (89%)",
 }
 
 
