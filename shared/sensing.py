@@ -154,8 +154,10 @@ class Sight:
             t_leave = np.where(flat, np.where(inside, np.inf, -np.inf), t_leave)
             t0, t1 = np.maximum(t0, t_enter), np.minimum(t1, t_leave)
         dz = (q[:, 2] - h)[:, None]
+        hit = t0 <= t1  # the segment crosses the footprint (t0 may be inf where it does not)
+        t0, t1 = np.where(hit, t0, 0.0), np.where(hit, t1, 0.0)
         z_low = np.minimum(h + t0 * dz, h + t1 * dz)
-        blocked = (t0 <= t1) & (z_low < self.box_height[None, :] - HEIGHT_EPS_M)
+        blocked = hit & (z_low < self.box_height[None, :] - HEIGHT_EPS_M)
         blocked &= owner[:, None] != np.arange(len(self.box_lo))[None, :]  # not its own top
         return blocked.any(axis=1)
 

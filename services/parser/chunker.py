@@ -86,8 +86,10 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             continue
         if _is_motion(clause.toks):
             ps = joins.merge_motion(ps)
-        ps = joins.join_appositives(joins.join_paths(ps))
+        ps = joins.join_kept_sides(joins.join_coordinated(joins.join_paths(ps)))
+        ps = joins.join_appositives(ps)
         described = False  # the clause describes a furniture item: "the sofa's on the right"
+        passing = False  # a verb of passing said in the clause: the rooms it lists are passed
         for k, p in enumerate(ps):
             replaced = repairs.apply(labelled[-1], p) if repairs.is_repair(p) and labelled else ""
             state = (entered, turned, arrived)
@@ -106,8 +108,8 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             before[id(p)] = (p, (entered, turned, arrived))
             kinds = [m[0] for m in p.mentions]
             words = p.reading or p.words()
-            if described and not kinds:
-                continue  # where that item is, not where the object is
+            if described and (not kinds or (kinds == ["furniture"] and p.after_and)):
+                continue  # where that item (and one listed with it) is, not the object
             if labelled and labelled[-1].negated and _about_the_denied(words):
                 continue  # "not the one with the plant on it, that's the near one"
             if p.negated:
@@ -117,8 +119,14 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 _absorb_copula(p, ps, k)
             elif "room" in kinds and _room_wall(p):
                 p.kind = "IRMRP"  # "the kitchen side of the bed": a side of the room it is in
-            elif "room" in kinds and words[0] in V.PASSING:
-                p.kind = "IRMRP" if entered else "ORMRP"  # "go past the kitchen": the way
+            elif "room" in kinds and (
+                words[0] in V.PASSING or (passing and not set(words) & V.INTO_WORDS)
+            ):
+                # "go past the kitchen", "you'll pass four doors: the living room, the
+                # kitchen and the office": the way (read as passed: "past the kitchen")
+                p.kind = "IRMRP" if entered else "ORMRP"
+                if words[0] not in V.PASSING | V.PASSING_VERBS:
+                    p.reading = [V.PASSED_READING, *words]
             elif "room" in kinds:
                 p.kind = "ORMTP"
                 entered, arrived = True, False
@@ -127,7 +135,9 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                 # "the sofa's on the right": furniture as a copula's subject is a landmark
                 subject = not p.lost and words[-1] in V.COPULAS
                 p.kind = "FURTP" if support and not subject else "FURRP"
-                described = described or subject
+                # "you'll have the fridge and the cooker on your right": items described too
+                had = bool(set(targets.head(words)) & V.DESCRIBING_VERBS)
+                described = described or subject or had
             elif p.motion:  # a move, also one to a furniture item ("walk towards the dresser")
                 is_turn = any(w in V.SIDE_WORDS for w in words)
                 enters = any(w in V.ENTERING for w in words)
@@ -154,13 +164,14 @@ def _label(cls: list[Clause]) -> list[Phrase]:
                     entered = True  # what follows is through that door
                 else:
                     p.kind = "IRMRP"
+            passing = passing or bool(set(words) & V.PASSING_VERBS)
             if not p.kind:
                 continue
             if not replaced and repairs.is_repair(p) and labelled and labelled[-1].kind == p.kind:
                 labelled.pop()  # "by the window, I mean by the armchair"
             labelled.append(p)
-            if targets.antecedent(p):
-                item = p
+            if targets.antecedent(p) or (k == 0 and clause.after == "." and _named_alone(p)):
+                item = p  # "Bedside tbl in L corner, phone on it": a note's item, named
         side = ps[-1] if ps and ps[-1].kind == "ORMRP" and not ps[-1].motion else None
         if side is not None and joins.is_side(side) and _arrival_follows(cls, ci):
             side.kind = "IRMRP"  # "the bedroom, on the left as you come in": the view inside
@@ -169,6 +180,13 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             referent = item
     targets.choose(labelled, referent)
     return labelled
+
+
+def _named_alone(p: Phrase) -> bool:
+    """A furniture item named with no word before it but a determiner, opening a sentence
+    ("Bedside table in the left corner."): a note's way of introducing it."""
+    toks = [t for t in p.toks if t.norm not in V.DETERMINERS]
+    return bool(toks) and toks[0].in_mention == "furniture" and not (p.negated or p.lost)
 
 
 def _about_the_denied(words: list[str]) -> bool:

@@ -170,12 +170,58 @@ def clauses(toks: list[Tok]) -> list[Clause]:
         out[-1].toks.append(t)
         i += 1
     result: list[Clause] = []
-    for c in _without_overshoots(out):
+    for c in _without_overshoots([_without_story(c) for c in out]):
         if c.subordinate:
             result.extend(_perspective(c))
         else:
             result.append(c)
     return [c for c in result if any(not t.punct for t in c.toks)]
+
+
+def _without_story(c: Clause) -> Clause:
+    """The clause without the speaker's story of where they sat or lay ("I was sitting at
+    the dining table", "he'd been lying on the sofa"): from its subject to the next mark,
+    conjunction or subordinator, but for the rooms it names."""
+    toks = c.toks
+    for i, t in enumerate(toks):
+        if t.norm not in V.NARRATORS or t.in_mention:
+            continue
+        j = i + 1
+        while j < len(toks) and toks[j].norm in V.POSTURE_BEFORE | V.AUXILIARIES:
+            j += 1
+        if j >= len(toks) or toks[j].norm not in V.POSTURE_VERBS or _puts(toks, j + 1):
+            continue
+        k = j + 1
+        stops = V.CLAUSE_CONJUNCTIONS | V.SUBORDINATORS
+        while k < len(toks) and not toks[k].punct and toks[k].norm not in stops:
+            k += 1
+        kept = _rooms_of(toks[i:k])
+        return Clause(toks[:i] + kept + toks[k:], c.subordinate, c.perspective, c.imagined, c.after)
+    return c
+
+
+def _rooms_of(toks: list[Tok]) -> list[Tok]:
+    """The rooms a story names, with their prepositions ("in the guest room"): where the
+    speaker was is often where the object is, and a room's items tell the rest."""
+    keep: set[int] = set()
+    for n, t in enumerate(toks):
+        if t.in_mention == "room":
+            keep.add(n)
+            m = n - 1
+            while m >= 0 and m not in keep and toks[m].norm in V.DETERMINERS | V.PHRASE_STARTERS:
+                keep.add(m)
+                m -= 1
+    return [t for n, t in enumerate(toks) if n in keep]
+
+
+def _puts(toks: list[Tok], m: int) -> bool:
+    """The posture verb takes the object ("I laid it on the bed", "she sat the vase on the
+    shelf"): a placing, not a story of where someone sat."""
+    while m < len(toks) and toks[m].norm in V.POSTURE_PARTICLES:
+        m += 1
+    if m < len(toks) and toks[m].norm in V.DETERMINERS:
+        m += 1
+    return m < len(toks) and (toks[m].norm in V.OBJECT_PRONOUNS or toks[m].in_mention == "object")
 
 
 def _overshoots(c: Clause) -> bool:

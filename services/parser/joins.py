@@ -144,6 +144,50 @@ def _is_path(p: Phrase) -> bool:
     return any(w in V.DOORS for w in words) and not any(w in V.PHRASE_STARTERS for w in words)
 
 
+def join_coordinated(ps: list[Phrase]) -> list[Phrase]:
+    """ "opposite the sink" + "and the cooker": an item named after "and" with nothing of
+    its own shares the relation before it (one phrase; the relation's first item is its
+    reference)."""
+    out: list[Phrase] = []
+    for p in ps:
+        prev = out[-1] if out else None
+        own = [t.norm for t in p.toks if not t.in_mention]
+        if (
+            prev is not None
+            and p.after_and
+            and not (p.negated or prev.negated)
+            and [m[0] for m in p.mentions] == ["furniture"]
+            and all(w in V.DETERMINERS for w in own)
+            and prev.mentions
+            and prev.mentions[-1][0] == "furniture"
+            and bool(set(prev.words()) & V.RELATION_WORDS)
+        ):
+            prev.toks.extend(p.toks)
+            prev.mentions = prev.mentions + p.mentions
+            continue
+        out.append(p)
+    return out
+
+
+def join_kept_sides(ps: list[Phrase]) -> list[Phrase]:
+    """ "keep the bed" + "on your right": the item a walk keeps on one side and that side are
+    one phrase (the walk's guidance)."""
+    out: list[Phrase] = []
+    for p in ps:
+        prev = out[-1] if out else None
+        if (
+            prev is not None
+            and not p.negated
+            and set(prev.words()[:2]) & V.KEEPING_VERBS
+            and any(m[0] == "furniture" for m in prev.mentions)
+            and is_side(p)
+        ):
+            prev.toks.extend(p.toks)
+            continue
+        out.append(p)
+    return out
+
+
 def join_appositives(ps: list[Phrase]) -> list[Phrase]:
     """A furniture name after a comma, without a preposition or verb of its own, restates
     the item before it and joins its phrase: "go past the chair, the desk chair", "on the

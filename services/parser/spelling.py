@@ -3,10 +3,14 @@
 ``Spelling(names).correct("behinnd")`` is "behind": one edit (a letter typed twice, two
 letters swapped, a neighbouring key, a letter dropped or added), never of the first letter;
 the known words (the lexicon's families and every word of the world's names) are never
-corrected. ``compound`` splits run-together words ("infront", "livingroom").
+corrected. ``compound`` splits run-together words ("infront", "livingroom"). A word heard
+for one that sounds alike (``sounds_like``) is that word where it makes a name of the home
+with the word after it ("the guessed room": the guest room; "the knight stand").
 """
 
 from __future__ import annotations
+
+import re
 
 from services.parser import vocabulary as V
 
@@ -61,6 +65,14 @@ class Spelling:
             for k in range(3, len(w) - 2)
             if w[:k] in self.known and w[k:] in self.known and (w[:k], w[k:]) not in two_word
         }
+        # ("sound of a name's first word", the name's next word) -> that first word
+        self.heard_as = {
+            (sounds_like(key[0]), key[1]): key[0]
+            for tab in (names.rooms, names.furniture, names.objects)
+            for key in tab
+            if len(key) >= 2 and key[0].isalpha()
+        }
+        self.name_words = name_words
         self.last_name_words = {  # "mug", "case": the word a name ends with
             key[-1] for tab in (names.objects,) for key in tab if len(key[-1]) >= 3
         }
@@ -77,6 +89,45 @@ class Spelling:
         if not cands:
             return word
         return min(cands, key=lambda k: (_edit_rank(word, k), k))
+
+    def heard(self, word: str, nxt: str) -> str:
+        """The name's word ``word`` was heard for, before ``nxt`` ("guessed" before "room" in
+        a home with a guest room), or ``word`` itself."""
+        if not word.isalpha() or word in self.name_words or len(word) < 3:
+            return word
+        return self.heard_as.get((sounds_like(word), nxt), word)
+
+
+_SOUNDS = (
+    ("kn", "n"),
+    ("wr", "r"),
+    ("gh", ""),
+    ("ph", "f"),
+    ("ck", "k"),
+    ("sh", "x"),
+    ("ch", "x"),
+    ("th", "0"),
+    ("wh", "w"),
+    ("dg", "j"),
+)
+
+
+def sounds_like(word: str) -> str:
+    """A rough key of how a word sounds (after Metaphone): silent letters dropped, letters
+    of one sound merged, vowels after the first letter dropped, repeats merged. "guessed"
+    and "guest", "knight" and "night", "sighed" and "side" share a key."""
+    w = word.lower()
+    for a, b in _SOUNDS:
+        w = w.replace(a, b)
+    w = re.sub(r"c(?=[eiy])", "s", w)
+    w = re.sub(r"g(?=[eiy])", "j", w)
+    for a, b in (("c", "k"), ("q", "k"), ("g", "k"), ("z", "s"), ("d", "t"), ("v", "f")):
+        w = w.replace(a, b)
+    if not w:
+        return ""
+    head = "a" if w[0] in "aeiouy" else w[0]
+    tail = re.sub(r"[aeiouyhw]", "", w[1:])
+    return re.sub(r"(.)\1+", r"\1", head + tail)
 
 
 _LEXICONS: dict[int, tuple[V.Names, Spelling]] = {}

@@ -14,7 +14,8 @@ In order of preference:
    its preposition or verb before a bare noun phrase;
 4. an item introduced by "there is" ("there's a table by the window": no other support);
 5. the first furniture named that is not the landmark of a move ("walk towards the dresser"
-   is a move, never the target unless a pronoun of support refers back to it).
+   is a move, never the target unless a pronoun of support refers back to it), and not one
+   passed on the way ("past the dining table ... bedside table there"), if there is one.
 
 Every other furniture phrase is a reference (FURRP); a negated one always is, and so is the
 item of an imagined viewpoint ("if you sat in the recliner": ``Phrase.reference_only``).
@@ -149,6 +150,7 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
         lambda p: p.kind == "FURTP" and not p.reference_only and _stated(p),
         lambda p: p.kind == "FURTP" and not p.reference_only,
         lambda p: existential(p) and not p.reference_only,
+        lambda p: not p.reference_only and not _passed(p),
         lambda p: not p.reference_only,
     ):
         if target is None:
@@ -157,6 +159,11 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
         p.kind = "FURRP"
     if target is not None:
         target.kind, target.motion = "FURTP", False
+
+
+def _passed(p: Phrase) -> bool:
+    """An item passed on the way ("past the dining table"): the target only if no other is."""
+    return bool(set(p.words()) & (V.PASSING | V.PASSING_VERBS))
 
 
 def _stated(p: Phrase) -> bool:

@@ -80,6 +80,9 @@ def _respell(toks: list[Tok], lex: Spelling) -> list[Tok]:
             continue
         t.norm = lex.correct(t.norm)
         out.append(t)
+    for k, t in enumerate(out[:-1]):  # "the guessed room", "the knight stand"
+        if not t.punct:
+            t.norm = lex.heard(t.norm, out[k + 1].norm)
     return _in_context(_joined(out, lex))
 
 

@@ -25,7 +25,10 @@ ADVERB_STARTERS = _family("adverb_starters")
 PATH_PREPOSITIONS = _family("path_prepositions")
 CONTINUERS = LEX.continuers  # a starter that continues the phrase after these words
 COPULAS = _family("copulas")
-DEMONSTRATIVES = _family("demonstratives")  # "that's the near one"
+DEMONSTRATIVES = _family("demonstratives")
+DESCRIBING_VERBS = _family(
+    "describing_verbs"
+)  # "you'll have the fridge on your right"  # "that's the near one"
 RELATION_WORDS = _family("relation_words")
 # furniture relations of several words ("on the other side of", "at the foot of")
 RELATION_PHRASES = tuple(p for p, _ in LEX.furniture_relations if len(p) > 1)
@@ -59,12 +62,17 @@ ARRIVAL_VERBS = _family("arrival_verbs")
 POSTURE_BEFORE = _family("posture_before")
 POSTURE_VERBS = _family("posture_verbs")
 POSTURE_PARTICLES = _family("posture_particles")
+NARRATORS = _family("narrator_subjects")
 PERSPECTIVE_PARTICLES = _family("perspective_particles")
 NO_MOVE_BEFORE = _family("no_move_before")
 IMPERATIVE_OPENERS = _family("imperative_openers")
 ENTERING = _family("entering")
 DOORS = _family("doors")
 PASSING = _family("passing")
+PASSING_VERBS = _family("passing_verbs")
+PASSED_READING = "past"  # the word a room listed after a verb of passing is read with
+KEEPING_VERBS = _family("keeping_verbs")
+INTO_WORDS = _family("into_words")  # "in", "through", "into": going in, not passing
 ORDINALS = _family("ordinals")
 SIDE_WORDS = _family("sides")  # left, right
 SIDES = _family("side_enders")

@@ -23,9 +23,12 @@ def furniture_node(home: Home, c: Chunk, target: str) -> RdtNode | None:
     if p.names_room:
         return None  # "the room with the tv": which room, not where the object is
     if p.keeping:
-        return None  # "keeping the bed on your left": guidance for the walk
-    if not p.relation and refs[0] == target:
-        return None  # the support named again ("Table just inside. Remote in middle of table")
+        return None  # "keeping the bed on your left": guidance for the walk (kept_beside)
+    if not p.relation and refs[0].split()[-1] == target.split()[-1]:
+        # the support named again ("Table just inside. Remote in middle of table"), or in
+        # other words of its kind ("on the bedside table ... - the little table right by
+        # the head of the bed")
+        return None
     direction = p.relation or "side"
     return RdtNode(
         reference="FURNITURE",
@@ -36,6 +39,30 @@ def furniture_node(home: Home, c: Chunk, target: str) -> RdtNode | None:
         phrase=c.text,
         chunk_type=c.type,
         frame="intrinsic" if direction in ("front", "back") and p.named_part else "",
+    )
+
+
+def kept_beside(home: Home, c: Chunk, target: str, seq: list[Chunk]) -> RdtNode | None:
+    """ "keep the bed on your right" (and go on to the wall): the walk passes on the bed's
+    other side, so what it leads to is on that side of the bed as the walker sees it (its
+    left, seen from where the walk begins); "keep it on your right" keeps the item named
+    last before it. None when no side or item is said."""
+    p = home.phrase(c)
+    if not p.keeping or p.side not in MIRRORED:
+        return None
+    said = sorted((d for d in seq if d.start < c.start), key=lambda d: d.start)
+    before = [n for d in said for n in home.phrase(d).furniture]
+    item = (p.furniture or before[-1:] or [""])[0]
+    if not item or item == target:
+        return None
+    return RdtNode(
+        reference="FURNITURE",
+        direction=MIRRORED[p.side],
+        target=target,
+        reference_object=item,
+        phrase=c.text,
+        chunk_type=c.type,
+        frame="relative",
     )
 
 

@@ -19,7 +19,7 @@ import math
 from dataclasses import replace
 
 from services.reasoner.home import Home
-from services.reasoner.walker import walk_route
+from services.reasoner.walker import leaves, walk_route
 from shared.geometry import wrap_angle
 from shared.schema import Chunk, Phrase
 
@@ -85,10 +85,12 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     if walked[0] and fits(walked[0]):
         return walked
     start = home.start.id if home.start is not None else ""
-    stays = start and not walked[0] and not goals and _walks(home, seq)
+    left = any(leaves(home.phrase(c), start) for c in seq)
+    stays = start and not walked[0] and not goals and not left and _walks(home, seq)
     if stays and _holds_kind(home, start, target):
         # "go straight down the hall to the end, the phone's on the little table there": a
-        # route that takes no door and names no room ends in the room it starts in
+        # route that takes no door, names no room and does not leave ("come out of the
+        # bedroom") ends in the room it starts in
         return start, "the route takes no door (the room the robot is in)"
     for room, c in _item_rooms(home, seq):  # "on the guest bed", "the kitchen table"
         if fits(room):

@@ -50,8 +50,9 @@ def way_landmarks(
     enters its last room ("with the dining table on your left, take the door on your right
     into the guest room", "a doorway with the bookcase beside it; go through"), or a move
     toward one ("walk up the dining room nearly to the sideboard, then ... into the
-    office"), that the goal room lacks but another room holds is a landmark of the way, not
-    of the goal: its node is dropped. Any other reference the room lacks stays (and the
+    office"), or an item said to be passed wherever it is said ("ur passing the end of the
+    big table"), that the goal room lacks but another room holds is a landmark of the way,
+    not of the goal: its node is dropped. Any other reference the room lacks stays (and the
     translation is refused for it)."""
     entries = [
         c.start
@@ -64,11 +65,12 @@ def way_landmarks(
         return found, []
     last_entry = max(entries)
     starts = {c.text: c.start for c in seq}
+    passed = {c.text for c in seq if home.phrase(c).passing}  # "you're passing the table"
     kept, said = [], []
     for n in found:
         refs = [r for r in (n.reference_object, n.second_reference_object) if r]
         lacking = [r for r in refs if room not in home.rooms_holding(r)]
-        on_the_way = starts.get(n.phrase, last_entry) < last_entry
+        on_the_way = starts.get(n.phrase, last_entry) < last_entry or n.phrase in passed
         if (
             (n.reference == "FURNITURE" or n.direction == "toward")
             and lacking

@@ -158,6 +158,10 @@ class Translator:
         found = discourse.seen_from(build(home, placed, target_name), typed)
         found += [replace(n, target=target_name) for n in sized]
         found += nodes.height_nodes(home, placed, target_name)
+        kept = [c for c in seq if id(c) in guidance and home.phrase(c).keeping]
+        beside = nodes.kept_beside(home, kept[-1], target_name, seq) if kept else None
+        if beside is not None:
+            found.append(beside)  # the last item the walk keeps on one side
         found, imagined = discourse.imagined_viewer(found, text, home.furniture_in, typed, home.lex)
         frame = self.reader.stated_frame(text or " ".join(c.norm or c.text for c in seq))
         if frame:

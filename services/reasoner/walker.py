@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from services.reasoner.home import Home
 from services.reasoner.routes import MOTION_CHUNKS
 from shared.geometry import wrap_angle
-from shared.schema import Chunk
+from shared.schema import Chunk, Phrase
 from shared.world import Door
 
 AHEAD_SLACK_M = 0.5  # a door this far behind the robot's shoulder still counts as ahead
@@ -218,6 +218,12 @@ def _walk(home: Home, s: _State, along: bool, to_end: bool) -> None:
         s.walked, s.at_end = True, True
 
 
+def leaves(p: Phrase, room: str) -> bool:
+    """The phrase leaves the room ("come out of the bedroom"), not walks along it past
+    something ("down the hall, past all the doors")."""
+    return bool(room) and room in p.rooms and p.passing and not (p.doors_passed or p.forward)
+
+
 def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
     """(room id, why) of the room the route's doors lead into, or ("", "") when the route
     walks through no door."""
@@ -247,6 +253,11 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         turn_first = bool(side) and not p.door and p.motion  # "go left along the hall"
         if not turn_first:
             _walk(home, s, along, to_end)
+        doors_out = list(world.doors_of(s.room)) if s.room else []
+        if leaves(p, s.room) and not p.door and len(doors_out) == 1:
+            # "come out of the bedroom": through the one door it has
+            _go_through(home, s, doors_out[0], f"the one door out of the {s.room}: '{c.text}'")
+            continue
         passed = [rm for rm in p.rooms if rm != s.room]
         if p.passing and not p.through and passed and _pass(home, s, passed):
             continue
@@ -269,7 +280,8 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
         # Before any door, a turn after walking along is the turn in at the next door on
         # that side; inside a room, only a turn right before going in is.
         if side and (p.motion or going_in):
-            turn_in = going_in or (s.walked and not s.through)
+            # "you'll pass four doors on your right": the side of doors passed, no turn in
+            turn_in = not p.doors_passed and (going_in or (s.walked and not s.through))
             door, how = pick_door(home, s, side, ordinal, False) if turn_in else (None, "")
             if door is not None:
                 _go_through(home, s, door, f"the turn in at {how} ({door.id}): '{c.text}'")

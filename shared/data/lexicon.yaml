@@ -30,7 +30,7 @@ furniture:
   dining table: [dining table, kitchen table, dinner table, dinner-table]
   desk: [desk, writing desk, computer desk, work desk]
   nightstand: [nightstand, night stand, bedside table, night table, bedside cabinet,
-               nightstands, bedside tables]
+               nightstands, bedside tables, bedside locker, locker]
   dresser: [dresser, bureau, chest of drawers, tallboy, drawers, chest of drawer]
   bed: [bed, double bed, single bed, twin bed, king bed, queen bed]
   tv stand: [tv stand, telly stand, tv unit, telly unit, tv cabinet, tv table,
@@ -261,6 +261,9 @@ words:
   posture_before: [were, was, had, been, to, just]
   posture_verbs: [sat, sit, sitting, seated, lay, lie, lying, laid, lain]
   posture_particles: [down, up, back, there]
+  # Who tells where they sat ("I was sitting at the dining table when ..."): a story of the
+  # speaker's, not where the object is nor a viewpoint the robot takes.
+  narrator_subjects: [i, we, he, she, they]
   seat_prepositions: [in, "on"]  # "in the recliner": where the imagined viewer sits
   # After "when you walk in" / "once you get there": the words of a perspective clause.
   perspective_particles: [in, inside, there, here, into, through, to, the, this, that, room,
@@ -289,7 +292,10 @@ words:
   existential_verbs: ["'s", is, are, was, were]
   # A furniture phrase ending in one of these states where the item is ("the sofa's").
   subject_verbs: [s, is, are, sits, stands]
-  introducing_verbs: [see, notice]
+  introducing_verbs: [see, notice, have]  # "you'll have the fridge on your right"
+  # "you'll have the fridge and the cooker on your right": where those items are, not the
+  # object
+  describing_verbs: [have]
   anaphors: [it, that, this, them, one]
   pronouns_of_items: [it, that, them]
   demonstratives: [that, those]  # "not the one with the plant, that's the near one"
@@ -299,6 +305,8 @@ words:
   # Words before a move's end: "until you reach the wall".
   until_words: [until, till, til]
   keeping_words: [keeping]
+  # "keep the bed on your right": the item and the side it is kept on, one phrase
+  keeping_verbs: [keep, keeping]
   # Words that tell one item of a kind from another by how it looks: size, shape, colour,
   # material, age ("the small round table", "the big white dresser"). A chunk's typed phrase
   # lists them (its `modifiers`); a word inside a name ("low table", "easy chair") is none.
@@ -379,7 +387,8 @@ words:
 # Multi-word families, matched word by word (first match wins, so longer first).
 phrases:
   filler_phrases: [i think, you know, i guess, let me see, kind of, sort of, i believe,
-                   i suppose, "she 's right", "he 's right", "you 're right"]  # right: correct
+                   i suppose, "she 's right", "he 's right", "you 're right",  # right: correct
+                   pretty much, more or less]
   # Self-repairs: the phrase after the marker replaces one before it ("I mean by the
   # armchair"). Markers chain ("no, sorry, I mean").
   repair_markers: [i mean, i meant, or rather, no wait, wait no, sorry, wrong way]
@@ -423,7 +432,8 @@ continuers:
 
 # Words typed or heard for others, as they are meant.
 shorthands: {u: you, ur: your, thru: through, nxt: next, abt: about, approx: about, rm: room,
-             bdrm: bedroom, bedrm: bedroom, rt: right}
+             bdrm: bedroom, bedrm: bedroom, rt: right, tbl: table, twds: towards,
+             str: straight}
 split_contractions:  # typed without the apostrophe
   youll: [you, "'ll"]
   youre: [you, "'re"]
@@ -447,8 +457,10 @@ confusions:
   - {word: write, meant: right, before: ["@side_before"]}  # "turn write", "on your write"
   - {word: rite, meant: right, before: ["@side_before"]}
   # a note's letters for the sides: "last door on R", "the table at L end of the settee"
-  - {word: r, meant: right, before: [turn, your, to, hang, bear, veer, "on", at]}
-  - {word: l, meant: left, before: [turn, your, to, hang, bear, veer, "on", at]}
+  - {word: r, meant: right, before: [turn, your, to, hang, bear, veer, "on", at, far, back,
+                                    front, near]}
+  - {word: l, meant: left, before: [turn, your, to, hang, bear, veer, "on", at, far, back,
+                                    front, near]}
   - {word: waste, meant: waist, after: ["@height_words"]}  # "about waste high"
   # "turn lift", not "take the lift"
   - {word: lift, meant: left, before: [turn, your, to, hang, bear, veer, "on"]}
@@ -547,7 +559,8 @@ region_references:
 region_phrases:
   back: ["across from the door", "opposite the door", "facing the door", "far from the door",
          "across the room from the door", "away from the door"]
-  front: ["not far from the door", "not too far from the door", "no distance from the door"]
+  front: ["not far from the door", "not too far from the door", "no distance from the door",
+          "door end", "doorway end", "door side", "doorway side"]
 
 # A region phrase naming no direction: the word that stands for one ("against the side
 # wall": either side wall; "in the corner": any of the room's corners; "against the wall":

@@ -43,7 +43,7 @@ WORLDS = Worlds(homes=HOMES)
 BAR = {"paper": 0.80, "verified": 0.90}
 SETS = sorted(p.relative_to(EXAMPLES).as_posix() for p in EXAMPLES.rglob("*.jsonl"))
 SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.md)
-    ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 32/45",
+    ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 33/45",
     ("homes/generated_test4.jsonl", "paper"): (
         "held out, first run 50/84 (60%); a development set since, now 65/84"
     ),

@@ -54,6 +54,7 @@ SEEDED = {
     "generated11": (11, 4),
     "generated12": (12, 4),
     "generated13": (13, 4),
+    "generated14": (14, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 

@@ -1,8 +1,11 @@
 """Words around a route that are not the route: an overshoot that bounds the walk, an aside
 about a person ("she's right"), what is said of a denied item, a litotes by the door, a
-restated item ("the tall skinny one"), doors passed and not taken, and halves of a unit."""
+restated item ("the tall skinny one"), doors and rooms passed and not taken, halves of a
+unit, the speaker's story of where they sat, and words heard for sound-alikes."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import pytest
 
@@ -107,3 +110,73 @@ def test_doors_passed_are_told_from_doors_taken(words, passed):
 def test_halves_of_a_unit(text, metres):
     (c,) = [c for c in _chunks(f"{text}, the mug is on the table") if c.phrase.distance_m]
     assert c.phrase.distance_m == pytest.approx(metres)
+
+
+GUEST_HOME = Names.from_world(  # a home with a guest room and night stands
+    load_world(
+        Path(__file__).resolve().parents[3] / "scenarios/homes/heldout/generated12/home_12_0.yaml"
+    )
+)
+
+
+def test_a_word_heard_for_one_that_sounds_alike_makes_the_homes_name():
+    result = chunk_text("the remote is in the guessed room on the knight stand", GUEST_HOME)
+    said = " | ".join(c.norm for c in result.chunks for c in [c, *c.children])
+    assert "guest room" in said and "night stand" in said
+
+
+@pytest.mark.parametrize(
+    ("a", "b", "alike"),
+    [
+        ("guessed", "guest", True),
+        ("knight", "night", True),
+        ("sighed", "side", True),
+        ("best", "guest", False),
+        ("little", "side", False),
+    ],
+)
+def test_sounds_like(a, b, alike):
+    from services.parser.spelling import sounds_like
+
+    assert (sounds_like(a) == sounds_like(b)) is alike
+
+
+def test_the_speakers_story_of_where_they_sat_is_no_place_but_its_room_is():
+    said = _said(
+        "I was sitting at the desk in the bedroom when I remembered, the mug is on the nightstand"
+    )
+    assert "desk" not in said and "bedroom" in said and "nightstand" in said
+
+
+def test_a_posture_verb_that_places_the_object_is_no_story():
+    assert "on the bed" in _said("I laid the mug down on the bed")
+
+
+def test_rooms_listed_after_a_verb_of_passing_are_passed():
+    kinds = {
+        c.norm: c.type
+        for c in _chunks(
+            "go down the hall, you'll pass two doors, the bedroom and the living room, the mug "
+            "is on the table at the end"
+        )
+    }
+    assert "ORMTP" not in {kinds[k] for k in kinds if "room" in k}
+
+
+def test_an_item_named_after_and_shares_the_relation_before_it():
+    (furrp,) = [
+        c
+        for c in _chunks("the mug is on the nightstand opposite the desk and the chair")
+        if c.type == "FURRP"
+    ]
+    assert furrp.phrase.relation == "front" and furrp.phrase.furniture[0] == "desk"
+    assert len(furrp.phrase.furniture) == 2
+
+
+def test_the_door_end_is_the_rooms_near_side():
+    (c,) = [c for c in _chunks("the mug is on the desk, towards the door end") if c.type == "IRMRP"]
+    assert c.phrase.region == ["front"]
+
+
+def test_a_notes_side_letter_after_far():
+    assert "far right corner" in _said("the mug is on the nightstand in the far R corner")

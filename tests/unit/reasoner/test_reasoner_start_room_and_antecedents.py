@@ -67,3 +67,70 @@ def test_a_size_said_of_the_support_is_kept():
 def test_going_in_a_step_is_the_entering_itself():
     t = _translate(PAPER, "go into the bedroom, go in a step and turn left, the mug is ahead")
     assert not [n for n in t.nodes if n.reference == "NONE" and n.direction == "front"]
+
+
+def test_an_item_said_to_be_passed_is_the_way_wherever_it_is_said():
+    t = _translate(
+        PAPER,
+        "go through the door into the living room, you're passing the end of the bed on "
+        "your left, the fork is on the end table",
+    )
+    assert t.room == "living_room" and not any(n.reference_object == "bed" for n in t.nodes)
+
+
+def test_the_support_restated_in_other_words_of_its_kind_is_no_reference():
+    t = _translate(
+        PAPER, "the mug is in the bedroom on the nightstand, the little table by the bed"
+    )
+    assert not any(n.reference_object == "little table" for n in t.nodes)
+
+
+def test_the_side_a_walk_keeps_an_item_on_tells_where_it_leads():
+    t = _translate(
+        PAPER,
+        "go into the bedroom, keep the bed on your right and go past it to the back wall, "
+        "the mug is on the nightstand there",
+    )
+    kept = [n for n in t.nodes if n.reference_object == "bed"]
+    assert [(n.direction, n.frame) for n in kept] == [("left", "relative")]
+
+
+def test_a_notes_item_named_at_a_sentences_start_is_what_on_it_means():
+    t = _translate(
+        PAPER, "Go into the bedroom, past the foot of the bed. Nightstand in the corner, mug on it."
+    )
+    assert t.target == "nightstand"
+
+
+def test_items_you_will_have_on_one_side_say_nothing_of_the_object():
+    t = _translate(
+        PAPER,
+        "go into the bedroom, you'll have the desk and the chair on your right, and the mug "
+        "is on the nightstand",
+    )
+    assert t.target == "nightstand" and not [n for n in t.nodes if n.reference != "NONE"]
+
+
+def test_an_item_passed_on_the_way_is_not_the_support_when_another_is_named():
+    t = _translate(
+        PAPER,
+        "go into the bedroom, ahead past the desk chair, then to the far corner - nightstand there",
+    )
+    assert t.target == "nightstand"
+
+
+def test_keep_it_on_your_right_keeps_the_item_named_before():
+    t = _translate(
+        PAPER,
+        "go into the bedroom, go past the bed (keep it on ur R) to the far corner, the mug is "
+        "on the nightstand",
+    )
+    assert [(n.direction, n.reference_object) for n in t.nodes if n.frame == "relative"] == [
+        ("left", "bed")
+    ]
+
+
+def test_a_route_that_leaves_the_start_room_does_not_end_there():
+    flat = load_world(HOMES / "l_shaped_flat.yaml")  # the robot starts in the bedroom
+    text = "Come out of the bedroom and turn left. Head for the end wall; the purse is on the table"
+    assert _translate(flat, text).room != "bedroom"

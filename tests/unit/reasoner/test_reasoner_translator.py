@@ -378,8 +378,11 @@ def test_walking_guidance_is_not_where_the_object_is():
         "go into the bedroom, walk straight across, keeping the bed on your left, until you"
         " reach the wall, turn left and the mug is on the nightstand next to the head of the bed"
     )
-    assert [(n.reference, n.direction) for n in t.nodes if n.reference != "NONE"] == [
-        ("FURNITURE", "head")  # a named part beats "next to"
+    assert [(n.reference, n.direction, n.frame) for n in t.nodes if n.reference != "NONE"] == [
+        ("FURNITURE", "head", ""),  # a named part beats "next to"
+        # the walk keeps the bed on its left: it passes on the bed's right, as the walker
+        # sees it, and leads there
+        ("FURNITURE", "right", "relative"),
     ]
     assert any("how to walk" in n for n in t.notes)
 
