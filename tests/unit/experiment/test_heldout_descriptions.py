@@ -37,6 +37,7 @@ HOMES = ":".join(
         "heldout/generated11",
         "heldout/generated12",
         "heldout/generated13",
+        "heldout/generated14",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -47,8 +48,7 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test4.jsonl", "paper"): (
         "held out, first run 50/84 (60%); a development set since, now 65/84"
     ),
-    ("homes/generated_test13.jsonl", "paper"): "held out, first run 71/102 (70%)",
-    ("homes/generated_test13.jsonl", "verified"): "held out, first run 91/102 (89%)",
+    ("homes/generated_test14.jsonl", "paper"): "held out, first run 84/108 (78%)",
 }
 
 
