@@ -8,7 +8,8 @@ there") is a perspective clause: no chunk, no move; one of a posture ("if you sa
 recliner", "if you were lying in bed") is an imagined viewpoint, kept apart. A clause's
 phrases are found in ``phrases``. A condition whose consequence is an overshoot ("if you
 hit the wall at the bottom you went way too far") bounds the walk beyond the target: both
-clauses are dropped.
+clauses are dropped. So is the speaker's story of where they sat ("I was sitting at the
+dining table when ..."), but for the rooms it names.
 """
 
 from __future__ import annotations

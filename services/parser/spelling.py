@@ -90,6 +90,13 @@ class Spelling:
             return word
         return min(cands, key=lambda k: (_edit_rank(word, k), k))
 
+    def respell_heard(self, toks: list) -> list:
+        """The tokens, each word (in place) the name's word it was heard for (``heard``)."""
+        for k, t in enumerate(toks[:-1]):
+            if not t.punct:
+                t.norm = self.heard(t.norm, toks[k + 1].norm)
+        return toks
+
     def heard(self, word: str, nxt: str) -> str:
         """The name's word ``word`` was heard for, before ``nxt`` ("guessed" before "room" in
         a home with a guest room), or ``word`` itself."""

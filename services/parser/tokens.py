@@ -80,10 +80,7 @@ def _respell(toks: list[Tok], lex: Spelling) -> list[Tok]:
             continue
         t.norm = lex.correct(t.norm)
         out.append(t)
-    for k, t in enumerate(out[:-1]):  # "the guessed room", "the knight stand"
-        if not t.punct:
-            t.norm = lex.heard(t.norm, out[k + 1].norm)
-    return _in_context(_joined(out, lex))
+    return _in_context(_joined(lex.respell_heard(out), lex))  # heard: "the guessed room"
 
 
 def _joined(toks: list[Tok], lex: Spelling) -> list[Tok]:
