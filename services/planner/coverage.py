@@ -1,7 +1,8 @@
 """Which parts of a room the robot has looked at: the basis of active search.
 
 Cells of ``cell_m`` over the room; a cell counts as seen once an item of table height
-there (``probe_height_m``) would have been in the viewing cone, within furniture
+there (``probe_height_m``) would have been in the viewing cone, beyond the sensor's near
+limit (``near_limit_m``: its minimum range, or the cone's lower edge) and within furniture
 recognition range, and hidden neither by a wall (the known structure) nor by furniture the
 robot has perceived (2.5-D: the sight line passes below that furniture's top). Cells under
 perceived furniture, or closer to it than a small table's half-size, are seen: no other
