@@ -144,48 +144,55 @@ def _is_path(p: Phrase) -> bool:
     return any(w in V.DOORS for w in words) and not any(w in V.PHRASE_STARTERS for w in words)
 
 
+def _merged(ps: list[Phrase], belongs) -> list[Phrase]:
+    """The phrases, each that ``belongs(prev, p)`` to the one before it joined to it (its
+    words and mentions appended)."""
+    out: list[Phrase] = []
+    for p in ps:
+        if out and belongs(out[-1], p):
+            out[-1].toks.extend(p.toks)
+            out[-1].mentions = out[-1].mentions + p.mentions
+            continue
+        out.append(p)
+    return out
+
+
+def _ends_in_furniture(p: Phrase) -> bool:
+    return bool(p.mentions) and p.mentions[-1][0] == "furniture"
+
+
 def join_coordinated(ps: list[Phrase]) -> list[Phrase]:
     """ "opposite the sink" + "and the cooker": an item named after "and" with nothing of
     its own shares the relation before it (one phrase; the relation's first item is its
     reference)."""
-    out: list[Phrase] = []
-    for p in ps:
-        prev = out[-1] if out else None
+
+    def shares(prev: Phrase, p: Phrase) -> bool:
         own = [t.norm for t in p.toks if not t.in_mention]
-        if (
-            prev is not None
-            and p.after_and
+        return (
+            p.after_and
             and not (p.negated or prev.negated)
             and [m[0] for m in p.mentions] == ["furniture"]
             and all(w in V.DETERMINERS for w in own)
-            and prev.mentions
-            and prev.mentions[-1][0] == "furniture"
+            and _ends_in_furniture(prev)
             and bool(set(prev.words()) & V.RELATION_WORDS)
-        ):
-            prev.toks.extend(p.toks)
-            prev.mentions = prev.mentions + p.mentions
-            continue
-        out.append(p)
-    return out
+        )
+
+    return _merged(ps, shares)
 
 
 def join_kept_sides(ps: list[Phrase]) -> list[Phrase]:
     """ "keep the bed" + "on your right": the item a walk keeps on one side and that side are
     one phrase (the walk's guidance)."""
-    out: list[Phrase] = []
-    for p in ps:
-        prev = out[-1] if out else None
-        if (
-            prev is not None
-            and not p.negated
-            and set(prev.words()[:2]) & V.KEEPING_VERBS
+
+    def kept(prev: Phrase, p: Phrase) -> bool:
+        return (
+            not p.negated
+            and bool(set(prev.words()[:2]) & V.KEEPING_VERBS)
             and any(m[0] == "furniture" for m in prev.mentions)
             and is_side(p)
-        ):
-            prev.toks.extend(p.toks)
-            continue
-        out.append(p)
-    return out
+        )
+
+    return _merged(ps, kept)
 
 
 def join_appositives(ps: list[Phrase]) -> list[Phrase]:
@@ -193,22 +200,16 @@ def join_appositives(ps: list[Phrase]) -> list[Phrase]:
     the item before it and joins its phrase: "go past the chair, the desk chair", "on the
     table, the round table", "on the table, the tall skinny one" (not "the one closer to the
     desk", a relation, nor "the couch is behind it", a statement of its own)."""
-    out: list[Phrase] = []
-    for p in ps:
-        prev = out[-1] if out else None
-        if (
-            prev is not None
-            and p.after_comma
+
+    def restated(prev: Phrase, p: Phrase) -> bool:
+        return (
+            p.after_comma
             and not (prev.negated or p.negated or p.toks[0].repair)
-            and prev.mentions
-            and prev.mentions[-1][0] == "furniture"
+            and _ends_in_furniture(prev)
             and _restates(p)
-        ):
-            prev.toks.extend(p.toks)
-            prev.mentions = prev.mentions + p.mentions
-            continue
-        out.append(p)
-    return out
+        )
+
+    return _merged(ps, restated)
 
 
 def _restates(p: Phrase) -> bool:

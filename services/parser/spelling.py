@@ -11,6 +11,7 @@ with the word after it ("the guessed room": the guest room; "the knight stand").
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 
 from services.parser import vocabulary as V
 
@@ -119,6 +120,7 @@ _SOUNDS = (
 )
 
 
+@lru_cache(maxsize=8192)
 def sounds_like(word: str) -> str:
     """A rough key of how a word sounds (after Metaphone): silent letters dropped, letters
     of one sound merged, vowels after the first letter dropped, repeats merged. "guessed"

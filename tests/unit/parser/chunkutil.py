@@ -21,6 +21,13 @@ def flat(chunks, depth=0):
     return out
 
 
+def chunk_objects(text, names=NAMES):
+    """Every chunk of ``text`` and its children (one level); the text must chunk."""
+    result = chunk_text(text, names)
+    assert result.ok, result.message
+    return [d for c in result.chunks for d in (c, *c.children)]
+
+
 def parsed(text):
     r = chunk_text(text, NAMES)
     assert r.ok, r.message

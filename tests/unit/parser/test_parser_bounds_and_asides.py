@@ -9,21 +9,16 @@ from pathlib import Path
 
 import pytest
 
-from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
 from shared.schema import Chunk
 from shared.world import load_world
+from tests.unit.parser.chunkutil import chunk_objects
 
 NAMES = Names.from_world(load_world())
 
 
 def _chunks(text: str) -> list[Chunk]:
-    result = chunk_text(text, NAMES)
-    assert result.ok, result.message
-    out: list[Chunk] = []
-    for c in result.chunks:
-        out += [c, *c.children]
-    return out
+    return chunk_objects(text, NAMES)
 
 
 def _said(text: str) -> str:
@@ -120,8 +115,8 @@ GUEST_HOME = Names.from_world(  # a home with a guest room and night stands
 
 
 def test_a_word_heard_for_one_that_sounds_alike_makes_the_homes_name():
-    result = chunk_text("the remote is in the guessed room on the knight stand", GUEST_HOME)
-    said = " | ".join(c.norm for c in result.chunks for c in [c, *c.children])
+    chunks = chunk_objects("the remote is in the guessed room on the knight stand", GUEST_HOME)
+    said = " | ".join(c.norm for c in chunks)
     assert "guest room" in said and "night stand" in said
 
 

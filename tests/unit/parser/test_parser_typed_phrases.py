@@ -7,21 +7,16 @@ from pathlib import Path
 
 import pytest
 
-from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
 from shared.schema import Chunk, Phrase
 from shared.world import DEFAULT_WORLD, World, load_world
+from tests.unit.parser.chunkutil import chunk_objects
 
 NAMES = Names.from_world(load_world())
 
 
 def _chunks(text: str, names: Names = NAMES) -> list[Chunk]:
-    result = chunk_text(text, names)
-    assert result.ok, result.message
-    out: list[Chunk] = []
-    for c in result.chunks:
-        out += [c, *c.children]
-    return out
+    return chunk_objects(text, names)
 
 
 def _phrase(text: str, kind: str, names: Names = NAMES) -> Phrase:
