@@ -15,6 +15,9 @@ from shared.schema import Pose
 FORMAT = "fetch-world/1"
 # where a robot stands after walking into a room: this far past the door's wall, facing in
 ENTRY_DEPTH_M = 0.9
+# a pose this near an entry pose is one a robot reached by walking in (planners stop within
+# a quarter metre of it)
+ENTRY_NEAR_M = 0.5
 DEFAULT_WORLD = Path(__file__).resolve().parent.parent / "scenarios" / "two_room_home.yaml"
 # how far off a door's wall a point is tested to tell which room lies on which side
 SIDE_PROBE_M = 0.05
@@ -247,6 +250,20 @@ class World:
             y_m=cy + ENTRY_DEPTH_M * round(math.sin(yaw)),
             yaw_rad=yaw,
         )
+
+    def doorway_view(self, room_id: str, pose: Pose) -> Pose:
+        """The viewpoint that a room's own regions are said from: "the far corner", "the
+        back wall", "on the left as you come in". It is ``pose`` after walking in, when
+        ``pose`` stands at one of the room's entry poses (within ``ENTRY_NEAR_M``). A robot
+        that started inside stands anywhere, facing anywhere; the viewpoint is then the
+        entry pose of the room's door nearest to it. A room without a door keeps ``pose``."""
+        entries = [self.entry_pose(room_id, d.id) for d in self.doors_of(room_id)]
+        if not entries:
+            return pose
+        nearest = min(entries, key=lambda e: math.hypot(e.x_m - pose.x_m, e.y_m - pose.y_m))
+        if math.hypot(nearest.x_m - pose.x_m, nearest.y_m - pose.y_m) <= ENTRY_NEAR_M:
+            return pose
+        return nearest
 
     # --- furniture, kinds, scenarios ---------------------------------------------------------
     def furniture_by_id(self, fid: str) -> Furniture:

@@ -55,9 +55,10 @@ class ChunkResult:
 
 def _is_motion(clause: list[Tok]) -> bool:
     """Whether the clause is a move: a motion verb among its first words ("then you'll go")."""
-    for t in [t for t in clause if not t.punct][:4]:
+    words = [t for t in clause if not t.punct]
+    for k, t in enumerate(words[:4]):
         if t.norm in V.MOTION_VERBS and not t.in_mention:
-            return True
+            return words[k + 1 : k + 2] == [] or words[k + 1].norm != "of"  # "head of bed"
         if t.norm not in V.BEFORE_VERB:
             return False
     return False
@@ -90,6 +91,7 @@ def _label(cls: list[Clause]) -> list[Phrase]:
         ps = joins.join_appositives(ps)
         described = False  # the clause describes a furniture item: "the sofa's on the right"
         passing = False  # a verb of passing said in the clause: the rooms it lists are passed
+        item_before, named = item, []  # the item before the clause, and those it names
         for k, p in enumerate(ps):
             replaced = repairs.apply(labelled[-1], p) if repairs.is_repair(p) and labelled else ""
             state = (entered, turned, arrived)
@@ -101,7 +103,9 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             if replaced == "slot":  # "go over to the bookcase, no, the armchair": its role
                 before[id(p)] = (p, state)
                 labelled.append(p)
-                item = p if targets.antecedent(p) else item
+                if targets.antecedent(p):
+                    item = p
+                    named.append(p)
                 continue
             if replaced == "move":  # "go past the door, no wait, go through it"
                 entered, turned, arrived = state  # the route again from the old move
@@ -172,12 +176,18 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             labelled.append(p)
             if targets.antecedent(p) or (k == 0 and clause.after == "." and _named_alone(p)):
                 item = p  # "Bedside tbl in L corner, phone on it": a note's item, named
+                named.append(p)
         side = ps[-1] if ps and ps[-1].kind == "ORMRP" and not ps[-1].motion else None
         if side is not None and joins.is_side(side) and _arrival_follows(cls, ci):
             side.kind = "IRMRP"  # "the bedroom, on the left as you come in": the view inside
-        back = targets.refers_back(clause.toks)
-        if item is not None and (back == "it" or (back == "there" and targets.existential(item))):
-            referent = item
+        back, at = targets.refers_back_at(clause.toks)
+        # what the pronoun refers back to is named before it ("the remote is on the one in the
+        # corner, on the side of the bed": the kind introduced before, not the bed)
+        it = item
+        if any(q is item for q in named) and item.start >= at:
+            it = next((q for q in reversed(named) if q.start < at), item_before)
+        if it is not None and (back == "it" or (back == "there" and targets.existential(it))):
+            referent = it
     targets.choose(labelled, referent)
     return labelled
 

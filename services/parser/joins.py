@@ -87,6 +87,7 @@ def merge_motion(ps: list[Phrase]) -> list[Phrase]:
         else:
             # "go round the back of the sofa": the verb and its landmark in one phrase
             verb = p.toks[0].norm in V.MOTION_VERBS and not p.toks[0].in_mention
+            verb = verb and (len(p.toks) < 2 or p.toks[1].norm != "of")  # "head of the bed"
             p.motion = verb and _landmark_of(p) and not targets.is_support(p.words())
             out.append(p)
     return out

@@ -13,13 +13,15 @@ corner"). An end "of" another item is that item's, and a bare "the end by the do
 after it goes on naming the same item's end; a part of anything else is not the support's
 ("the far end of the room", "the nightstand on the left side of the bed"), a part of
 "your" is the robot's side, and a corner needs "of it" (a desk "in the corner" is where
-the desk stands). "not" before a cue turns it round
-("not the end by the door"). "its" of an item said to be at its own end stands for the
-item named before ("there's the settee; the little table's at its left-hand end"); left and
-right said sitting on the item ("as you sit on it") are its own. The support's cues choose
-where the robot looks on the item the reasoner grounds, never the item;
-``services.reasoner.places`` puts them on its top, and turns another item's end into how
-near each candidate stands to it. A door (or a room's door) said right after the item's
+the desk stands). "not" before a cue turns it round ("not the end by the door"), and so
+does a contrast ("near the pillows rather than down at the foot"). A bare corner said right
+after a cue goes on with it ("foot end, far corner"), and a far word is an anchor only with
+"from" ("the end furthest from the door"). "its" of an item said to be at its own end
+stands for the item named before ("there's the settee; the little table's at its left-hand
+end"); left and right said sitting on the item ("as you sit on it") are its own. The
+support's cues choose where the robot looks on the item the reasoner grounds, never the
+item; ``services.reasoner.places`` puts them on its top, and turns another item's end into
+how near each candidate stands to it. A door (or a room's door) said right after the item's
 name tells which item instead ("the bedside table nearest the kitchen door", "not the one
 by the door": ``part`` "item").
 """
@@ -50,6 +52,7 @@ TOWARD, AWAY = _F("place_toward"), _F("place_away")
 RELATIVE, RELATIVE_FILL = _F("place_relative"), _F("place_relative_fill")
 CORNER, WALL, YOU = _F("place_anchor_corner"), _F("place_anchor_wall"), _F("place_anchor_you")
 NOT_OF = _F("place_not_of")
+CONTRASTS = {tuple(p.split()) for p in _F("place_contrast")}
 PLACED_IN = _F("place_placed_in")
 ITEM_NEAR, ITEM_ONES = _F("place_near") | _F("place_item_near"), _F("place_item_ones")
 ITEM_FAR = _F("place_far") | AWAY
@@ -66,8 +69,14 @@ def read_places(toks: list[Tok], after: int, supports: frozenset[str]) -> list[P
     out: list[PlaceCue] = []
     i = next((k for k, t in enumerate(toks) if t.start >= after), len(toks))
     item = ""  # the item whose end was named last ("at the end of the sofa")
+    last = -1  # where the support's last cue ended
     while i < len(toks):
-        cues, j, bare = _part(toks, i, supports)
+        # a corner said right after a cue of the support is the support's: "foot end, far
+        # corner"
+        going_on = last >= 0 and all(
+            toks[k].punct or _word(toks, k) in FILL for k in range(last, i)
+        )
+        cues, j, bare = _part(toks, i, supports, going_on)
         if not cues:
             cues, j = _bed_end(toks, i, supports)
         if not cues:
@@ -78,6 +87,8 @@ def read_places(toks: list[Tok], after: int, supports: frozenset[str]) -> list[P
             cues = [_turned(c) for c in cues]
         item = cues[-1].item if cues else item
         out += [c for c in cues if c.toward or c.anchor]
+        if cues:
+            last = j if not cues[-1].item and cues[-1].part != "item" else -1
         i = max(j, i + 1)
     return _as_sat_on(out, toks)
 
@@ -101,7 +112,14 @@ def _word(toks: list[Tok], i: int) -> str:
 
 
 def _negated(toks: list[Tok], i: int) -> bool:
-    return any(_word(toks, k) in V.NEGATIONS for k in (i - 1, i - 2))
+    """ "not" just before the cue ("not the end by the door"), or a contrast ("rather than
+    down at the foot")."""
+    if any(_word(toks, k) in V.NEGATIONS for k in (i - 1, i - 2)):
+        return True
+    k = i - 1
+    while _word(toks, k) in FILL:
+        k -= 1
+    return (_word(toks, k - 1), _word(toks, k)) in CONTRASTS
 
 
 def _turned(c: PlaceCue) -> PlaceCue:
@@ -155,6 +173,8 @@ def _anchor(toks: list[Tok], k: int) -> tuple[str, bool, int]:
     if w not in TOWARD and w not in AWAY and TOWARD_WORDS.get(w) not in ("near", "far"):
         return "", False, k
     away = w in AWAY or TOWARD_WORDS.get(w) == "far"
+    if TOWARD_WORDS.get(w) == "far" and _word(toks, j + 1) != "from":
+        return "", False, k  # "the foot end, far corner": another cue, not "far from"
     j += 1
     while _word(toks, j) in LINKS:
         j += 1
@@ -168,8 +188,11 @@ def _anchor(toks: list[Tok], k: int) -> tuple[str, bool, int]:
     return name, away, j + n
 
 
-def _part(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[PlaceCue], int, bool]:
-    """(cues, end, bare) of a part phrase at ``i``; ``bare``: it says no "of ..."."""
+def _part(
+    toks: list[Tok], i: int, supports: frozenset[str], going_on: bool = False
+) -> tuple[list[PlaceCue], int, bool]:
+    """(cues, end, bare) of a part phrase at ``i``; ``bare``: it says no "of ...";
+    ``going_on``: it follows a cue of the support, so a bare corner is the support's."""
     w = _word(toks, i)
     if w in OPENERS:
         k = i + 1
@@ -200,7 +223,7 @@ def _part(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[Place
         item = _its_owner(toks, i)  # "the little table's at its left-hand end"
     if of < 0 or _word(toks, k + 2) in NOT_OF or _word(toks, k + 1) in NOT_OF:
         return [], k, False
-    if (part == "corner" and not of) or (item and part != "end"):
+    if (part == "corner" and not of and not going_on) or (item and part != "end"):
         return [], k, False  # the desk "in the corner": where it stands; "the side of the bed"
     k += of
     phrase_end = k
@@ -228,8 +251,8 @@ def _bed_end(toks: list[Tok], i: int, supports: frozenset[str]) -> tuple[list[Pl
     k = i + 1
     k += _word(toks, k) in V.DETERMINERS
     w = _word(toks, k)
-    if w not in BACK_NOUNS and w not in FRONT_NOUNS:
-        return [], i
+    if w not in BACK_NOUNS and w not in FRONT_NOUNS or _word(toks, k + 1) in PARTS:
+        return [], i  # "at the foot end of it": a part phrase (:func:`_part`)
     of, item = _of(toks, k + 1, supports)
     if of < 0 or item:
         return [], k + 1  # "at the head of the bed" for a nightstand: a relation

@@ -4,9 +4,12 @@ In order of preference:
 
 1. the item a pronoun of support refers back to: "there's a small table by the bed, the
    glasses are on it", "walk over to the end table, it's sitting on top" (the last item
-   introduced, by "there is", a verb of seeing, a move to it or a support phrase, before
-   "on it", "on that", "on top"; "there" refers back only to an item introduced by "there
-   is", as it may point at a region: "go to the far corner, past the couch; it's there");
+   introduced, by "there is", "it's", a verb of seeing, a move to it or a support phrase,
+   before "on it", "on that", "on top", "on the one in the corner"; an item named after the
+   pronoun is not what it refers back to; "there" refers back only to an item introduced
+   by "there is", as it may point at a region: "go to the far corner, past the couch; it's
+   there"; the "on it" of an object telling an item apart, "not the one with the bowl on
+   it", is no pronoun of the fetched object's support);
 2. the object's own support, the support phrase right after the object phrase ("the statue's
    on the little table", "you'll find the mug on the desk"), over an item named before it
    ("over to the armchair, and the statue's on the little table next to it");
@@ -65,9 +68,12 @@ def is_support(words: list[str]) -> bool:
 
 
 def introduced(p: Phrase) -> bool:
-    """An item introduced by "there is" or a verb of seeing, with no preposition: "there's a
-    small table", "there are shelves", "you'll see a table"."""
+    """An item introduced by "there is", a verb of seeing or "it's", with no preposition:
+    "there's a small table", "there are shelves", "you'll see a table", "it's the nightstand
+    on your right"."""
     h = head(p.words())
+    if len(h) == 2 and h[0] in V.ITEM_PRONOUNS and h[1] in V.COPULAS:
+        return True  # "then it's the nightstand on your right": the item pointed out
     if not h or set(h) & (V.PHRASE_STARTERS | V.RELATION_WORDS):
         return False
     return existential(p) or bool(set(h) & (V.FIND_VERBS - V.MOTION_VERBS))
@@ -93,11 +99,18 @@ def antecedent(p: Phrase) -> bool:
 
 
 def refers_back(toks: list[Tok]) -> str:
+    """:func:`refers_back_at` without where."""
+    return refers_back_at(toks)[0]
+
+
+def refers_back_at(toks: list[Tok]) -> tuple[str, int]:
     """How a clause puts the object on an item named before: "it" for a pronoun of support
     after a copula or the object ("the cup's on it", "the monitor's on that", "it's sitting
     on top", "grab the vase off it", "you'll find the mug on top of it", "the case is there,
     on top of it", "the laptop's on the left side of it"), "there" for "the vase is there",
-    "" if it does not. The pronoun ends its clause or comes before a mark."""
+    "" if it does not; and where (the character) its support word stands. The pronoun ends
+    its clause or comes before a mark ("on the one in the corner" needs neither); the "on it"
+    of an object that tells an item apart ("the one with the bowl on it") is none."""
     n = len(toks)
 
     def ends(j: int) -> bool:
@@ -109,6 +122,8 @@ def refers_back(toks: list[Tok]) -> str:
         if j >= n or toks[j].norm not in words:
             return False
         j += 1
+        if j + 1 < n and toks[j].norm in V.DETERMINERS and toks[j + 1].norm == "one":
+            return True  # "on the one in the back corner": the kind named before
         top = j < n and toks[j].norm == "top"
         j += top
         part = j < n and toks[j].norm in V.DETERMINERS
@@ -124,6 +139,7 @@ def refers_back(toks: list[Tok]) -> str:
 
     for c, t in enumerate(toks):
         after_object = t.in_mention == "object" and (c + 1 >= n or toks[c + 1].in_mention == "")
+        after_object = after_object and not _telling(toks, c)
         if not after_object and (t.norm not in V.COPULAS or t.in_mention):
             continue
         j = c + 1
@@ -133,10 +149,24 @@ def refers_back(toks: list[Tok]) -> str:
         if w in V.ANAPHORIC_PLACES and not after_object and ends(j + 1):
             # "there, on top of it": the place restated as a pronoun of support
             after_mark = j + 1 < n and toks[j + 1].norm == ","
-            return "it" if after_mark and support(j + 2, V.ON_WORDS) else "there"
+            return ("it" if after_mark and support(j + 2, V.ON_WORDS) else "there"), toks[j].start
         if support(j, V.ON_WORDS | V.TAKEN_FROM if after_object else V.ON_WORDS):
-            return "it"
-    return ""
+            return "it", toks[j].start
+    return "", toks[-1].end if toks else 0
+
+
+TELLING_WORDS = V.LEX.family("telling_apart") | V.LEX.family("telling_has")
+TELLING_REACH = 4  # words from "with" (or "has") to the object's name, at most
+
+
+def _telling(toks: list[Tok], c: int) -> bool:
+    """The object named up to token ``c`` tells an item apart ("not the nightstand with the
+    bowl on it", "the one that has the lamp on it"): its "on it" is that item's, not a
+    pronoun of the fetched object's support."""
+    k = c
+    while k > 0 and toks[k - 1].in_mention == "object":
+        k -= 1
+    return any(toks[j].norm in TELLING_WORDS for j in range(max(0, k - TELLING_REACH), k))
 
 
 def choose(labelled: list[Phrase], referent: Phrase | None) -> None:

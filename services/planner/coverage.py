@@ -4,12 +4,14 @@ Cells of ``cell_m`` over the room; a cell counts as seen once an item of table h
 there (``probe_height_m``) would have been in the viewing cone, beyond the sensor's near
 limit (``near_limit_m``: its minimum range, or the cone's lower edge) and within furniture
 recognition range, and hidden neither by a wall (the known structure) nor by furniture the
-robot has perceived (2.5-D: the sight line passes below that furniture's top). Cells under
-perceived furniture, or closer to it than a small table's half-size, are seen: no other
-table's centre can be there (the 10 cm gap between a couch and the table behind it hides
-nothing). Each cell may carry a weight
-(how promising it is, from the grounding); headings and lookouts are chosen to show the
-most weight not yet seen.
+robot has perceived (2.5-D: the sight line passes below that furniture's top). A cell none
+of whose points can hold a small table's centre (one at least ``min_item_half_m`` from every
+wall and perceived item) is seen from the start: under furniture, or within a few
+centimetres of it (the 10 cm gap between a couch and the table behind it hides nothing). A
+cell whose centre is nearer than that half-size may still hold one in its other points: the
+nightstand in the half-metre gap between a bed and a wall. Each cell may carry a weight (how
+promising it is, from the grounding); headings and lookouts are chosen to show the most
+weight not yet seen.
 """
 
 from __future__ import annotations
@@ -57,8 +59,10 @@ class Coverage:
         gx, gy = np.meshgrid(xs, ys)
         self.pts = np.stack([gx.ravel(), gy.ravel()], axis=1)
         self.walls = np.array([[p[0], p[1], q[0], q[1]] for p, q in walls], float)
-        # no table's centre can be this close to a wall: nothing to look for there
-        self.seen = self._wall_distance(self.pts) < min_item_half_m
+        # no table's centre can be this close to a wall: nothing to look for in a cell none
+        # of whose points can hold one
+        self.clear_m = max(min_item_half_m - cell_m / 2, 0.0)
+        self.seen = self._wall_distance(self.pts) < self.clear_m
         if inside is not None:
             self.seen |= ~np.array([inside(px, py) for px, py in self.pts], bool)
         self.inside = inside
@@ -77,7 +81,7 @@ class Coverage:
     def add_furniture(self, box: Box, height_m: float) -> None:
         """A perceived item: it can hide what is behind it, and its footprint is known."""
         self.boxes.append((box, height_m))
-        m = self.min_item_half_m
+        m = self.clear_m
         taken = (
             (self.pts[:, 0] >= box.xmin - m)
             & (self.pts[:, 0] <= box.xmax + m)

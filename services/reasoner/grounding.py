@@ -54,6 +54,7 @@ def ground(
     telling: list[TellingCue] | None = None,
     objects: list[ObjectPercept] | None = None,
     ends: list[Anchor] | None = None,
+    room_view: Pose | None = None,
 ) -> Grounding:
     """Rank candidates for ``target`` among ``furniture`` in both frames; with ``probes``
     (N x 2 points), also how promising each of those places is (:func:`potential`).
@@ -66,7 +67,9 @@ def ground(
     (:mod:`telling`). ``ends``: the points the words say the target stands near, or away
     from (another item's end, "at the end of the sofa, the end by the door"; a door, "the
     nightstand nearest the kitchen door"): a candidate, and an unseen place, is rated by
-    where it stands from them (:func:`places.end_degree`)."""
+    where it stands from them (:func:`places.end_degree`). ``room_view``: the viewpoint of
+    the room's own regions ("the far corner"), when it is not ``entry``
+    (:meth:`shared.world_model.World.doorway_view`)."""
     rooms = rooms or {}
     memory = {f.id: f for f in furniture}
     nodes = [n for n in nodes if n.reference != "NONE"]
@@ -112,7 +115,7 @@ def ground(
                     deg = shared_wall_degree(c, node, room, rooms)
                     why = f"on the {node.reference_object} side"
                 elif node.reference in ("ROOM", "WALL"):
-                    deg = room_degree(c, node, entry, room, node.reference == "WALL")
+                    deg = room_degree(c, node, room_view or entry, room, node.reference == "WALL")
                     why = f"{node.direction} of the room" + (
                         " wall" if node.reference == "WALL" else ""
                     )
@@ -151,6 +154,7 @@ def ground(
                 current,
                 np.array([[c.center_x_m, c.center_y_m]]),
                 rooms,
+                room_view,
             )[0]
         )
         approx *= 1.0 if named else 0.3
@@ -179,7 +183,7 @@ def ground(
         []
         if probes is None or not len(probes)
         else (
-            potential(target, nodes, furniture, entry, room, current, probes, rooms)
+            potential(target, nodes, furniture, entry, room, current, probes, rooms, room_view)
             * (0.05 + 0.95 * end_degree(np.asarray(probes, float), ends or []))
         ).tolist()
     )

@@ -67,6 +67,8 @@ class ReasonerNode(Node):
         self._check_bounds(world, q)
         probes = np.column_stack([q.probe_x_m, q.probe_y_m]) if q.probe_x_m else None
         view = q.current or q.entry
+        # a route told from the robot: its moves, or the pose they led to
+        routed = q.current is not None or any(n.reference == "NONE" for n in q.nodes)
         # where on the target the object is; what tells which item is meant: another item's
         # end, or a door the item stands by
         support = [c for c in q.place if not c.item and c.part != "item"]
@@ -88,6 +90,9 @@ class ReasonerNode(Node):
             telling=q.telling,
             objects=q.objects,
             ends=named,
+            # a place told without moves is told as one knows the room, from its door; after
+            # a route's moves, "the far wall" is the one ahead of the robot
+            room_view=None if routed else world.doorway_view(room.id, q.entry),
         )
         if support:
             ids = {c.id for c in g.ranked("intrinsic")}

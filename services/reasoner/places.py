@@ -8,9 +8,11 @@ and head), ``near`` and ``far`` from where the robot is. An anchor takes the par
 it (``away``: farthest): another item named so (the nearest one of that name), a door of
 the room, a room (the door to it), the room's corner nearest the item, or its walls. Each
 cue gives an offset from the top's middle; cues along different axes add up ("the head end,
-on the left side"), a later cue along the same axis replaces an earlier one. No cue the
-home can place: no point. A cue naming another item's end (``PlaceCue.item``) tells which
-candidate is meant instead: the one nearest that end (:func:`named_ends`, :func:`end_degree`),
+on the left side"), a later cue along the same axis replaces an earlier one, and a corner
+said after other cues is one of the corners they lead to ("the foot end, far corner"). No
+cue the home can place: no point. A cue naming another item's end (``PlaceCue.item``) tells
+which candidate is meant instead: the one nearest that end (:func:`named_ends`,
+:func:`end_degree`),
 as does a cue naming a door the item stands by, or away from ("the bedside table nearest
 the kitchen door", "not the one by the door": ``PlaceCue.part`` "item", :func:`item_anchors`).
 """
@@ -136,6 +138,12 @@ def place_point(
         if cue.part == "item":
             continue  # which item, not where on it (:func:`item_anchors`)
         parts = _parts(box, cue, f.front_yaw_rad)
+        if cue.part == "corner" and offsets:  # "the foot end, far corner": that end's corner
+            parts = [
+                p
+                for p in parts
+                if all((p[0] - cx) * o[0] + (p[1] - cy) * o[1] > 0 for o in offsets)
+            ] or parts
         want = _wanted(cue, f, furniture, view, world, room_id, box)
         if want is None or not parts:
             continue

@@ -40,10 +40,12 @@ def potential(
     current: Pose | None,
     points: np.ndarray,
     rooms: Mapping[str, Box] | None = None,
+    room_view: Pose | None = None,
 ) -> np.ndarray:
     """The score a small table-like item would get at each of ``points`` (N x 2), with the
     same node degrees as a real candidate and the better of the two frames per node: how
-    promising each place not yet seen still is."""
+    promising each place not yet seen still is. ``room_view``: as for
+    :func:`grounding.ground`."""
     pts = np.asarray(points, float).reshape(-1, 2)
     probes = Probes(x_m=pts[:, 0].copy(), y_m=pts[:, 1].copy(), half_m=PROBE_HALF_M)
     memory = {f.id: f for f in furniture}
@@ -63,7 +65,7 @@ def potential(
         elif node.reference == "WALL" and node.direction == "shared":
             deg = shared_wall_degree(probes, node, room, rooms or {})
         elif node.reference in ("ROOM", "WALL"):
-            deg = room_degree(probes, node, entry, room, node.reference == "WALL")
+            deg = room_degree(probes, node, room_view or entry, room, node.reference == "WALL")
         else:
             continue
         score = score * soft(1.0 - deg if node.negated else deg)

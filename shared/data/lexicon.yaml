@@ -202,12 +202,16 @@ words:
   place_near: [near, nearest, nearer, closest, closer]
   place_far: [far, farthest, furthest, farther, further]
   place_front: [front, foot, bottom]  # an item's own front (a bed's foot)
-  place_back: [back, head, top, rear]  # ... and its back (a bed's head)
+  place_back: [back, head, top, rear, pillow, pillows, headboard]  # ... and its back (a
+  # bed's head: "the pillow end")
   place_back_nouns: [pillows, pillow, headboard, head]  # "near the pillows", "at the head"
   place_front_nouns: [foot]  # "at the foot of it"
   place_toward: [by, near, nearest, nearer, closest, closer, next, beside, towards, toward,
                  against, into, in, at, to, facing]
   place_away: [away, opposite]  # "away from the fridge", "opposite the door"
+  # said before a cue, they deny it as "not" does: "up by the pillows, rather than down at
+  # the foot"
+  place_contrast: ["rather than", "instead of"]
   place_relative: [that, which, thats]  # "the end that's pushed up against the wall"
   place_relative_fill: [is, "'s", s, pushed, tucked, shoved, up, over, set, jammed, butted,
                         sits, sitting, goes, right, hard, flush]
@@ -388,7 +392,8 @@ words:
 phrases:
   filler_phrases: [i think, you know, i guess, let me see, kind of, sort of, i believe,
                    i suppose, "she 's right", "he 's right", "you 're right",  # right: correct
-                   pretty much, more or less]
+                   pretty much, more or less,
+                   hang on, hold on]  # a pause ("hang on... yeah"), no turn
   # Self-repairs: the phrase after the marker replaces one before it ("I mean by the
   # armchair"). Markers chain ("no, sorry, I mean").
   repair_markers: [i mean, i meant, or rather, no wait, wait no, sorry, wrong way]
@@ -461,6 +466,9 @@ confusions:
                                     front, near]}
   - {word: l, meant: left, before: [turn, your, to, hang, bear, veer, "on", at, far, back,
                                     front, near]}
+  # ... and "the R one", "the L end"
+  - {word: r, meant: right, before: [the], after: [one, ones, end, side, corner, hand]}
+  - {word: l, meant: left, before: [the], after: [one, ones, end, side, corner, hand]}
   - {word: waste, meant: waist, after: ["@height_words"]}  # "about waste high"
   # "turn lift", not "take the lift"
   - {word: lift, meant: left, before: [turn, your, to, hang, bear, veer, "on"]}

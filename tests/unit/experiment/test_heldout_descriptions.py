@@ -46,9 +46,8 @@ SETS = sorted(p.relative_to(EXAMPLES).as_posix() for p in EXAMPLES.rglob("*.json
 SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.md)
     ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 33/45",
     ("homes/generated_test4.jsonl", "paper"): (
-        "held out, first run 50/84 (60%); a development set since, now 65/84"
+        "held out, first run 50/84 (60%); a development set since, now 67/84"
     ),
-    ("homes/generated_test14.jsonl", "paper"): "held out, first run 84/108 (78%)",
 }
 
 

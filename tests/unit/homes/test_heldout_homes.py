@@ -55,6 +55,7 @@ SEEDED = {
     "generated12": (12, 4),
     "generated13": (13, 4),
     "generated14": (14, 4),
+    "generated15": (15, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 

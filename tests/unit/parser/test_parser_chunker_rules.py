@@ -469,6 +469,8 @@ def test_a_door_with_a_side_before_entering_is_the_rooms_side():
     [
         ("last door on R = dining rm", ["last", "door", "on", "right", "dining", "room"]),
         ("small table at L end of settee", ["small", "table", "at", "left", "end", "of", "settee"]),
+        ("bedside tbl, the L one", ["bedside", "table", "the", "left", "one"]),
+        ("the R end of it", ["the", "right", "end", "of", "it"]),
         ("main bdrm approx 4m", ["main", "bedroom", "about", "4", "m"]),
         ("the L shaped room", ["the", "l", "shaped", "room"]),  # a letter that is no side
     ],
@@ -493,3 +495,11 @@ def test_the_verbs_a_terse_route_leaves_out(text, expected):
     toks = clean(tokenize(text), NAMES)
     assert [t.norm for t in toks] == expected
     assert all(t.start <= t.end for t in toks)
+
+
+def test_a_pause_and_a_noun_of_a_motion_verb_are_no_move():
+    """ "hang on" is a pause, and "head of bed" a part of the bed: neither a turn nor a move."""
+    got = chunks("mug - bedside tbl, hang on... nearest door (by head of bed, door side)")
+    assert not [c for c in got if c[0] == "ORMRP"], got
+    assert ("FURRP", "head of bed") in got
+    assert ("ORMRP", "head for the bed") in chunks("head for the bed, then turn left")

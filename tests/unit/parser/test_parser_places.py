@@ -48,6 +48,19 @@ def cues(text: str) -> list[tuple[str, str, bool]]:
         ("the mug is on the desk, at the end of it, over in the corner", [("", "corner", False)]),
         ("the keys are on the counter, not the end by the fridge", [("", "fridge", True)]),
         ("the book is on the bed, not the left side, the right side", [("right", "", False)] * 2),
+        ("the book is on the bed, up the pillow end", [("back", "", False)]),
+        # a contrast denies the cue after it, as "not" does
+        (
+            "the book is on the bed, near the pillows rather than down at the foot",
+            [("back", "", False)] * 2,
+        ),
+        ("the book is on the bed, at the head instead of the foot", [("back", "", False)]),
+        # a bare far, no "from": a cue of its own, not the end away from the room's corner
+        (
+            "the book is on the bed, at the foot end of it, far corner",
+            [("front", "", False), ("far", "", False)],
+        ),
+        ("the keys are on the counter, the end farthest from the door", [("", "door", True)]),
     ],
 )
 def test_a_part_of_the_support_is_read_as_a_cue(text, expected):
@@ -149,3 +162,14 @@ def test_no_item_cue_without_a_door_right_after_the_items_name(text):
 )  # fmt: skip
 def test_sides_said_sitting_on_it_and_its_end_of_another_item(text, expected):
     assert [(c.toward, c.item) for c in chunk_text(text, NAMES).place] == expected
+
+
+def test_a_corner_said_right_after_a_cue_is_the_supports_own():
+    """ "the foot end, far corner": the corner goes on with the cue before it; a corner said
+    alone is where the support stands ("the desk in the corner")."""
+    parts = [
+        (c.toward, c.part)
+        for c in chunk_text("the book is on the bed, foot end, far corner", NAMES).place
+    ]
+    assert parts == [("front", "end"), ("far", "corner")]
+    assert chunk_text("the book is on the bed in the far corner", NAMES).place == []

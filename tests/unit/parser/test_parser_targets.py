@@ -277,10 +277,40 @@ def test_introduced_and_existential():
         ("the vase is there", "there"),
         ("the cup is on the table", ""),
         ("the cup is next to it", ""),
+        ("the cup is on the one by the window", "it"),  # the kind named before
+        ("not the nightstand with the statue on it", ""),  # what tells that item apart
+        ("the one that has the laptop on it", ""),
     ],
 )
 def test_refers_back(text, back):
     assert T.refers_back(marked(text)) == back
+
+
+@pytest.mark.parametrize(
+    "text,target",
+    [
+        # "the one" after the object: the kind introduced before, not an item named after
+        (
+            "there's a nightstand on each side of the bed. the mug is on the one in the far "
+            "corner, on the side of the bed nearest the desk",
+            "there's a nightstand",
+        ),
+        # "it's the ..." points out the item that "on top" then refers to, not the one passed
+        (
+            "walk past the foot of the bed to the back wall, then it's the nightstand in the "
+            "corner. the mug is on top",
+            "it's the nightstand",
+        ),
+        # an object that tells another item apart is not the fetched object's "on it"
+        (
+            "the mug is on the nightstand by the window, on the desk side of the bed. not the "
+            "nightstand with the statue on it",
+            "the nightstand",
+        ),
+    ],
+)
+def test_a_pronoun_of_support_refers_to_an_item_named_before_it(text, target):
+    assert targets(text) == [target]
 
 
 def test_landmark_and_antecedent():

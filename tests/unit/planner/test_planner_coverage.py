@@ -22,11 +22,17 @@ def cell(c: Coverage, x: float, y: float) -> int:
     return int(np.argmin(np.hypot(c.pts[:, 0] - x, c.pts[:, 1] - y)))
 
 
-def test_cells_cover_the_room_and_those_against_walls_start_seen():
+def test_cells_cover_the_room_and_only_those_no_table_can_stand_in_start_seen():
     c = coverage()
     assert len(c.pts) == 24 * 16 and c.pts[:, 0].min() == pytest.approx(0.125)
-    assert c.seen[cell(c, 0.1, 2.0)] and not c.seen[cell(c, 1.0, 2.0)]
-    assert 0.0 < c.fraction_seen < 0.2
+    # a cell against a wall holds the centre of a small table pushed against it
+    assert not c.seen[cell(c, 0.1, 2.0)] and not c.seen[cell(c, 1.0, 2.0)]
+    assert c.fraction_seen == 0.0
+    # with cells of 0.5 m, a cell's centre 0.25 m from the wall still holds the centre of a
+    # table 0.4 m across; cells of 0.1 m against the wall cannot (their points lie < 0.1 m off)
+    assert not coverage(cell_m=0.5).seen.any()
+    fine = coverage(cell_m=0.1)
+    assert fine.seen[cell(fine, 0.05, 2.0)] and not fine.seen[cell(fine, 0.25, 2.0)]
 
 
 def test_observe_marks_the_cells_inside_the_cone_and_range():
@@ -58,11 +64,14 @@ def test_tall_furniture_hides_what_is_behind_it_and_low_furniture_does_not():
     assert low.seen[cell(low, 3.5, 2.0)]
 
 
-def test_cells_under_or_next_to_perceived_furniture_are_seen():
+def test_cells_under_perceived_furniture_are_seen_and_those_beside_it_are_not():
     c = coverage(min_item_half_m=0.2)
     c.add_furniture(Box(4.0, 1.0, 5.0, 2.0), height_m=0.9)
-    assert c.seen[cell(c, 4.5, 1.5)] and c.seen[cell(c, 5.125, 1.5)]
-    assert not c.seen[cell(c, 5.5, 1.5)]
+    assert c.seen[cell(c, 4.5, 1.5)] and c.seen[cell(c, 4.9, 1.5)]
+    # the cell whose centre is 0.125 m off the item's edge holds the centre of a nightstand
+    # standing against it (0.2 m off): in the 0.48 m gap of a bed and a wall, it is the
+    # nightstand's place
+    assert not c.seen[cell(c, 5.125, 1.5)] and not c.seen[cell(c, 5.5, 1.5)]
 
 
 def test_best_heading_faces_the_most_unseen_weight():

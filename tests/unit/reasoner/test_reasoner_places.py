@@ -90,6 +90,16 @@ def test_a_later_cue_on_the_same_axis_replaces_an_earlier_one():
     assert y < 1.6 - 0.9
 
 
+def test_a_corner_after_an_end_is_that_ends_corner():
+    """ "the foot end, far corner": the far corner at the foot, not the far corner at the
+    head that the corner alone would pick."""
+    foot = point([cue("front")], BED, IN_BEDROOM, "bedroom")
+    corner = point([cue("front"), cue("far", part="corner")], BED, IN_BEDROOM, "bedroom")
+    alone = point([cue("far", part="corner")], BED, IN_BEDROOM, "bedroom")
+    assert corner[0] == pytest.approx(foot[0]) and corner[1] > BED.center_y_m
+    assert alone[0] < BED.center_x_m  # alone: the corner farthest from the robot, at the head
+
+
 def test_corner_and_wall_anchors():
     desk = BY_ID["desk"]  # guest room, against its north wall (y 8.5), x 5.85 .. 7.15
     x, y = point(

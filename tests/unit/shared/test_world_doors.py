@@ -11,6 +11,7 @@ import pytest
 from shared.errors import UnknownDoor, UnknownKind, UnknownRoom
 from shared.geometry import segments_intersect
 from shared.occupancy import world_grid
+from shared.schema import Pose
 from shared.world import DEFAULT_WORLD, ENTRY_DEPTH_M, derive_walls, load_world
 from tests.unit.shared.world_samples import sample, write
 
@@ -82,6 +83,17 @@ def test_entry_pose_faces_into_the_room_through_each_wall_orientation(world, roo
 
 def test_entry_pose_defaults_to_the_first_door(world):
     assert world.entry_pose("west") == world.entry_pose("west", "d_east")
+
+
+def test_a_rooms_regions_are_said_from_its_door(world):
+    """A robot that walked in keeps its pose; one that started inside, anywhere and facing
+    anywhere, takes the entry pose of the room's door nearest to it."""
+    walked_in = Pose(x_m=4.0 - ENTRY_DEPTH_M + 0.2, y_m=2.1, yaw_rad=math.pi - 0.1)
+    assert world.doorway_view("west", walked_in) == walked_in
+    by_north_door = Pose(x_m=1.0, y_m=3.0, yaw_rad=0.3)  # in the west room, off any entry
+    assert world.doorway_view("west", by_north_door) == world.entry_pose("west", "d_north")
+    by_east_door = Pose(x_m=3.5, y_m=1.0, yaw_rad=-2.0)
+    assert world.doorway_view("west", by_east_door) == world.entry_pose("west", "d_east")
 
 
 @pytest.mark.parametrize("path", HOMES, ids=lambda p: p.stem)
