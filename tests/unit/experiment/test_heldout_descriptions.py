@@ -38,6 +38,7 @@ HOMES = ":".join(
         "heldout/generated12",
         "heldout/generated13",
         "heldout/generated14",
+        "heldout/generated15",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -48,6 +49,7 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test4.jsonl", "paper"): (
         "held out, first run 50/84 (60%); a development set since, now 67/84"
     ),
+    ("homes/generated_test15.jsonl", "paper"): "held out, first run 90/114 (79%)",
 }
 
 
