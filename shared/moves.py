@@ -41,6 +41,30 @@ def step_limit_m(node: RdtNode, x: float, y: float, yaw: float, room: Room) -> f
     return node.distance_m if node.distance_m > 0 else OPEN_ENDED_M
 
 
+def wall_ahead(
+    x: float,
+    y: float,
+    yaw: float,
+    room: Room,
+    free: Callable[[float, float], bool],
+    step_m: float = 0.05,
+) -> tuple[float, float] | None:
+    """Where a walk "across to the wall" ahead ends when furniture stands in the straight
+    way: the farthest free point along the heading that a forward walk could stop at (the
+    point ``LOOK_AHEAD_M`` beyond it still in the room). A person walks round the coffee
+    table to get there. None when no such point lies ahead."""
+    best, d = None, step_m
+    while d < OPEN_ENDED_M:
+        px, py = x + d * math.cos(yaw), y + d * math.sin(yaw)
+        ax, ay = px + LOOK_AHEAD_M * math.cos(yaw), py + LOOK_AHEAD_M * math.sin(yaw)
+        if not room.contains(ax, ay):
+            break
+        if free(px, py):
+            best = (px, py)
+        d += step_m
+    return best
+
+
 def predict_pose(
     nodes: list[RdtNode],
     x: float,
@@ -53,8 +77,9 @@ def predict_pose(
 ) -> tuple[float, float, float]:
     """Where a dynamic description's moves lead, walked on a map (``free`` tells which
     points the robot's centre may occupy): turns of 90 degrees, forward steps as far as
-    :func:`step_limit_m` allows or until the point ``LOOK_AHEAD_M`` ahead is blocked, moves
-    toward a landmark ``locate`` knows (:func:`toward_heading`)."""
+    :func:`step_limit_m` allows or until the point ``LOOK_AHEAD_M`` ahead is blocked (a walk
+    to the wall goes round what blocks it: :func:`wall_ahead`), moves toward a landmark
+    ``locate`` knows (:func:`toward_heading`)."""
     for n in nodes:
         if n.reference != "NONE":
             continue
@@ -71,4 +96,6 @@ def predict_pose(
             if not free(ax, ay) or not room.contains(ax, ay):
                 break
             x, y, moved = x + step_m * math.cos(yaw), y + step_m * math.sin(yaw), moved + step_m
+        if n.until == "wall" and n.direction != "toward" and moved < limit:
+            x, y = wall_ahead(x, y, yaw, room, free, step_m) or (x, y)  # round what is in the way
     return x, y, yaw

@@ -31,6 +31,7 @@ HEAD_KINDS = {
     "OBTP": "object",
     "OBRP": "object",
 }
+WALL_REACH = 4  # "to the opposite wall": the word of reaching at most this many words before
 CACHE_SIZE = 4096  # phrases kept per home (a phrase is read once however often it is asked)
 _COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
 
@@ -183,8 +184,19 @@ class PhraseReader:
             if i >= 0 and (best is None or (i, -len(phrase)) < best[:2]):
                 best = (i, -len(phrase), metres, until)
         if best is None:
-            return None, "", False
+            return None, self._to_a_wall(ws), False
         return (best[2] if best[2] > 0 else None), best[3], False
+
+    def _to_a_wall(self, ws: list[str]) -> str:
+        """ "wall" for a step to any wall the phrase table does not list ("over to the
+        opposite wall", "till you reach the window wall"): a word of ``step_to_wall`` at
+        most ``WALL_REACH`` words before "wall"; "" otherwise ("along the wall")."""
+        lex = self.lex
+        to, walls = lex.family("step_to_wall"), lex.family("walls")
+        for i, w in enumerate(ws):
+            if w in walls and any(v in to for v in ws[max(0, i - WALL_REACH) : i]):
+                return "wall"
+        return ""
 
     def _counted(self, text: str) -> float:
         """Metres of a counted distance, or -1."""

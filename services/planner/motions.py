@@ -11,7 +11,7 @@ from collections.abc import Generator
 
 from services.planner import control
 from shared.geometry import wrap_angle
-from shared.moves import LOOK_AHEAD_M, step_limit_m
+from shared.moves import LOOK_AHEAD_M, step_limit_m, wall_ahead
 from shared.schema import RdtNode
 from shared.world import Room
 
@@ -20,6 +20,7 @@ NO_PROGRESS_TICKS = 150  # a drive that gets no closer for this long (15 s) give
 SWEEP_MPS = 0.2  # walking speed while looking around
 OPEN_SPACE_M = 0.8  # clearance from anything known above which sharp turns are arcs
 TIGHT_M = 0.5  # clearance below which the robot turns on the spot before driving on
+WALL_DETOUR_MIN_M = 0.5  # a walk to the wall goes round furniture only this far short of it
 
 
 class Motions:
@@ -29,7 +30,8 @@ class Motions:
         self, node: RdtNode, room: Room, limit: float | None = None
     ) -> Generator[Command, None, None]:
         """Straight ahead as far as the step says (with no distance: until an obstacle or
-        the room's end, as a person takes "go forward")."""
+        the room's end, as a person takes "go forward"); a walk to the wall goes round the
+        furniture that stops it (:func:`shared.moves.wall_ahead`)."""
         x0, y0, yaw = self.pose
         if limit is None:
             limit = step_limit_m(node, x0, y0, yaw, room)
@@ -40,6 +42,13 @@ class Motions:
                 break
             err = wrap_angle(yaw - self.pose[2])
             yield (self.v_max, max(-self.w_max, min(self.w_max, 2.0 * err)))
+        else:
+            return
+        if node.until == "wall" and room.contains(*ahead):  # furniture in the way: round it
+            goal = wall_ahead(*self.pose[:2], yaw, room, self.grid.free)
+            if goal is not None and math.dist(goal, self.pose[:2]) > WALL_DETOUR_MIN_M:
+                yield from self._goto(goal, tolerance_m=0.2)
+                yield from self._face(yaw)
 
     def _face(self, goal_yaw: float, until=None) -> Generator[Command, None, None]:
         while True:

@@ -97,22 +97,18 @@ def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
     # "... on top of it", "... is on top.", "... on its right-hand end"
     if not after or after[0] in pronouns | lex.family("item_possessives"):
         return _antecedent(obj, seq, text, home)
-    # "the purse is on the end closest to you": a part of the item named before
-    bare = [w for w in said if w not in lex.family("determiners")]
-    if bare and bare[0] in lex.family("place_parts") and bare[1:2] != ["of"]:
-        return _antecedent(obj, seq, text, home)
     nxt = min((d for d in seq if d.start >= obj.end), key=lambda d: d.start, default=None)
     if (
         nxt is not None
         and not text[obj.end : nxt.start].strip(" ,")
-        and nxt.type
-        in (
-            "FURTP",
-            "FURRP",
-        )
-    ):
-        names = home.phrase(nxt).furniture
-        return names[0] if names and not home.phrase(nxt).passing else ""
+        and nxt.type in ("FURTP", "FURRP")
+        and home.phrase(nxt).furniture
+    ):  # "... the side table": a name, even one that opens with a part word
+        return "" if home.phrase(nxt).passing else home.phrase(nxt).furniture[0]
+    # "the purse is on the end closest to you": a part of the item named before
+    bare = [w for w in said if w not in lex.family("determiners")]
+    if bare and bare[0] in lex.family("place_parts") and bare[1:2] != ["of"]:
+        return _antecedent(obj, seq, text, home)
     return ""
 
 

@@ -308,6 +308,10 @@ words:
   left_verb_subjects: [i, we, he, she, they, "'ve", have, had]  # "I left it": a verb
   # Words before a move's end: "until you reach the wall".
   until_words: [until, till, til]
+  # A step to a wall the distance table does not list ("over to the opposite wall", "until
+  # you reach the window wall"): one of these words a few words before a wall's name.
+  step_to_wall: [to, until, till, til, reach, reaching, hit]
+  walls: [wall]
   keeping_words: [keeping]
   # "keep the bed on your right": the item and the side it is kept on, one phrase
   keeping_verbs: [keep, keeping]

@@ -39,6 +39,7 @@ HOMES = ":".join(
         "heldout/generated13",
         "heldout/generated14",
         "heldout/generated15",
+        "heldout/generated16",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -49,7 +50,6 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test4.jsonl", "paper"): (
         "held out, first run 50/84 (60%); a development set since, now 67/84"
     ),
-    ("homes/generated_test15.jsonl", "paper"): "held out, first run 90/114 (79%)",
 }
 
 

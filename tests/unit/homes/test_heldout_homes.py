@@ -56,6 +56,7 @@ SEEDED = {
     "generated13": (13, 4),
     "generated14": (14, 4),
     "generated15": (15, 4),
+    "generated16": (16, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 

@@ -100,6 +100,30 @@ def test_predicted_moves_toward_a_landmark_stop_short_of_it():
     assert predict_pose([node], 4.1, 6.0, math.pi, room, lambda x, y: True) == (4.1, 6.0, math.pi)
 
 
+def test_a_walk_to_the_wall_goes_round_what_stands_in_the_way():
+    """ "straight across to the far wall" with a table in the way: the walk ends at the wall,
+    beyond the table (a person walks round it), where a plain "go forward" stops at it."""
+    from shared.moves import predict_pose, wall_ahead
+    from shared.schema import RdtNode
+
+    room = WORLD.room("bedroom")
+    b = room.bounds
+    x0, y0 = b.xmin + 0.6, (b.ymin + b.ymax) / 2
+    table = (x0 + 1.2, x0 + 2.0)  # across the way, 1.2 m to 2 m ahead
+
+    def free(x, y):
+        return not (table[0] - 0.3 <= x <= table[1] + 0.3 and abs(y - y0) < 0.6)
+
+    to_wall = RdtNode(reference="NONE", direction="front", target="table", until="wall")
+    forward = RdtNode(reference="NONE", direction="front", target="table")
+    x, _, _ = predict_pose([to_wall], x0, y0, 0.0, room, free)
+    assert x > table[1] and x == pytest.approx(wall_ahead(x0, y0, 0.0, room, free)[0])
+    assert b.xmax - x < 0.6
+    stopped, _, _ = predict_pose([forward], x0, y0, 0.0, room, free)
+    assert stopped < table[0]
+    assert wall_ahead(b.xmax - 0.2, y0, 0.0, room, free) is None  # at the wall already
+
+
 def test_the_robot_walks_toward_a_landmark_it_has_to_look_for():
     # the dresser is beyond sensor range from the bedroom door: the robot walks into the room
     # until it sees it, then toward it, and ends near it

@@ -116,6 +116,15 @@ def test_on_top_or_on_an_end_said_alone_is_the_item_named_before(text, room, tar
     assert (t.status, t.room, t.target) == (Status.RUNNING, room, target)
 
 
+def test_a_support_named_right_after_the_object_is_its_name_even_with_a_part_word():
+    # "side" opens the name: not "on the side of" the coffee table passed before
+    text = (
+        "go into the living room, keeping the coffee table on your right. the book is on the "
+        "side table by the armchair"
+    )
+    assert translate(text, BUNGALOW).target == "side table"
+
+
 def test_a_landmark_by_the_door_gone_through_is_the_ways():
     # the armchair stands in the lounge, by the way out: not a relation of the kitchen's table
     text = (

@@ -232,6 +232,10 @@ def test_it_is_the_furniture_named_before(text, relation):
         ("keep going straight a few meters", 2.5, ""),
         ("walk about halfway across the room", -1.0, "middle"),
         ("go over to the far side of the room", -1.0, "wall"),
+        # a step to any wall, named as the speaker likes
+        ("walk straight over to the opposite wall", -1.0, "wall"),
+        ("keep on till you reach the window wall", -1.0, "wall"),
+        ("go on along the wall", -1.0, ""),  # along it: no end
     ],
 )
 def test_vague_and_room_scale_distances(phrase, metres, until):
