@@ -50,6 +50,7 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test4.jsonl", "paper"): (
         "held out, first run 50/84 (60%); a development set since, now 67/84"
     ),
+    ("homes/generated_test16.jsonl", "paper"): "held out, first run 89/126 (71%)",
 }
 
 
