@@ -13,6 +13,7 @@ from shared.world import Room
 LOOK_AHEAD_M = 0.45  # "go forward" stops when this point ahead is blocked or leaves the room
 OPEN_ENDED_M = 30.0
 TOWARD_STOP_M = 1.2  # "walk towards the dresser" ends this far from its centre, or blocked
+TURNS = {"left": math.pi / 2, "right": -math.pi / 2, "around": math.pi}  # a turning move
 
 Locate = Callable[[str], "tuple[float, float] | None"]  # a furniture name -> its centre
 
@@ -83,8 +84,8 @@ def predict_pose(
     for n in nodes:
         if n.reference != "NONE":
             continue
-        if n.direction in ("left", "right"):
-            yaw = wrap_angle(yaw + (math.pi / 2 if n.direction == "left" else -math.pi / 2))
+        if n.direction in TURNS:
+            yaw = wrap_angle(yaw + TURNS[n.direction])
             continue
         if n.direction == "toward":
             yaw, limit = toward_heading(n, x, y, yaw, locate)

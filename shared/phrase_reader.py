@@ -187,6 +187,24 @@ class PhraseReader:
             return None, self._to_a_wall(ws), False
         return (best[2] if best[2] > 0 else None), best[3], False
 
+    def _turn_around(self, ws: list[str]) -> bool:
+        """ "turn around", "about turn", and a turn with "round" after a few words that only
+        say how far ("turn yourself all the way round"), not before what it goes round."""
+        lex = self.lex
+        determiners = lex.family("determiners")
+        if any(contains(ws, t) >= 0 for t in lex.phrase_family("turn_around")):
+            return True
+        fill, ends = lex.family("turn_around_fill"), lex.family("turn_around_ends")
+        for i, w in enumerate(ws):
+            if w in lex.family("turn_around_verbs"):
+                k = i + 1
+                while k < len(ws) and ws[k] in fill:
+                    k += 1
+                after = ws[k + 1] if k + 1 < len(ws) else ""
+                if k > i + 1 and k < len(ws) and ws[k] in ends and after not in determiners:
+                    return True
+        return False
+
     def _to_a_wall(self, ws: list[str]) -> str:
         """ "wall" for a step to any wall the phrase table does not list ("over to the
         opposite wall", "till you reach the window wall"): a word of ``step_to_wall`` at
@@ -347,7 +365,7 @@ class PhraseReader:
             "path": bool(wset & fam("path_prepositions")),
             "forward": bool(wset & fam("forward_words")),
             "behind": bool(wset & fam("behind_words")),
-            "turn_around": any(contains(ws, t) >= 0 for t in self.lex.phrase_family("turn_around")),
+            "turn_around": self._turn_around(ws),
             "to_end": self._to_end(ws),
             "ends_move": first in fam("until_words"),
             "keeping": bool(wset & fam("keeping_words")) or keep,

@@ -150,7 +150,9 @@ class RdtNode:
     height, ``height_m``); ``reference_object`` names the
     furniture (or the second one for ``between``); ``target`` is the furniture searched
     for ("table" when the description names none); ``distance_m`` a dynamic step length
-    when the words give one (negative: until the next cue or an obstacle).
+    when the words give one (negative: until the next cue or an obstacle). A move
+    (``reference`` NONE) goes ``front``, turns ``left``, ``right`` or ``around``, or goes
+    ``toward`` its ``reference_object``.
     """
 
     reference: str

@@ -204,9 +204,30 @@ def _stated(p: Phrase) -> bool:
 
 def _object_support(labelled: list[Phrase]) -> Phrase | None:
     """The support phrase right after the (first) object phrase, if there is one, stated
-    with its preposition or verb (not a bare noun phrase: "the mug, the bed's unmade")."""
-    k = next((k for k, p in enumerate(labelled) if p.kind == "OBTP"), -1)
+    with its preposition or verb (not a bare noun phrase: "the mug, the bed's unmade"); after
+    a self-repair ("on the nightstand. Hang on, no, that's the tissue box. The pill box is on
+    the little side table"), the support the object is said to be on after it."""
+    first = next((k for k, p in enumerate(labelled) if p.kind == "OBTP"), -1)
+    repaired = [
+        k
+        for k, p in enumerate(labelled)
+        if k > first >= 0 and p.kind in ("OBTP", "OBRP") and _after_repair(labelled, first, k)
+    ]
+    for k in [*reversed(repaired), first]:
+        got = _support_after(labelled, k)
+        if got is not None:
+            return got
+    return None
+
+
+def _support_after(labelled: list[Phrase], k: int) -> Phrase | None:
     nxt = labelled[k + 1] if 0 <= k < len(labelled) - 1 else None
     if nxt is None or nxt.kind != "FURTP" or nxt.reference_only or not _stated(nxt):
         return None
     return nxt if is_support([nxt.lost, *nxt.words()] if nxt.lost else nxt.words()) else None
+
+
+def _after_repair(labelled: list[Phrase], first: int, k: int) -> bool:
+    """A self-repair ("no, sorry", "hang on, no", "I mean") opens a phrase between the
+    object's first phrase and its phrase at ``k``."""
+    return any(t.repair for p in labelled[first + 1 : k + 1] for t in p.toks[:1])

@@ -2,10 +2,9 @@
 
 ``tokenize`` splits the text (contractions split, spans kept); ``clean`` corrects mild
 misspellings, run-together words and words heard for others ("their" for "there"), drops
-fillers, false starts and repair markers (flagging the word after one), and marks words whose
-role differs from their spelling ("I left it": a verb; "right behind": an intensifier);
-``mark_mentions`` finds the world's names (longest match).
-"""
+fillers, false starts and repair markers (flagging the word after one), and marks words
+whose role differs from their spelling ("I left it": a verb; "right behind": an
+intensifier); ``mark_mentions`` finds the world's names (longest match)."""
 
 from __future__ import annotations
 
@@ -17,8 +16,8 @@ from services.parser.spelling import Spelling, compound, lexicon
 
 _TOKEN = re.compile(r"\d+(?:st|nd|rd|th)\b|[A-Za-z]+|'[A-Za-z]+|\d+(?:\.\d+)?|[^\sA-Za-z\d]", re.I)
 _APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'"})
-# marks that set an aside or a list apart, read as a comma: "the big bedroom, not the spare
-# room \u2014 on the nightstand", "main bedroom (door off kitchen), bedside table", "Book: ..."
+# marks setting an aside or a list apart, read as a comma: "the big bedroom \u2014 on the
+# nightstand", "main bedroom (door off kitchen), bedside table", "Book: ..."
 _ASIDES = str.maketrans(dict.fromkeys("\u2014\u2013():", ","))
 CLOSE_PUNCT = ".;!?"
 LEFT_VERB = "left~"  # "I left it on the table": not a direction
@@ -100,8 +99,7 @@ def _in_context(toks: list[Tok]) -> list[Tok]:
     "though the door" (through), "in font of" (front), "go too the bed" (to), "on top off
     it" (of), "the case is their" (there). A possessive before a word no noun phrase starts
     with is the contraction heard for it (``V.SPLIT_BEFORE``): 'its on the table' (it's),
-    "theirs a table" (there's), "your going to see it" (you're); and "on you're left" is
-    "your"."""
+    "theirs a table", "your going to see it"; and "on you're left" is "your"."""
     out: list[Tok] = []
     for k, t in enumerate(toks):
         nxt = toks[k + 1].norm if k + 1 < len(toks) else ""
@@ -144,19 +142,21 @@ def clean(toks: list[Tok], names: V.Names) -> list[Tok]:
 
 
 ELIDED_MOVES, ELIDED_TURN_NEXT = V.LEX.family("elided_moves"), V.LEX.family("elided_turn_next")
-SIDES = V.LEX.family("elided_turn_sides")
+SIDES, TURNING = V.LEX.family("elided_turn_sides"), V.LEX.family("turning_verbs")
 
 
 def _elided_verbs(toks: list[Tok]) -> list[Tok]:
     """The verbs a terse route leaves out, put back (as words of no width): "Left, through
-    the door" is "turn left, go through the door". A clause is said to open where the text
-    does or after a mark; a side alone in it is a turn when a move follows ("Right, so ..."
-    is no turn); "through" or "into" a door opening it is a move."""
+    the door" is "turn left, go through the door". A side alone where a clause opens (the
+    text's start, or after a mark) is a turn when a move follows ("Right, so ...", "Right,
+    turn round": none); "through" or "into" a door opening it is a move."""
     out: list[Tok] = []
     for k, t in enumerate(toks):
         opens = k == 0 or toks[k - 1].punct
         alone = k + 1 < len(toks) and toks[k + 1].punct  # "Left," "Left."
         after = toks[k + 2].norm if k + 2 < len(toks) else ""
+        if k == 0 and t.norm in SIDES and alone and after in TURNING:
+            continue  # "Right, turn yourself round": "right" says "well", no side
         if opens and t.norm in SIDES and alone and after in ELIDED_TURN_NEXT:
             out.append(Tok(norm="turn", start=t.start, end=t.start))
         elif opens and t.norm in ELIDED_MOVES and _opens_door(toks, k + 1):

@@ -12,7 +12,7 @@ from collections.abc import Callable, Generator
 
 from shared.geometry import pose_of
 from shared.grounding import matches
-from shared.moves import predict_pose, toward_heading
+from shared.moves import TURNS, predict_pose, toward_heading
 from shared.schema import Pose, RdtNode
 from shared.world import Room
 
@@ -51,9 +51,9 @@ class Route:
         for i, node in enumerate(self.chain.nodes):
             if node.reference != "NONE":
                 continue
-            if node.direction in ("left", "right"):
+            if node.direction in ("left", "right", "around"):
                 self._set(behaviour="turn", detail=node.phrase, node=i)
-                move = self._turn(math.pi / 2 if node.direction == "left" else -math.pi / 2)
+                move = self._turn(TURNS[node.direction])
             elif node.direction == "toward":
                 self._set(behaviour="move_toward", detail=node.phrase, node=i)
                 move = self._toward(node, room)

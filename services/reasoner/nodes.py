@@ -194,9 +194,12 @@ def _move(home: Home, c: Chunk, target: str, first: bool) -> RdtNode | None:
         return None  # "step in", "go inside": the entering the planner does anyway
     if p.turn and p.door_count:
         return None  # "take the second one, on your left": the turn in at the door
+    turn = p.turn
+    if p.turn_around and not p.turn:  # "turn yourself round, so you face the other way"
+        direction, turn, toward, metres, until = "around", True, False, -1.0, ""
     return RdtNode(
         reference="NONE",
-        direction="toward" if toward else direction if p.turn else "front",
+        direction="toward" if toward else direction if turn else "front",
         target=target,
         reference_object=landmark[0] if toward else "",
         distance_m=metres,

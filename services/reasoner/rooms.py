@@ -167,6 +167,23 @@ def _says_where(p: Phrase) -> bool:
     )
 
 
+def moves_at_home(home: Home, seq: list[Chunk], room: str) -> list[Chunk]:
+    """A route in the room the robot starts in, through no door ("turn around and go
+    straight to the wall, the keys are a bit to your left"): its moves are moves inside
+    that room, walked there, not the way to another."""
+    r = home.world.robot
+    start = home.world.room_at(r.start_x_m, r.start_y_m)
+    if start is None or start.id != room:
+        return seq
+    phrases = [home.phrase(c) for c in seq]
+    if any(p.door or p.entering or p.rooms for p in phrases if p.motion):
+        return seq
+    return [
+        replace(c, type="IRMRP") if c.type == "ORMRP" and p.motion else c
+        for c, p in zip(seq, phrases, strict=True)
+    ]
+
+
 def inside(home: Home, c: Chunk, room: str) -> Chunk:
     """A side phrase taken for the room's side that cannot be ("the bedroom, then it's
     over to your right" when the bedroom's door is on the left) says where inside."""

@@ -150,6 +150,7 @@ class Translator:
             # the little one
             said_words = target_name.split()[:-1]
             target_name, sized = head, nodes.size_nodes(home, held[0], head, said_words)
+        seq = rooms.moves_at_home(home, seq, room)
         guidance = routes.walk_guidance(home, seq)
         guidance.update(routes.turns_in(home, seq))
         placed = [rooms.inside(home, c, room) for c in seq if id(c) not in guidance]

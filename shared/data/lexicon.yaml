@@ -138,6 +138,12 @@ words:
   # --- moves ---
   # A move naming left or right with one of these is a turn ("head right", "swing left").
   turning_verbs: [turn, take, make, hang, veer, bear, swing, cut, hook]
+  # A turn around (besides the phrases of turn_around): a turn verb, words of how far, then
+  # one of the ends, last or before no determiner ("turn yourself all the way round", "spin
+  # yourself around"; not "turn all the way round the bed")
+  turn_around_verbs: [turn, spin, swing]
+  turn_around_fill: [yourself, all, the, way, completely, fully, clean]
+  turn_around_ends: [round, around]
   turn_verbs: ["@turning_verbs", go, head, step, move, walk]
   # Verbs of moving the body: a step of the route.
   travel_verbs: [go, walk, move, head, continue, keep, proceed, drive, step, come, travel,
@@ -378,7 +384,7 @@ words:
                  still, steps, sitting, going, walking, heading, turning, coming, everything,
                  something, inches, feet, meters, metres, yards, little, bottom, upper,
                  lower, shelf, onto, into, within, without, while, whenever, before, after,
-                 until, till, since, because, like, okay, from, near, next]
+                 until, till, since, because, like, okay, from, near, next, tell, tells]
   # Spatial words a misspelling may be corrected to, besides the families above.
   spelling_targets: [hallway, steps, couple, through, toward, towards, "@doors"]
   # Run-together spatial words: "infront", "ontop", "nextto", "inbetween".

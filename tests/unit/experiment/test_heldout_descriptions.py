@@ -50,7 +50,9 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test4.jsonl", "paper"): (
         "held out, first run 50/84 (60%); a development set since, now 67/84"
     ),
-    ("homes/generated_test16.jsonl", "paper"): "held out, first run 89/126 (71%)",
+    ("homes/generated_test16.jsonl", "paper"): (
+        "held out, first run 89/126 (71%); a development set since, now 95/126"
+    ),
 }
 
 

@@ -43,6 +43,7 @@ def test_words_heard_for_others_are_read_as_meant(text, meant):
         "put the two of them on the desk",
         "take the mug off the table",
         "you're too close to the wall",
+        "my wife used to tell me off about it",  # "tell", one letter from "telly"
     ],
 )
 def test_real_uses_of_those_words_are_kept(text):

@@ -313,6 +313,18 @@ def test_a_pronoun_of_support_refers_to_an_item_named_before_it(text, target):
     assert targets(text) == [target]
 
 
+def test_after_a_self_repair_the_object_is_on_the_support_said_then():
+    text = (
+        "the mug is on the nightstand by the bed. hang on, no, that's the statue. the mug is "
+        "on the little table next to the armchair"
+    )
+    assert targets(text) == ["the little table"]
+    # with no repair, the first support said stays the target
+    assert targets("the mug is on the nightstand by the bed. the statue is on the desk") == [
+        "the nightstand"
+    ]
+
+
 def test_landmark_and_antecedent():
     (walk,) = joins.merge_motion(phrases_of("walk towards the dresser"))
     assert T.landmark(walk) and T.antecedent(walk)

@@ -122,6 +122,9 @@ def test_a_walk_to_the_wall_goes_round_what_stands_in_the_way():
     stopped, _, _ = predict_pose([forward], x0, y0, 0.0, room, free)
     assert stopped < table[0]
     assert wall_ahead(b.xmax - 0.2, y0, 0.0, room, free) is None  # at the wall already
+    around = RdtNode(reference="NONE", direction="around", target="table")
+    _, _, yaw = predict_pose([around, to_wall], x0, y0, 0.0, room, free)
+    assert abs(abs(yaw) - math.pi) < 1e-9  # turned round, then to the wall behind
 
 
 def test_the_robot_walks_toward_a_landmark_it_has_to_look_for():

@@ -19,6 +19,7 @@ HOMES = Path(__file__).resolve().parents[3] / "scenarios" / "homes"
 # end facing east, doors on both sides
 FLAT = load_world(HOMES / "flat_hallway.yaml")
 PAPER = load_world()
+BUNGALOW = load_world(HOMES / "bungalow.yaml")  # the robot starts in the living room
 
 
 def _translate(world: World, text: str):
@@ -35,6 +36,27 @@ def _translate(world: World, text: str):
 )
 def test_a_route_that_takes_no_door_ends_in_the_start_room(text):
     assert _translate(FLAT, text).room == "hallway"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "turn around so you're facing the other way and go straight to the wall, the keys "
+        "are a bit to your left",
+        "Right, turn yourself all the way round. Go straight across to the far wall and the "
+        "keys are just to your left there.",
+    ],
+)
+def test_a_route_in_the_start_room_is_walked_there(text):
+    """A route through no door, in the room the robot starts in: its moves are moves in
+    that room (a turn around, then a walk to the wall); "Right," opening it is no side."""
+    t = _translate(BUNGALOW, text)
+    assert t.room == "living_room"
+    moves = [(n.direction, n.until) for n in t.nodes if n.reference == "NONE"]
+    assert moves == [("around", ""), ("front", "wall")]
+    assert [(n.reference, n.direction) for n in t.nodes if n.reference == "ROBOT"] == [
+        ("ROBOT", "left")
+    ]
 
 
 def test_a_door_taken_still_leads_out_of_the_start_room():
