@@ -14,6 +14,7 @@ LOOK_AHEAD_M = 0.45  # "go forward" stops when this point ahead is blocked or le
 OPEN_ENDED_M = 30.0
 TOWARD_STOP_M = 1.2  # "walk towards the dresser" ends this far from its centre, or blocked
 TURNS = {"left": math.pi / 2, "right": -math.pi / 2, "around": math.pi}  # a turning move
+WALL_DETOUR_MIN_M = 0.5  # a walk to the wall goes round furniture only to a point this far on
 
 Locate = Callable[[str], "tuple[float, float] | None"]  # a furniture name -> its centre
 
@@ -53,8 +54,8 @@ def wall_ahead(
     """Where a walk "across to the wall" ahead ends when furniture stands in the straight
     way: the farthest free point along the heading that a forward walk could stop at (the
     point ``LOOK_AHEAD_M`` beyond it still in the room). A person walks round the coffee
-    table to get there. None when no such point lies ahead."""
-    best, d = None, step_m
+    table to get there. None when no such point lies ``WALL_DETOUR_MIN_M`` or more ahead."""
+    best, d = None, WALL_DETOUR_MIN_M
     while d < OPEN_ENDED_M:
         px, py = x + d * math.cos(yaw), y + d * math.sin(yaw)
         ax, ay = px + LOOK_AHEAD_M * math.cos(yaw), py + LOOK_AHEAD_M * math.sin(yaw)
@@ -77,7 +78,7 @@ def predict_pose(
     locate: Locate = lambda name: None,
 ) -> tuple[float, float, float]:
     """Where a dynamic description's moves lead, walked on a map (``free`` tells which
-    points the robot's centre may occupy): turns of 90 degrees, forward steps as far as
+    points the robot's centre may occupy): turns (``TURNS``), forward steps as far as
     :func:`step_limit_m` allows or until the point ``LOOK_AHEAD_M`` ahead is blocked (a walk
     to the wall goes round what blocks it: :func:`wall_ahead`), moves toward a landmark
     ``locate`` knows (:func:`toward_heading`)."""

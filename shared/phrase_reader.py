@@ -195,8 +195,9 @@ class PhraseReader:
         if any(contains(ws, t) >= 0 for t in lex.phrase_family("turn_around")):
             return True
         fill, ends = lex.family("turn_around_fill"), lex.family("turn_around_ends")
+        verbs = lex.family("turn_around_verbs")
         for i, w in enumerate(ws):
-            if w in lex.family("turn_around_verbs"):
+            if w in verbs:
                 k = i + 1
                 while k < len(ws) and ws[k] in fill:
                     k += 1

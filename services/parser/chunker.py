@@ -58,7 +58,7 @@ def _is_motion(clause: list[Tok]) -> bool:
     words = [t for t in clause if not t.punct]
     for k, t in enumerate(words[:4]):
         if t.norm in V.MOTION_VERBS and not t.in_mention:
-            return words[k + 1 : k + 2] == [] or words[k + 1].norm != "of"  # "head of bed"
+            return joins.verb_at(words, k)  # not "head of bed"
         if t.norm not in V.BEFORE_VERB:
             return False
     return False

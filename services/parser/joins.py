@@ -27,6 +27,14 @@ def is_side(p: Phrase) -> bool:
     )
 
 
+def verb_at(toks: list, k: int) -> bool:
+    """A motion verb at ``k`` (of tokens without marks), not a noun of that spelling before
+    "of" ("head of the bed") nor a word of a name."""
+    t = toks[k]
+    nxt = toks[k + 1].norm if k + 1 < len(toks) else ""
+    return t.norm in V.MOTION_VERBS and not t.in_mention and nxt != "of"
+
+
 def _bare(p: Phrase) -> bool:
     """A move of a verb alone ("go", "keep going"): it joins the landmark it governs
     ("face the window" has its own object, "go down the hall" its path)."""
@@ -86,9 +94,7 @@ def merge_motion(ps: list[Phrase]) -> list[Phrase]:
             prev.motion = _landmark_of(p) and not targets.is_support(prev.words())
         else:
             # "go round the back of the sofa": the verb and its landmark in one phrase
-            verb = p.toks[0].norm in V.MOTION_VERBS and not p.toks[0].in_mention
-            verb = verb and (len(p.toks) < 2 or p.toks[1].norm != "of")  # "head of the bed"
-            p.motion = verb and _landmark_of(p) and not targets.is_support(p.words())
+            p.motion = verb_at(p.toks, 0) and _landmark_of(p) and not targets.is_support(p.words())
             out.append(p)
     return out
 

@@ -20,7 +20,6 @@ NO_PROGRESS_TICKS = 150  # a drive that gets no closer for this long (15 s) give
 SWEEP_MPS = 0.2  # walking speed while looking around
 OPEN_SPACE_M = 0.8  # clearance from anything known above which sharp turns are arcs
 TIGHT_M = 0.5  # clearance below which the robot turns on the spot before driving on
-WALL_DETOUR_MIN_M = 0.5  # a walk to the wall goes round furniture only this far short of it
 
 
 class Motions:
@@ -46,7 +45,7 @@ class Motions:
             return
         if node.until == "wall" and room.contains(*ahead):  # furniture in the way: round it
             goal = wall_ahead(*self.pose[:2], yaw, room, self.grid.free)
-            if goal is not None and math.dist(goal, self.pose[:2]) > WALL_DETOUR_MIN_M:
+            if goal is not None:
                 yield from self._goto(goal, tolerance_m=0.2)
                 yield from self._face(yaw)
 
