@@ -40,6 +40,7 @@ HOMES = ":".join(
         "heldout/generated14",
         "heldout/generated15",
         "heldout/generated16",
+        "heldout/generated17",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -53,6 +54,7 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test16.jsonl", "paper"): (
         "held out, first run 89/126 (71%); a development set since, now 95/126"
     ),
+    ("homes/generated_test17.jsonl", "paper"): "held out, first run 82/114 (72%)",
 }
 
 

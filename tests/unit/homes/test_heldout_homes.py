@@ -57,6 +57,7 @@ SEEDED = {
     "generated14": (14, 4),
     "generated15": (15, 4),
     "generated16": (16, 4),
+    "generated17": (17, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
