@@ -23,6 +23,8 @@ from services.reasoner.walker import leaves, walk_route
 from shared.geometry import wrap_angle
 from shared.schema import Chunk, Phrase
 
+ENTER_GAP = 4  # the most characters between a room named and the going in ("; go in")
+
 
 def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = False) -> str:
     """The room whose door is on ``side`` ('left'/'right', or '' for either) of the
@@ -40,6 +42,16 @@ def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = F
         return ""
     start = home.start
     return next(rm for rm in doors[ordinal][1].between if start is None or rm != start.id)
+
+
+def _gone_into(home: Home, c: Chunk, seq: list[Chunk]) -> bool:
+    """The route goes into the room ``c`` names: its words go in ("into the study"), or
+    the next words said are the going in ("the dining room; go in")."""
+    if home.phrase(c).into or home.phrase(c).motion:
+        return True
+    end = c.start + len(c.text)
+    after = min((d for d in seq if d.start >= end), key=lambda d: d.start, default=None)
+    return after is not None and home.phrase(after).entering and after.start - end <= ENTER_GAP
 
 
 def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") -> tuple[str, str]:
@@ -66,8 +78,10 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     # another ("into the spare room, then the door on your left into the family room ...
     # into the study")
     goals.sort(key=lambda g: g[1].start)
-    into = [(room, c) for room, c in goals if home.phrase(c).into or home.phrase(c).motion]
-    ways = {id(c) for _, c in goals[:-1] if home.phrase(c).through}
+    into = [(room, c) for room, c in goals if _gone_into(home, c, seq)]
+    # a room walked along before another is named is the way too ("down hall ... lounge
+    # door on your left. In")
+    ways = {id(c) for _, c in goals[:-1] if home.phrase(c).through or home.phrase(c).path}
     ways |= {id(c) for _, c in into[:-1]}
     if goals:  # "the door to the spare room ... into the main bedroom": the way
         last_room, last = goals[-1]

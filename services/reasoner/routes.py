@@ -60,6 +60,7 @@ def way_landmarks(
         if c.type == "ORMTP"
         or (home.phrase(c).motion and home.phrase(c).rooms)
         or (home.phrase(c).motion and home.phrase(c).through)  # "go through", into the room
+        or home.phrase(c).entering  # "... just before the hall table. Inside, it's on ..."
     ]
     if not room or not entries:
         return found, []

@@ -27,6 +27,7 @@ from shared.schema import Chunk, RdtChain, RdtNode, Status
 from shared.world import World
 
 DEFAULT_TARGET = UNNAMED_TARGET
+SIDE_GAP_CHARS = 8  # the most characters between an item and the side said of it ("just ")
 
 
 @dataclass(frozen=True)
@@ -83,6 +84,25 @@ def _described_kind(home: Home, target: str, room: str) -> str:
     return ws[-1] if room in home.rooms_holding(ws[-1]) else ""
 
 
+def _on_the_way(c: Chunk, seq: list[Chunk], home: Home) -> bool:
+    """An item a route names on the robot's side as it goes, with a move said after it: a
+    landmark of the way ("bookcase just to your right. Straight on a couple of metres").
+    Text order decides (a chunk's children may be gathered from elsewhere in the text)."""
+    end = c.start + len(c.text)
+    side = min((d for d in seq if d.start >= end), key=lambda d: d.start, default=None)
+    if side is None or side.type != "IRMRP" or not home.phrase(side).bare_side:
+        return False
+    if side.start - end > SIDE_GAP_CHARS:
+        return False  # the side is not said of the item ("the bookcase ... on your right")
+    after = side.start + len(side.text)
+    return any(
+        d.type in routes.MOTION_CHUNKS
+        and d.start >= after
+        and ((p := home.phrase(d)).motion or (p.forward and p.distance_m is not None))
+        for d in seq
+    )
+
+
 def preorder(chunks: list[Chunk]) -> list[Chunk]:
     out: list[Chunk] = []
     for c in chunks:
@@ -123,15 +143,21 @@ class Translator:
         obj = next((home.phrase(c).objects[:1] for c in fetched), [""])
         # what the object is on: not an item passed on the way ("go past the island, the
         # pills are on the cupboard"), and rather an item introduced than one passed ("past
-        # the bookcase ... the coffee table's ahead, and the case is on it")
+        # the bookcase ... the coffee table's ahead, and the case is on it"); when only
+        # items passed are named, the object lies beyond them on a support not named
+        # ("past the bookcase, and it's a bit further along on the right")
         held = [c for c in seq if c.type == "FURTP" and home.phrase(c).furniture]
         introduced = [
             c
             for c in seq
             if c.type == "FURRP" and home.phrase(c).introduces and home.phrase(c).furniture
         ]
-        passed = [c for c in held if home.phrase(c).passing or home.phrase(c).keeping]
-        held = [c for c in held if c not in passed] or introduced or passed
+        passed = [
+            c
+            for c in held
+            if home.phrase(c).passing or home.phrase(c).keeping or _on_the_way(c, seq, home)
+        ]
+        held = [c for c in held if c not in passed] or introduced
         target = home.phrase(held[0]).furniture[:1] if held else [DEFAULT_TARGET]
         sized = nodes.size_nodes(home, held[0], (target or [DEFAULT_TARGET])[0]) if held else []
         said_on = discourse.said_support(fetched[0], seq, text, home) if fetched else ""

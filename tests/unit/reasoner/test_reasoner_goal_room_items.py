@@ -33,6 +33,15 @@ def test_a_reference_on_the_way_into_another_room_is_dropped_with_a_note():
     assert any("a landmark on the way" in note for note in t.notes)
 
 
+def test_a_reference_said_before_the_going_in_is_a_landmark_of_the_way():
+    t = _translate(
+        "the wallet is in the dining room, the doorway on your left just before the fridge. "
+        "Inside, it's on the sideboard"
+    )
+    assert (t.status, t.room, t.target) == (Status.RUNNING, "dining_room", "sideboard")
+    assert any("a landmark on the way" in note for note in t.notes)
+
+
 def test_a_reference_the_goal_room_lacks_said_of_the_goal_still_refuses():
     t = _translate("the wallet is on the sideboard next to the island")
     assert t.status == Status.UNGROUNDED
