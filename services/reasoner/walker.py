@@ -18,6 +18,9 @@ and the way it faces then, not from the start:
   your left");
 - "the last door on the left", or a door taken after walking "all the way" or "to the end"
   of the room, is the farthest ahead on that side (an ordinal said counts from the nearest);
+- a walk of so many metres ("go up the hall two, three metres") moves the robot that far,
+  short of the wall: a door counted after it is counted from there, and one the walk has
+  just passed (``WALK_SLACK`` of its length: people's metres are rough) is still reached;
 - walking through a door puts the robot just inside the room beyond it, facing in, so a
   later door phrase is judged from there (a route through one room into another).
 
@@ -44,6 +47,7 @@ END_GAP_M = 0.6  # "turn around" after walking along: this far before the far wa
 LONG_ASPECT = 1.5  # a room this many times longer than wide is walked along ("down the hall")
 ALONG_AHEAD_M = 1.0  # ... toward the end it faces if that is this far ahead, else the
 ALONG_FACING_RAD = math.radians(45)  # farther end; it faces an end within this bearing
+WALK_SLACK = 0.3  # a door this share of a measured walk behind its end was still reached
 
 
 @dataclass
@@ -57,6 +61,7 @@ class _State:
     through: str = ""  # the last door walked through
     turned: bool = False  # turned since the start or the last door (faces square to a wall)
     why: str = ""
+    slack_m: float = AHEAD_SLACK_M  # how far behind a door may be and still count as ahead
 
 
 def _square(yaw: float) -> float:
@@ -86,7 +91,7 @@ def pick_door(
     framed = [(d, *_frame(s, d)) for d in doors]
     if side:
         sign = 1.0 if side == "left" else -1.0
-        on = [(a, d) for d, a, lat in framed if sign * lat > SIDE_MIN_M and a > -AHEAD_SLACK_M]
+        on = [(a, d) for d, a, lat in framed if sign * lat > SIDE_MIN_M and a > -s.slack_m]
         on.sort(key=lambda t: t[0])  # (ahead, door): doors compare only on a tie
         if not on:
             return None, ""
@@ -96,7 +101,7 @@ def pick_door(
             return on[ordinal][1], f"door {ordinal + 1} on the {side}"
         return on[0][1], f"no door {ordinal + 1} on the {side}, so the first"
     if ordinal != 0:  # "the second door", "the last door": along the way, on either side
-        on = sorted((a, d) for d, a, _ in framed if a > -AHEAD_SLACK_M)
+        on = sorted((a, d) for d, a, _ in framed if a > -s.slack_m)
         if ordinal < 0 and on:
             return on[-1][1], "the last door along the way"
         if 0 < ordinal < len(on):
@@ -146,6 +151,7 @@ def _go_through(home: Home, s: _State, door: Door, why: str) -> None:
     entry = home.world.entry_pose(other, door.id)
     s.x, s.y, s.yaw, s.room = entry.x_m, entry.y_m, entry.yaw_rad, other
     s.walked, s.at_end, s.through, s.why, s.turned = False, False, door.id, why, False
+    s.slack_m = AHEAD_SLACK_M
 
 
 def _to_far_end(home: Home, s: _State) -> None:
@@ -159,6 +165,24 @@ def _to_far_end(home: Home, s: _State) -> None:
             reach.append(((hi if v > 0 else lo) - p) / v)
     t = max(0.0, min(reach, default=0.0) - END_GAP_M)
     s.x, s.y = s.x + t * c, s.y + t * n
+
+
+def _advance(home: Home, s: _State, distance_m: float) -> None:
+    """Walk ``distance_m`` straight on (short of the wall ahead): a door counted after
+    it is counted from there, and one the walk may have just passed (people's metres
+    are rough: ``WALK_SLACK`` of the walk) is still reached."""
+    if not s.room:
+        return
+    b = home.world.room(s.room).bounds
+    c, n = math.cos(s.yaw), math.sin(s.yaw)
+    reach = [
+        ((hi if v > 0 else lo) - q) / v
+        for v, lo, hi, q in ((c, b.xmin, b.xmax, s.x), (n, b.ymin, b.ymax, s.y))
+        if abs(v) > 1e-6
+    ]
+    t = max(0.0, min(distance_m, min(reach, default=0.0) - END_GAP_M))
+    s.x, s.y = s.x + t * c, s.y + t * n
+    s.walked, s.slack_m = True, max(AHEAD_SLACK_M, WALK_SLACK * t)
 
 
 def _door_ordinal(place: int | None) -> int:
@@ -242,6 +266,7 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
             if s.walked:
                 _to_far_end(home, s)
             s.yaw, s.walked, s.at_end, s.turned = _square(s.yaw + math.pi), False, False, True
+            s.slack_m = AHEAD_SLACK_M
         nxt = ordered[k + 1] if k + 1 < len(ordered) else None
         side = p.side
         if not side and p.door and not p.passing and nxt is not None and home.phrase(nxt).bare_side:
@@ -287,7 +312,7 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
                 _go_through(home, s, door, f"the turn in at {how} ({door.id}): '{c.text}'")
                 continue
             s.yaw = _square(s.yaw + (math.pi / 2 if side == "left" else -math.pi / 2))
-            s.walked, s.at_end, s.turned = False, False, True
+            s.walked, s.at_end, s.turned, s.slack_m = False, False, True, AHEAD_SLACK_M
             if turn_first:
                 _walk(home, s, along, to_end)
             continue
@@ -297,4 +322,6 @@ def walk_route(home: Home, seq: list[Chunk]) -> tuple[str, str]:
                 _go_through(home, s, door, f"the door straight ahead ({door.id}): '{c.text}'")
                 continue
             s.walked = True
+        if (p.forward or p.motion) and p.distance_m is not None and not s.through:
+            _advance(home, s, p.distance_m)  # "go up the hall two, three metres"
     return (s.room, s.why) if s.through else ("", "")

@@ -54,7 +54,9 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test16.jsonl", "paper"): (
         "held out, first run 89/126 (71%); a development set since, now 95/126"
     ),
-    ("homes/generated_test17.jsonl", "paper"): "held out, first run 82/114 (72%)",
+    ("homes/generated_test17.jsonl", "paper"): (
+        "held out, first run 82/114 (72%); a development set since, now 90/114"
+    ),
 }
 
 

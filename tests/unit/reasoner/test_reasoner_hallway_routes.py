@@ -123,3 +123,20 @@ def test_a_walk_that_meets_no_door_stays_in_the_room():
     text = "turn around and keep walking forward, it's on the table on your left"
     seq = preorder(chunk_text(text, Names.from_world(HOME_1_11)).chunks)
     assert walk_route(Home(HOME_1_11), seq) == ("", "")
+
+
+@pytest.mark.parametrize(
+    ("text", "room"),
+    [
+        # the study door is 2.5 m along, the living room's 4.7 m: "about five metres" has
+        # just passed the second, which people still mean
+        (
+            "walk about five metres down the hall. The door on your left, it's on the table",
+            "living_room",
+        ),
+        ("walk three metres down the hall. Then the door on your left, it's on the desk", "study"),
+        ("go six metres along the hall. Door on your right, it's on the table", "dining_room"),
+    ],
+)
+def test_a_door_counted_after_a_measured_walk_is_counted_from_where_it_ends(text, room):
+    assert _room(FLAT, text) == room
