@@ -24,7 +24,8 @@ import zenoh
 
 from bench import process_cpu
 from bench.figures import Run
-from services.experiment.__main__ import free_endpoint, run_in_process, run_trials
+from services.experiment.__main__ import free_endpoint
+from services.experiment.trials import run_in_process, run_trials
 from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import wait_alive
 from services.mesh.processes import Launcher

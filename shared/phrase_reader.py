@@ -11,11 +11,11 @@ lexicon's (``shared/data/lexicon.yaml``); the home's names are ``shared.home_nam
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable
 
 from shared.home_names import home_names
 from shared.lexicon import Lexicon, Name, contains, load_lexicon, words
+from shared.phrase_moves import distance, turn_around
 from shared.schema import Phrase
 from shared.world import World
 
@@ -31,9 +31,7 @@ HEAD_KINDS = {
     "OBTP": "object",
     "OBRP": "object",
 }
-WALL_REACH = 4  # "to the opposite wall": the word of reaching at most this many words before
 CACHE_SIZE = 4096  # phrases kept per home (a phrase is read once however often it is asked)
-_COUNT_TOKEN = re.compile(r"\d+(?:\.\d+)?|[a-z]+")
 
 
 def _longest_first(table: dict[Name, str]) -> NameTable:
@@ -172,77 +170,6 @@ class PhraseReader:
                 item = (place, counted) if counted else item
         return item
 
-    def _distance(self, text: str, ws: list[str]) -> tuple[float | None, str, bool]:
-        """(metres or None, until, counted) of a step ("about three meters", "2 m", "a few
-        steps", "to the wall")."""
-        counted = self._counted(text)
-        if counted > 0:
-            return counted, "", True
-        best: tuple[int, int, float, str] | None = None  # the earliest, then longest, cue
-        for phrase, metres, until in self.lex.distances:
-            i = contains(ws, phrase)
-            if i >= 0 and (best is None or (i, -len(phrase)) < best[:2]):
-                best = (i, -len(phrase), metres, until)
-        if best is None:
-            return None, self._to_a_wall(ws), False
-        return (best[2] if best[2] > 0 else None), best[3], False
-
-    def _turn_around(self, ws: list[str]) -> bool:
-        """ "turn around", "about turn", and a turn with "round" after a few words that only
-        say how far ("turn yourself all the way round"), not before what it goes round."""
-        lex = self.lex
-        determiners = lex.family("determiners")
-        if any(contains(ws, t) >= 0 for t in lex.phrase_family("turn_around")):
-            return True
-        fill, ends = lex.family("turn_around_fill"), lex.family("turn_around_ends")
-        verbs = lex.family("turn_around_verbs")
-        for i, w in enumerate(ws):
-            if w in verbs:
-                k = i + 1
-                while k < len(ws) and ws[k] in fill:
-                    k += 1
-                after = ws[k + 1] if k + 1 < len(ws) else ""
-                if k > i + 1 and k < len(ws) and ws[k] in ends and after not in determiners:
-                    return True
-        return False
-
-    def _to_a_wall(self, ws: list[str]) -> str:
-        """ "wall" for a step to any wall the phrase table does not list ("over to the
-        opposite wall", "till you reach the window wall"): a word of ``step_to_wall`` at
-        most ``WALL_REACH`` words before "wall"; "" otherwise ("along the wall")."""
-        lex = self.lex
-        to, walls = lex.family("step_to_wall"), lex.family("walls")
-        for i, w in enumerate(ws):
-            if w in walls and any(v in to for v in ws[max(0, i - WALL_REACH) : i]):
-                return "wall"
-        return ""
-
-    def _counted(self, text: str) -> float:
-        """Metres of a counted distance, or -1."""
-        lex = self.lex
-        toks = _COUNT_TOKEN.findall(text.lower())
-        for i, unit in enumerate(toks):
-            if unit not in lex.distance_units or i == 0:
-                continue
-            count = toks[i - 2] if toks[i - 1] == "of" and i >= 2 else toks[i - 1]
-            n = lex.numbers.get(count)
-            if count in lex.family("articles") and lex.distance_units[unit] < 1.0:
-                continue  # "a step", "a foot": a short move of the phrase table, not counted
-            if n is None and count in lex.vague_counts and lex.distance_units[unit] >= 0.9:
-                n = lex.vague_counts[count]  # "a few meters"; "a few steps" is in the table
-            if n is None:
-                try:
-                    n = float(count)
-                except ValueError:
-                    continue
-            whole = _number(lex, toks[i - 4]) if i >= 4 else None
-            if count == "half" and toks[i - 3 : i - 1] == ["and", "a"] and whole is not None:
-                n = whole + 0.5  # "about four and a half metres"
-            elif toks[i + 1 : i + 4] == ["and", "a", "half"]:
-                n += 0.5  # "a metre and a half", "two metres and a half"
-            return n * lex.distance_units[unit]
-        return -1.0
-
     # --- the typed phrase ----------------------------------------------------------------
 
     def read(self, text: str, chunk_type: str = "") -> Phrase:
@@ -281,7 +208,7 @@ class PhraseReader:
         directions = self._directions(ws)
         reference, region, whole = self._region(ws, directions)
         ordinal, counted = self._ordinal(ws, {s: c for s, _, c in furniture})
-        metres, until, is_counted = self._distance(text, ws)
+        metres, until, is_counted = distance(self.lex, text, ws)
         modifiers = self.lex.family("modifiers")
         return Phrase(
             head_kind=kind,
@@ -366,7 +293,7 @@ class PhraseReader:
             "path": bool(wset & fam("path_prepositions")),
             "forward": bool(wset & fam("forward_words")),
             "behind": bool(wset & fam("behind_words")),
-            "turn_around": self._turn_around(ws),
+            "turn_around": turn_around(self.lex, ws),
             "to_end": self._to_end(ws),
             "ends_move": first in fam("until_words"),
             "keeping": bool(wset & fam("keeping_words")) or keep,
@@ -396,16 +323,6 @@ def _room_words(rooms: Iterable[tuple[Name, str]]) -> dict[str, str]:
         for n, room in rooms
         if len(n) > 1 and n[0] not in whole and seen.get(n[0]) == {room}
     }
-
-
-def _number(lex: Lexicon, tok: str) -> float | None:
-    """A count in words ("four") or figures ("4"), or None."""
-    if tok in lex.numbers:
-        return lex.numbers[tok]
-    try:
-        return float(tok)
-    except ValueError:
-        return None
 
 
 def _room_wall(ws: list[str], rooms: list, side_words: frozenset[str]) -> bool:

@@ -25,35 +25,28 @@ again, and its record says ``retried``. Each description's id is recorded once.
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import queue
 import signal
 import socket
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 
 import zenoh
-from tqdm import tqdm
 
 from services.experiment import plots, report
-from services.experiment.client import MeshClient
 from services.experiment.corpus_file import load_corpus
-from services.experiment.inprocess import InMemoryMesh
 from services.experiment.robots import AUTO, choose_robots, parse_robots
 from services.experiment.shortest import shortest_to_view_m
+from services.experiment.trials import run_in_process, run_trials
 from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import secure_mesh, wait_alive
 from services.mesh.processes import Launcher
 from services.mesh.supervise import Supervisor
-from shared.bus import ENV_ZENOH_CONFIG, open_client
-from shared.codec import to_dict
+from shared.bus import ENV_ZENOH_CONFIG
 from shared.errors import CorpusError, SecureProfileError, WorldFileError
 from shared.graph import load_graph
-from shared.schema import TrialRecord
 from shared.secure import SecureProfile
 from shared.world import DEFAULT_WORLD
 from shared.worlds import Worlds
@@ -61,7 +54,6 @@ from shared.worlds import Worlds
 DEFAULT_TEXT = (
     "the fork is in the living room on the right on the table to the right side behind the couch"
 )
-RECORD_SKIP = ("schema", "robot", "trial", "stamp_s")
 
 
 def free_endpoint() -> str:
@@ -87,85 +79,6 @@ def default_out(corpus: Path | None) -> Path:
     if corpus.name == "fetch_corpus.jsonl":
         return Path("results/experiment")
     return Path("results") / corpus.stem
-
-
-def run_trials(
-    router: str,
-    default_world: str,
-    reqs: list[TrialRequest],
-    robots: int,
-    out_file: Path,
-    timeout_s: float,
-    progress: bool,
-    worlds: Worlds | None = None,
-    retries: int = 1,
-) -> list[dict]:
-    """Run ``reqs`` on ``robots`` robots at once; every record is a flushed line; an
-    aborted trial is run again up to ``retries`` times."""
-    todo: queue.Queue[TrialRequest] = queue.Queue()
-    for r in reqs:
-        todo.put(r)
-    records: list[dict] = []
-    lock = threading.Lock()
-    bar = tqdm(total=len(reqs), disable=not progress, unit="trial", file=sys.stderr)
-    session = open_client(router=router)
-    try:
-        with open(out_file, "a", encoding="utf-8") as out:
-
-            def worker(robot: str) -> None:
-                client = MeshClient(session, robot, default_world, worlds)
-                try:
-                    while True:
-                        try:
-                            req = todo.get_nowait()
-                        except queue.Empty:
-                            return
-                        rec = client.run_retrying(req, retries, timeout_s=timeout_s)
-                        line = record_line(rec)
-                        with lock:
-                            out.write(json.dumps(line, allow_nan=False) + "\n")
-                            out.flush()
-                            records.append(line)
-                            bar.update(1)
-                            bar.set_postfix(ok=sum(r["success"] for r in records))
-                finally:
-                    client.close()
-
-            threads = [
-                threading.Thread(target=worker, args=(f"robot{k + 1}",), daemon=True)
-                for k in range(robots)
-            ]
-            for t in threads:
-                t.start()
-            for t in threads:
-                t.join()
-    finally:
-        bar.close()
-        session.close()
-    return records
-
-
-def record_line(rec: TrialRecord) -> dict:
-    """A record as one line of trials.jsonl (the bus envelope dropped, the robot kept)."""
-    line = {k: v for k, v in to_dict(rec).items() if k not in RECORD_SKIP}
-    line["robot"] = rec.robot
-    return line
-
-
-def run_in_process(worlds: Worlds, reqs: list[TrialRequest], out_file: Path) -> list[dict]:
-    """The same trials on the in-memory bus: the same nodes in one process, no Zenoh."""
-    records = []
-    mesh = InMemoryMesh(worlds)
-    try:
-        with open(out_file, "a", encoding="utf-8") as out:
-            for req in reqs:
-                line = record_line(mesh.run(req))
-                out.write(json.dumps(line, allow_nan=False) + "\n")
-                out.flush()
-                records.append(line)
-    finally:
-        mesh.close()
-    return records
 
 
 def print_record(rec: dict) -> None:
