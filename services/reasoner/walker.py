@@ -154,17 +154,23 @@ def _go_through(home: Home, s: _State, door: Door, why: str) -> None:
     s.slack_m = AHEAD_SLACK_M
 
 
+def _wall_ahead_m(home: Home, s: _State) -> float:
+    """How far ahead of the robot, along its heading, its room's wall is."""
+    b = home.world.room(s.room).bounds
+    c, n = math.cos(s.yaw), math.sin(s.yaw)
+    reach = [
+        ((hi if v > 0 else lo) - q) / v
+        for v, lo, hi, q in ((c, b.xmin, b.xmax, s.x), (n, b.ymin, b.ymax, s.y))
+        if abs(v) > 1e-6
+    ]
+    return min(reach, default=0.0)
+
+
 def _to_far_end(home: Home, s: _State) -> None:
     if not s.room:
         return
-    b = home.world.room(s.room).bounds
-    c, n = math.cos(s.yaw), math.sin(s.yaw)
-    reach = []
-    for v, lo, hi, p in ((c, b.xmin, b.xmax, s.x), (n, b.ymin, b.ymax, s.y)):
-        if abs(v) > 1e-6:
-            reach.append(((hi if v > 0 else lo) - p) / v)
-    t = max(0.0, min(reach, default=0.0) - END_GAP_M)
-    s.x, s.y = s.x + t * c, s.y + t * n
+    t = max(0.0, _wall_ahead_m(home, s) - END_GAP_M)
+    s.x, s.y = s.x + t * math.cos(s.yaw), s.y + t * math.sin(s.yaw)
 
 
 def _advance(home: Home, s: _State, distance_m: float) -> None:
@@ -173,15 +179,8 @@ def _advance(home: Home, s: _State, distance_m: float) -> None:
     are rough: ``WALK_SLACK`` of the walk) is still reached."""
     if not s.room:
         return
-    b = home.world.room(s.room).bounds
-    c, n = math.cos(s.yaw), math.sin(s.yaw)
-    reach = [
-        ((hi if v > 0 else lo) - q) / v
-        for v, lo, hi, q in ((c, b.xmin, b.xmax, s.x), (n, b.ymin, b.ymax, s.y))
-        if abs(v) > 1e-6
-    ]
-    t = max(0.0, min(distance_m, min(reach, default=0.0) - END_GAP_M))
-    s.x, s.y = s.x + t * c, s.y + t * n
+    t = max(0.0, min(distance_m, _wall_ahead_m(home, s) - END_GAP_M))
+    s.x, s.y = s.x + t * math.cos(s.yaw), s.y + t * math.sin(s.yaw)
     s.walked, s.slack_m = True, max(AHEAD_SLACK_M, WALK_SLACK * t)
 
 
