@@ -12,6 +12,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import replace
 
 from services.reasoner.home import Home, reading
+from services.reasoner.said import said_after
 from shared.lexicon import Lexicon, load_lexicon
 from shared.phrase_reader import PROJECTIVE
 from shared.schema import Chunk, Phrase, RdtNode
@@ -97,7 +98,7 @@ def said_support(obj: Chunk, seq: list[Chunk], text: str, home: Home) -> str:
     # "... on top of it", "... is on top.", "... on its right-hand end"
     if not after or after[0] in pronouns | lex.family("item_possessives"):
         return _antecedent(obj, seq, text, home)
-    nxt = min((d for d in seq if d.start >= obj.end), key=lambda d: d.start, default=None)
+    nxt = said_after(obj, seq)
     if (
         nxt is not None
         and not text[obj.end : nxt.start].strip(" ,")

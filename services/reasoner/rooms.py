@@ -19,6 +19,7 @@ import math
 from dataclasses import replace
 
 from services.reasoner.home import Home
+from services.reasoner.said import said_after
 from services.reasoner.walker import leaves, walk_route
 from shared.geometry import wrap_angle
 from shared.schema import Chunk, Phrase
@@ -49,9 +50,8 @@ def _gone_into(home: Home, c: Chunk, seq: list[Chunk]) -> bool:
     the next words said are the going in ("the dining room; go in")."""
     if home.phrase(c).into or home.phrase(c).motion:
         return True
-    end = c.start + len(c.text)
-    after = min((d for d in seq if d.start >= end), key=lambda d: d.start, default=None)
-    return after is not None and home.phrase(after).entering and after.start - end <= ENTER_GAP
+    after = said_after(c, seq)
+    return after is not None and home.phrase(after).entering and after.start - c.end <= ENTER_GAP
 
 
 def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") -> tuple[str, str]:

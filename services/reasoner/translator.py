@@ -21,6 +21,7 @@ from dataclasses import KW_ONLY, dataclass, field, replace
 
 from services.reasoner import discourse, nodes, notes, rooms, routes
 from services.reasoner.home import Home
+from services.reasoner.said import said_after
 from shared.grounding import UNNAMED_TARGET
 from shared.lexicon import Lexicon
 from shared.schema import Chunk, RdtChain, RdtNode, Status
@@ -88,16 +89,14 @@ def _on_the_way(c: Chunk, seq: list[Chunk], home: Home) -> bool:
     """An item a route names on the robot's side as it goes, with a move said after it: a
     landmark of the way ("bookcase just to your right. Straight on a couple of metres").
     Text order decides (a chunk's children may be gathered from elsewhere in the text)."""
-    end = c.start + len(c.text)
-    side = min((d for d in seq if d.start >= end), key=lambda d: d.start, default=None)
+    side = said_after(c, seq)
     if side is None or side.type != "IRMRP" or not home.phrase(side).bare_side:
         return False
-    if side.start - end > SIDE_GAP_CHARS:
+    if side.start - c.end > SIDE_GAP_CHARS:
         return False  # the side is not said of the item ("the bookcase ... on your right")
-    after = side.start + len(side.text)
     return any(
         d.type in routes.MOTION_CHUNKS
-        and d.start >= after
+        and d.start >= side.end
         and ((p := home.phrase(d)).motion or (p.forward and p.distance_m is not None))
         for d in seq
     )

@@ -6,17 +6,11 @@ from services.parser.chunker import chunk_text
 from services.parser.vocabulary import Names
 from services.reasoner.translator import Translator
 from shared.schema import Chunk, Status
-from shared.world import load_world
+from tests.unit.reasoner.translating import PAPER_HOME, translate
 
-WORLD = load_world()
+WORLD = PAPER_HOME
 NAMES = Names.from_world(WORLD)
 T = Translator(WORLD)
-
-
-def translate(text):
-    r = chunk_text(text, NAMES)
-    assert r.ok, r.message
-    return T.translate(r.chunks, text)
 
 
 def test_figure_1():

@@ -4,23 +4,12 @@ along before another is named is the way to it (``services/reasoner/translator.p
 
 from pathlib import Path
 
-from services.parser.chunker import chunk_text
-from services.parser.vocabulary import Names
-from services.reasoner.translator import DEFAULT_TARGET, Translator
+from services.reasoner.translator import DEFAULT_TARGET
 from shared.schema import Status
 from shared.world import load_world
+from tests.unit.reasoner.translating import translate
 
-REPO = Path(__file__).resolve().parents[3]
-
-WORLD = load_world()
-NAMES = Names.from_world(WORLD)
-T = Translator(WORLD)
-
-
-def translate(text):
-    r = chunk_text(text, NAMES)
-    assert r.ok, r.message
-    return T.translate(r.chunks, text)
+HOMES = Path(__file__).resolve().parents[3] / "scenarios" / "homes"
 
 
 def test_only_an_item_passed_leaves_the_support_unnamed():
@@ -49,22 +38,20 @@ def test_a_side_said_of_the_object_is_not_said_of_the_item():
 
 def test_a_room_walked_along_is_the_way_to_the_room_named_after_it():
     # a generated development home whose robot starts in the bedroom, off the hallway
-    home = load_world(REPO / "scenarios" / "homes" / "generated" / "home_1_17.yaml")
+    home = load_world(HOMES / "generated" / "home_1_17.yaml")
     text = (
         "out the door, turn left, down the hall nearly to the end, guest room door on "
         "your left. In, turn left, it's up in the corner"
     )
-    r = chunk_text(text, Names.from_world(home))
-    t = Translator(home).translate(r.chunks, text)
+    t = translate(text, home)
     assert (t.room, t.target) == ("guest_room", DEFAULT_TARGET)
 
 
 def test_a_room_gone_into_before_another_is_the_way_to_it():
     # the bungalow's rooms open into each other: living room, kitchen, guest room
-    home = load_world(REPO / "scenarios" / "homes" / "bungalow.yaml")
+    home = load_world(HOMES / "bungalow.yaml")
     text = (
         "turn right, the door ahead is the kitchen; go in, turn left, through the door in "
         "the far wall into the guest room, it's in the corner on your right"
     )
-    r = chunk_text(text, Names.from_world(home))
-    assert Translator(home).translate(r.chunks, text).room == "guest_room"
+    assert translate(text, home).room == "guest_room"
