@@ -2,14 +2,16 @@
 
 Records every ``fetch/**`` sample into one Rerun ``.rrd`` file per trial (see
 ``services/recorder/README.md``) until SIGTERM / SIGINT. On start it first finishes the
-recordings a killed recorder left without a footer in ``--out-dir``. ``--namespace replay``
-records the keys of that namespace only (``replay/fetch/**`` on the wire), as replay
-publishes them.
+recordings a killed recorder left without a footer in ``--out-dir`` (a standby recorder does
+so when it takes over, and no recorder while another one writes in that folder).
+``--namespace replay`` records the keys of that namespace only (``replay/fetch/**`` on the
+wire), as replay publishes them.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -19,7 +21,7 @@ from services.recorder.node import RecorderNode
 from services.recorder.rerun_log import DEFAULT_IDLE_S, Recorder
 from shared import keys
 from shared.bus import add_bus_arguments, setup_logging
-from shared.runtime import Runtime
+from shared.runtime import ENV_STANDBY, Runtime, wait_for_go
 from shared.worlds import add_world_arguments, worlds_or_exit
 
 DEFAULT_OUT_DIR = "results/recordings"
@@ -74,7 +76,6 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     worlds = worlds_or_exit(args, "recorder")
     setup_logging(args.log_level)
-    finalise_unfinished(Path(args.out_dir))
     recorder = Recorder(
         args.out_dir,
         worlds.load_default(),
@@ -83,13 +84,18 @@ def main(argv: list[str] | None = None) -> int:
         idle_s=args.idle_s,
         live_url=args.connect,
     )
-    Runtime(
+    runtime = Runtime(
         [RecorderNode(recorder)],
         args.router,
         args.zenoh_config,
         namespace=namespace,
         robots=args.robots,
-    ).run()
+    )
+    # a standby's folder is still the live recorder's: its open files wait for the take-over
+    if os.environ.get(ENV_STANDBY) == "1" and not wait_for_go("recorder"):
+        return 0
+    finalise_unfinished(Path(args.out_dir))
+    runtime.run()
     return 0
 
 

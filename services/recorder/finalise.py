@@ -6,10 +6,18 @@ verify`` refuses such a file. On start the recorder runs rerun's own ``rerun rrd
 (the CLI bundled in rerun-sdk) on each of them: it reads every whole message, drops a cut
 one, and writes the file again with its footer (recording and blueprint kept). Migrate
 keeps the original as ``<name>.backup.rrd``; once the new file is complete it is removed.
+
+Only a file no recorder is writing may be finished: migrate writes a new file in its place,
+and a live file sink would go on writing into the old one, lost. So a recorder holds an
+exclusive lock on the folder itself (``flock`` of ``out_dir``, :func:`claim`) for its life and
+finishes files only when it got it; the kernel frees the lock of a process that died, so the
+recorder that replaces it gets it. A standby recorder claims and finishes only once it takes
+over, not while the recorder it stands in for is still writing.
 """
 
 from __future__ import annotations
 
+import fcntl
 import logging
 import os
 import subprocess
@@ -21,6 +29,8 @@ from rerun import bindings
 log = logging.getLogger("fetch.recorder")
 
 MIGRATE_TIMEOUT_S = 120.0
+
+_held: list[int] = []  # the folders this process holds locked (released when it exits)
 
 
 def rerun_cli_path() -> str:
@@ -73,6 +83,28 @@ def finalise(path: Path) -> bool:
     return True
 
 
+def claim(out_dir: Path) -> bool:
+    """Take ``out_dir``'s recorder lock for the rest of this process's life; False when
+    another live recorder holds it (its open files must be left alone)."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fd = os.open(out_dir, os.O_RDONLY | os.O_DIRECTORY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        os.close(fd)
+        return False
+    _held.append(fd)
+    return True
+
+
 def finalise_unfinished(out_dir: Path) -> list[Path]:
-    """Finish every unfinished recording of ``out_dir``; the ones finished."""
+    """Claim ``out_dir`` and finish every unfinished recording in it; the ones finished.
+    Nothing is touched when another recorder holds the directory."""
+    if not claim(out_dir):
+        log.info(
+            "another recorder is writing in %s: the files without a footer there are its own,"
+            " left as they are",
+            out_dir,
+        )
+        return []
     return [p for p in unfinished(out_dir) if finalise(p)]

@@ -4,6 +4,9 @@
   the trial's, in order, up to about the last 0.2 s before the kill; ``rerun rrd verify``
   refuses it (no footer) until the recorder, started again, finishes it; then it verifies
   and keeps its blueprint. The rest of the trial goes to a file of its own.
+- A standby recorder (started ahead of need, as the mesh's supervisor does) leaves the files
+  of the recorder it stands in for alone while that one writes; when it takes over from a
+  killed one, it finishes what the dead one left open.
 - 200 fake robot names open 200 files; once the idle time (``--idle-s``) has passed they
   are closed and forgotten: file descriptors and threads back where they were, and memory
   no higher burst after burst.
@@ -11,8 +14,10 @@
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
+import sys
 import time
 import warnings
 from pathlib import Path
@@ -26,6 +31,7 @@ from services.recorder.finalise import rerun_cli_path
 from services.recorder.raw_samples import read_raw_samples
 from shared import keys
 from shared.codec import encode
+from shared.runtime import ENV_STANDBY
 from tests.recorder_load import ProcessStats, TrialLoad, process_stats, trial_stream
 from tests.unit.recorder.recorder_samples import GARBAGE
 
@@ -97,6 +103,66 @@ def test_a_killed_recorder_leaves_a_recording_that_is_finished_on_restart(
     finally:
         load.close()
         stop_process(proc)
+
+
+def written(out_dir: Path, trial: str) -> int:
+    """How many samples of ``trial`` its file holds so far (0 before it exists)."""
+    files = list(out_dir.glob(f"*-{trial}-*.rrd"))
+    if not files:
+        return 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # no footer yet
+        try:
+            return len(read_raw_samples(files[0]))
+        except ValueError:  # nothing in it yet
+            return 0
+
+
+def test_a_standby_recorder_leaves_the_live_recorders_files_alone_until_it_takes_over(
+    router: str, client: zenoh.Session, tmp_path: Path
+):
+    out_dir, log = tmp_path / "recordings", tmp_path / "standby.log"
+    robot = "watched"
+    first, second = trial_stream(robot, "w1", ticks=200), trial_stream(robot, "w2", ticks=200)
+    live = start_recorder(router, out_dir, tmp_path / "live.log")
+    load = TrialLoad(client, robot)
+    args = [sys.executable, "-m", "services.recorder", "--router", router]
+    standby = None
+    try:
+        assert wait_for(lambda: "recorder" in alive_services(client), timeout=30)
+        half = len(first) // 2
+        load.publish(first[:half])  # the live recorder's file is open, with no footer yet
+        assert wait_for(lambda: written(out_dir, "w1") == half, timeout=10)
+        with open(log, "wb") as sink:
+            standby = subprocess.Popen(
+                [*args, "--out-dir", str(out_dir)],
+                stdin=subprocess.PIPE,
+                stdout=sink,
+                stderr=subprocess.STDOUT,
+                env={**os.environ, ENV_STANDBY: "1"},
+            )
+        assert wait_for(lambda: "ready on standby" in log.read_text(), timeout=60)
+        load.publish(first[half:])
+        assert wait_for(lambda: load.saved, timeout=30)
+        (saved,) = load.saved
+        assert [(s.key, s.payload) for s in read_raw_samples(saved.path)] == first  # whole
+
+        load.publish(second[:half])
+        assert wait_for(lambda: written(out_dir, "w2") == half, timeout=10)
+        live.send_signal(signal.SIGKILL)
+        live.wait(10)
+        (left,) = [p for p in out_dir.glob("*.rrd") if p != Path(saved.path)]
+        assert verify(left).returncode != 0  # no footer: the dead recorder's
+        standby.stdin.write(b"go\n")
+        standby.stdin.flush()
+        assert wait_for(lambda: verify(left).returncode == 0, timeout=60), log.read_text()
+        assert "taking over" in log.read_text()
+    finally:
+        load.close()
+        stop_process(live)
+        if standby is not None:
+            standby.stdin.close()
+            stop_process(standby)
 
 
 def fake_robot_samples(n: int, tag: str) -> list[tuple[str, bytes]]:

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import shutil
+import subprocess
+import sys
 import warnings
 from pathlib import Path
 
 from rerun.chunk import RrdReader
 
-from services.recorder.finalise import finalise_unfinished, has_footer
+from services.recorder.finalise import claim, finalise_unfinished, has_footer
 from services.recorder.raw_samples import read_raw_samples
 from services.recorder.rerun_log import PENDING_S, Recorder
 from shared import keys
@@ -134,3 +136,31 @@ def test_an_unfinished_file_is_finished(tmp_path: Path):
         assert [(s.key, s.payload) for s in read_raw_samples(copy)] == samples
     assert RrdReader(copy).blueprints()
     assert finalise_unfinished(out) == []  # nothing left to do
+
+
+def test_a_folder_another_recorder_writes_in_is_left_alone(tmp_path: Path):
+    # a second recorder (or a standby started early) must not rewrite a live file: its sink
+    # would go on writing into the file migrate replaced, and the rest of the trial be lost
+    recorder = Recorder(tmp_path / "live", load_world())
+    feed(recorder, trial_samples("t1", garbage=False)[:10])
+    recorder.flush()
+    path = recorder.trials[ROBOT].path
+    recorder.trials[ROBOT].rec.flush(timeout_sec=5.0)
+    assert claim(path.parent)  # this process is the folder's recorder
+    other = subprocess.run(
+        [sys.executable, "-c", FINALISE, str(path.parent)],
+        capture_output=True,
+        text=True,
+        cwd=Path(__file__).resolve().parents[3],
+    )
+    assert other.returncode == 0 and other.stdout.strip() == "[]", other.stderr
+    assert not has_footer(path)  # untouched
+    recorder.close_all()
+    assert has_footer(path)
+
+
+FINALISE = (
+    "import sys; from pathlib import Path;"
+    " from services.recorder.finalise import finalise_unfinished;"
+    " print(finalise_unfinished(Path(sys.argv[1])))"
+)
