@@ -41,6 +41,7 @@ HOMES = ":".join(
         "heldout/generated15",
         "heldout/generated16",
         "heldout/generated17",
+        "heldout/generated18",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -57,6 +58,7 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
     ("homes/generated_test17.jsonl", "paper"): (
         "held out, first run 82/114 (72%); a development set since, now 90/114"
     ),
+    ("homes/generated_test18.jsonl", "paper"): "held out, first run 83/108 (77%)",
 }
 
 

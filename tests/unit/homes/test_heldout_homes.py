@@ -58,6 +58,7 @@ SEEDED = {
     "generated15": (15, 4),
     "generated16": (16, 4),
     "generated17": (17, 4),
+    "generated18": (18, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
