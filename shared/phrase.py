@@ -44,7 +44,7 @@ class Phrase:
     counted_distance: bool = False
     until: str = ""
     frame: str = ""  # the frame the words state ("as you face it": relative), or ""
-    negated: bool = False  # under a negation: it states no constraint ("not by the wall")
+    negated: bool = False  # under a negation ("not by the wall")
     # under a negation that is not part of its furniture relation ("not behind the couch";
     # "not far from the couch" is the relation "side")
     relation_negated: bool = False
@@ -71,6 +71,9 @@ class Phrase:
     introduces: bool = False  # introduces an item ("there's a couch", "you'll see the bed")
     names_room: bool = False  # tells the room by what it holds ("the room with the tv")
     named_part: bool = False  # a named side of the item ("at the back of the couch")
+    # a part of the item said ("the end of the table", "the far side of the bed"): where on
+    # it, not which item
+    of_part: bool = False
     room_place: bool = False  # a whole region phrase of the room ("across from the door")
     from_item: bool = False  # opens with "from": a viewpoint ("from the dresser")
     seat: bool = False  # opens with a seat preposition ("in the recliner")

@@ -275,8 +275,18 @@ class PhraseReader:
             bool(ws) and ws[-1] in fam("subject_verbs")
         )
         after_room = set(ws[ws.index("room") :]) if "room" in wset else set()
+        motion = any(w in self.turn_verbs | self.move_verbs for w in ws[:3])
+        # "round" as a preposition ("go round the table"), not a shape ("the round one")
+        going_round = (
+            motion
+            and not turn_around(self.lex, ws)
+            and any(
+                w in fam("going_round") and ws[i + 1 : i + 2] and ws[i + 1] in fam("determiners")
+                for i, w in enumerate(ws)
+            )
+        )
         return {
-            "motion": any(w in self.turn_verbs | self.move_verbs for w in ws[:3]),
+            "motion": motion,
             "turn": directions[:1] in (["left"], ["right"])
             and (first in self.turn_verbs or "turn" in wset),
             "toward": bool(wset & fam("toward_words")),
@@ -286,7 +296,8 @@ class PhraseReader:
             "door": bool(wset & self.doors),
             "door_count": bool(wset & (self.doors | fam("door_counts"))),
             "counts_one": counts_one,
-            "passing": bool(wset & (fam("passing") | fam("passing_verbs") | fam("leaving_words"))),
+            "passing": going_round
+            or bool(wset & (fam("passing") | fam("passing_verbs") | fam("leaving_words"))),
             "doors_passed": self._doors_passed(ws),
             "through": bool(wset & fam("through_words")),
             "into": bool(wset & fam("going_into")),
@@ -301,6 +312,9 @@ class PhraseReader:
             "introduces": bool(ws) and (first == "there" or seen),
             "names_room": bool(fam("room_holding") & after_room),
             "named_part": _names_part(ws, fam("named_sides")),
+            "of_part": any(
+                w in fam("place_parts") and ws[i + 1 : i + 2] == ["of"] for i, w in enumerate(ws)
+            ),
             "from_item": first == "from",
             "seat": first in fam("seat_prepositions"),
             "slight": any(tuple(ws[: len(s)]) == s for s in self.lex.phrase_family("slight")),

@@ -145,9 +145,10 @@ class ChunkTree(Message):
 class RdtNode:
     """One Reference-Direction-Target node (paper Table II).
 
-    ``reference`` is NONE, ROOM, WALL, ROBOT, FURNITURE or SIZE (``direction`` small, large,
+    ``reference`` is NONE, ROOM, WALL, ROBOT, FURNITURE, SIZE (``direction`` small, large,
     long or narrow: the target's footprint among those of its kind; height: its top's
-    height, ``height_m``); ``reference_object`` names the
+    height, ``height_m``) or AMONG (``direction`` left, right, front or back: which of the
+    items of its kind, seen from the way in); ``reference_object`` names the
     furniture (or the second one for ``between``); ``target`` is the furniture searched
     for ("table" when the description names none); ``distance_m`` a dynamic step length
     when the words give one (negative: until the next cue or an obstacle). A move

@@ -2,8 +2,10 @@
 
 Each node gives every candidate a degree in [0, 1] (:mod:`relations`: the histogram of
 forces for furniture relations, bearings for ROBOT nodes, the room's extent for ROOM and
-WALL nodes); a candidate's score is the product of ``0.05 + 0.95 * degree`` over the nodes
-(a soft AND that never zeroes out a candidate), in the intrinsic and in the relative frame.
+WALL nodes; :mod:`sizes` and :mod:`among` for SIZE and AMONG nodes, which compare the
+candidates of the target's kind); a candidate's score is the product of
+``0.05 + 0.95 * degree`` over the nodes (a soft AND that never zeroes out a candidate), in
+the intrinsic and in the relative frame.
 Places not yet seen are rated by :func:`potential.potential`.
 
 The result flags ``ambiguous`` when the two frames put different items first (or the pick
@@ -20,6 +22,7 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
+from services.reasoner.among import among_degree
 from services.reasoner.places import Anchor, end_degree
 from services.reasoner.potential import potential
 from services.reasoner.relations import (
@@ -37,6 +40,8 @@ from shared.errors import GroundingRefused
 from shared.geometry import Box
 from shared.grounding import FRAMES, UNNAMED_TARGET, Candidate, Grounding, matches
 from shared.schema import FurniturePercept, ObjectPercept, Pose, RdtNode, TellingCue
+
+OTHER_KIND_FIT = 0.5  # an item that answers to the name said but is of another kind
 
 
 def ground(
@@ -77,6 +82,9 @@ def ground(
     if target == UNNAMED_TARGET:
         named = [f for f in named if f.table_like or f.height_m < sensor_height_m]
     cands = named or [f for f in furniture if f.table_like and in_room(f)]
+    # "the side table" where a side table and an end table also called a side table are
+    # seen: the item of that very kind fits better than one that only answers to the name
+    of_kind = any(f.category.lower() == target.lower() for f in named)
     refs = {n.reference_object for n in nodes if n.reference == "FURNITURE"}
     refs |= {n.viewer_object for n in nodes if n.reference == "FURNITURE" and n.viewer_object}
     # a reference of the target's own kind ("next to the other counter") is seen once two
@@ -111,6 +119,9 @@ def ground(
                 elif node.reference == "SIZE":
                     deg = size_degree(c, node.direction, cands, node.height_m)
                     why = f"the {node.direction} one"
+                elif node.reference == "AMONG":
+                    deg = among_degree(c, node.direction, cands, room_view or entry, room)
+                    why = f"the {node.direction} one of its kind"
                 elif node.reference == "WALL" and node.direction == "shared":
                     deg = shared_wall_degree(c, node, room, rooms)
                     why = f"on the {node.reference_object} side"
@@ -142,6 +153,9 @@ def ground(
             if not named:
                 score *= 0.3
                 reasons.append(f"not a {target}")
+            elif of_kind and c.category.lower() != target.lower():
+                score *= OTHER_KIND_FIT
+                reasons.append(f"a {c.category}, also called {target}")
             per_frame[frame] = (score, reasons)
         scores = {fr: s for fr, (s, _) in per_frame.items()}
         approx = float(

@@ -16,7 +16,9 @@ MIN_STEP_M = 0.3  # a counted first step still moves at least this far
 def furniture_node(home: Home, c: Chunk, target: str) -> RdtNode | None:
     p = home.phrase(c)
     refs = p.furniture
-    if not refs or p.relation_negated:
+    if p.relation_negated:
+        return _denied_node(home, p, c, target)
+    if not refs:
         return None
     if not p.relation and p.introduces:
         return None  # "there's a couch", "you'll see the bed": a referent, no relation
@@ -39,6 +41,34 @@ def furniture_node(home: Home, c: Chunk, target: str) -> RdtNode | None:
         phrase=c.text,
         chunk_type=c.type,
         frame="intrinsic" if direction in ("front", "back") and p.named_part else "",
+    )
+
+
+def _same_kind(home: Home, a: str, b: str) -> bool:
+    """Whether two furniture names say the same kind here ("worktop" and "counter")."""
+    if a.split()[-1] == b.split()[-1]:
+        return True
+    kind = home.lex.furniture_kind(a)
+    if kind and kind == home.lex.furniture_kind(b):
+        return True
+    return bool({f.id for f in home.items_named(a)} & {f.id for f in home.items_named(b)})
+
+
+def _denied_node(home: Home, p: Phrase, c: Chunk, target: str) -> RdtNode | None:
+    """ "not the one by the stove", "not the counter along with the sink": the target is
+    away from that item (a node the candidates score one less the degree of). The support's
+    own kind said again is not the item denied ("not the counter ... the sink": the sink)."""
+    refs = [r for r in p.furniture if not _same_kind(home, r, target)]
+    if not refs or p.introduces or p.names_room or p.keeping:
+        return None
+    return RdtNode(
+        reference="FURNITURE",
+        direction=p.relation or "side",
+        target=target,
+        reference_object=refs[0],
+        phrase=c.text,
+        chunk_type=c.type,
+        negated=True,
     )
 
 
@@ -101,6 +131,28 @@ def size_nodes(home: Home, c: Chunk, target: str, words: list[str] | None = None
         RdtNode(reference="SIZE", direction=size, target=target, phrase=c.text, chunk_type=c.type)
         for size in SIZES
         if any(w in home.lex.family(f"size_{size}") for w in words)
+    ]
+
+
+AMONG_SIDES = ("left", "right", "front", "back")
+
+
+def among_nodes(home: Home, c: Chunk, target: str) -> list[RdtNode]:
+    """ "the left nightstand", "the far counter", "the left-hand one of the two bedside
+    cabinets", "the bedside table furthest from you": which of the items of its kind the
+    target is, by the side said, seen from the way in (an AMONG node per side). A part of
+    the support ("the left end of the dresser", "the far side of the bed": a relation of the
+    phrase) says where the object lies on it, not which item it is; the sides of a move to
+    it ("walk straight ahead, slightly left, to the counter") are the walk's."""
+    p = home.phrase(c)
+    if p.relation or p.named_part or p.of_part or p.frame or p.way_in or p.keeping:
+        return []
+    if p.negated or p.motion or p.turn or p.distance_m is not None:
+        return []
+    return [
+        RdtNode(reference="AMONG", direction=d, target=target, phrase=c.text, chunk_type=c.type)
+        for d in dict.fromkeys(p.region)
+        if d in AMONG_SIDES
     ]
 
 

@@ -43,7 +43,7 @@ def notes(home: Home, seq: list[Chunk], nodes: list[RdtNode], target: str = "") 
     for c in seq:
         p = home.phrase(c)
         negated = p.relation_negated if c.type == "FURRP" or p.room_place else p.negated
-        if c.type == "IRMRP" and negated and c.text in used:
+        if c.type in ("FURRP", "IRMRP") and negated and c.text in used:
             note = f"'{c.text}' is negated: read as away from it"
         elif c.type in ("FURRP", "IRMRP") and negated:
             note = f"'{c.text}' is negated: it states no constraint, ignored"

@@ -183,6 +183,8 @@ class Translator:
         typed = {c.text: home.phrase(c) for c in placed}
         found = discourse.seen_from(build(home, placed, target_name), typed)
         found += [replace(n, target=target_name) for n in sized]
+        if held:
+            found += nodes.among_nodes(home, held[0], target_name)
         found += nodes.height_nodes(home, placed, target_name)
         kept = [c for c in seq if id(c) in guidance and home.phrase(c).keeping]
         beside = nodes.kept_beside(home, kept[-1], target_name, seq) if kept else None

@@ -103,6 +103,8 @@ words:
   passing: [past, by, beyond]
   # verbs of passing: "after you pass the living room" passes it too
   passing_verbs: [pass, passing]
+  # ... and a move round an item ("go around the dining table and through the door")
+  going_round: [around, round]
   # ... and these too when they come before a counted door ("after the first door")
   passing_a_door: ["@passing", "@passing_verbs", after]
   # counted doors or items ("the second door", "the first one on the left"); their places

@@ -161,7 +161,7 @@ def _step(phrase: str) -> tuple[float, str]:
     return (-1.0 if p.distance_m is None else p.distance_m), p.until
 
 
-def test_a_negated_region_is_denied_and_a_negated_relation_states_no_constraint():
+def test_a_negated_region_and_a_negated_relation_are_denied():
     t = T.translate(
         [
             Chunk(type="ORMTP", text="the bedroom", start=0, end=11),
@@ -170,10 +170,13 @@ def test_a_negated_region_is_denied_and_a_negated_relation_states_no_constraint(
         ]
     )
     assert t.status == Status.RUNNING
-    assert [(n.reference, n.direction, n.negated) for n in t.nodes] == [("WALL", "any", True)]
+    assert [(n.reference, n.direction, n.negated) for n in t.nodes] == [
+        ("WALL", "any", True),
+        ("FURNITURE", "side", True),  # away from the bed
+    ]
     assert [n for n in t.notes if "negated" in n] == [
         "'not against the wall' is negated: read as away from it",
-        "'not by the bed' is negated: it states no constraint, ignored",
+        "'not by the bed' is negated: read as away from it",
     ]
     near = translate("the mug is in the bedroom on the table not far from the bed")
     assert [(n.reference, n.direction, n.reference_object) for n in near.nodes] == [

@@ -55,3 +55,20 @@ def test_a_room_gone_into_before_another_is_the_way_to_it():
         "the far wall into the guest room, it's in the corner on your right"
     )
     assert translate(text, home).room == "guest_room"
+
+
+def test_an_item_gone_round_is_passed_on_the_way():
+    text = (
+        "The mug is on the nightstand in the bedroom. Go around the couch and through the door"
+        " in the corner. Nightstand's along the wall you just came through, to your left."
+    )
+    t = translate(text)
+    assert t.status == Status.RUNNING and (t.room, t.target) == ("bedroom", "nightstand")
+    assert "'Go around the couch': a landmark on the way, not in the bedroom" in t.notes
+    # a turn around goes round no item, and an object "around the bed" lies by it
+    assert translate("turn around, the mug is on the nightstand in the bedroom").room == "bedroom"
+    t = translate("the mug is somewhere around the bed in the bedroom")
+    assert t.status == Status.RUNNING and t.room == "bedroom"
+    # "round" as a shape is no way round
+    t = translate("go into the bedroom and go to the little table, the round one, the mug's on it")
+    assert t.target == "little table"
