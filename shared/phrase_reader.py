@@ -276,14 +276,13 @@ class PhraseReader:
         )
         after_room = set(ws[ws.index("room") :]) if "room" in wset else set()
         motion = any(w in self.turn_verbs | self.move_verbs for w in ws[:3])
+        around = turn_around(self.lex, ws)
+        pairs = list(zip(ws, ws[1:], strict=False))
         # "round" as a preposition ("go round the table"), not a shape ("the round one")
         going_round = (
             motion
-            and not turn_around(self.lex, ws)
-            and any(
-                w in fam("going_round") and ws[i + 1 : i + 2] and ws[i + 1] in fam("determiners")
-                for i, w in enumerate(ws)
-            )
+            and not around
+            and any(w in fam("going_round") and n in fam("determiners") for w, n in pairs)
         )
         return {
             "motion": motion,
@@ -304,7 +303,7 @@ class PhraseReader:
             "path": bool(wset & fam("path_prepositions")),
             "forward": bool(wset & fam("forward_words")),
             "behind": bool(wset & fam("behind_words")),
-            "turn_around": turn_around(self.lex, ws),
+            "turn_around": around,
             "to_end": self._to_end(ws),
             "ends_move": first in fam("until_words"),
             "keeping": bool(wset & fam("keeping_words")) or keep,
@@ -312,9 +311,7 @@ class PhraseReader:
             "introduces": bool(ws) and (first == "there" or seen),
             "names_room": bool(fam("room_holding") & after_room),
             "named_part": _names_part(ws, fam("named_sides")),
-            "of_part": any(
-                w in fam("place_parts") and ws[i + 1 : i + 2] == ["of"] for i, w in enumerate(ws)
-            ),
+            "of_part": any(w in fam("place_parts") and n == "of" for w, n in pairs),
             "from_item": first == "from",
             "seat": first in fam("seat_prepositions"),
             "slight": any(tuple(ws[: len(s)]) == s for s in self.lex.phrase_family("slight")),

@@ -166,11 +166,15 @@ def _wall_ahead_m(home: Home, s: _State) -> float:
     return min(reach, default=0.0)
 
 
+def _step_ahead(s: _State, t: float) -> None:
+    """Move the robot ``t`` metres along its heading."""
+    s.x, s.y = s.x + t * math.cos(s.yaw), s.y + t * math.sin(s.yaw)
+
+
 def _to_far_end(home: Home, s: _State) -> None:
     if not s.room:
         return
-    t = max(0.0, _wall_ahead_m(home, s) - END_GAP_M)
-    s.x, s.y = s.x + t * math.cos(s.yaw), s.y + t * math.sin(s.yaw)
+    _step_ahead(s, max(0.0, _wall_ahead_m(home, s) - END_GAP_M))
 
 
 def _advance(home: Home, s: _State, distance_m: float) -> None:
@@ -180,7 +184,7 @@ def _advance(home: Home, s: _State, distance_m: float) -> None:
     if not s.room:
         return
     t = max(0.0, min(distance_m, _wall_ahead_m(home, s) - END_GAP_M))
-    s.x, s.y = s.x + t * math.cos(s.yaw), s.y + t * math.sin(s.yaw)
+    _step_ahead(s, t)
     s.walked, s.slack_m = True, max(AHEAD_SLACK_M, WALK_SLACK * t)
 
 
