@@ -20,6 +20,8 @@ batches interleave), so :func:`read_raw_samples` sorts by ``arrival_seq``.
 
 from __future__ import annotations
 
+import os
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,6 +34,7 @@ RAW_ROOT = "raw"
 RAW_MAX_BYTES = 16 * 1024 * 1024  # twice the largest message cap (SensorSnapshot, 8 MiB)
 
 KEY, PAYLOAD, SIZE, SEQ, WALL = "key", "payload", "size_bytes", "arrival_seq", "wall_time_s"
+TORN_FRAME_WAIT_S = 1.0  # how long a live file may take to go on with a frame half-written
 
 
 @dataclass(frozen=True)
@@ -93,7 +96,24 @@ def read_raw_samples(path: str | Path) -> list[RawSample]:
     """Every raw sample of the first recording in ``path``, in arrival order.
 
     Works on a finished file and on one still being written (no footer yet; rerun warns).
+    A live file read while its recorder is half-way through a frame is read again once that
+    frame is whole (the file grew); a file that ends in a torn frame and does not grow within
+    ``TORN_FRAME_WAIT_S`` (its recorder died mid-write and no recorder has finished it since)
+    raises rerun's error.
     """
+    deadline = time.monotonic() + TORN_FRAME_WAIT_S
+    while True:
+        size = os.path.getsize(path)
+        try:
+            return _read_samples(path)
+        except RuntimeError:  # rerun: a frame runs past the end of the file
+            while os.path.getsize(path) == size:  # until the writer adds to it
+                if time.monotonic() > deadline:
+                    raise
+                time.sleep(0.02)
+
+
+def _read_samples(path: str | Path) -> list[RawSample]:
     samples = []
     for chunk in RrdReader(path).stream().filter(content=f"/{RAW_ROOT}/**"):
         batch = chunk.to_record_batch()

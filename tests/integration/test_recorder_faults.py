@@ -116,6 +116,8 @@ def written(out_dir: Path, trial: str) -> int:
             return len(read_raw_samples(files[0]))
         except ValueError:  # nothing in it yet
             return 0
+        except RuntimeError:  # a frame still being written, and not finished in time
+            return -1
 
 
 def test_a_standby_recorder_leaves_the_live_recorders_files_alone_until_it_takes_over(

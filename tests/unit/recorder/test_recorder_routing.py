@@ -164,3 +164,46 @@ FINALISE = (
     " from services.recorder.finalise import finalise_unfinished;"
     " print(finalise_unfinished(Path(sys.argv[1])))"
 )
+
+
+def torn_copy(tmp_path: Path) -> tuple[Path, bytes, list]:
+    """A whole recording's bytes, and a copy of it cut in the middle of its last frame."""
+    recorder = Recorder(tmp_path / "whole", WORLD)
+    samples = [instruction("t1"), *trial_samples("t1", garbage=False)]
+    _problems, (saved,) = feed(recorder, samples)
+    recorder.close_all()
+    data = Path(saved.path).read_bytes()
+    torn = tmp_path / "torn.rrd"
+    torn.write_bytes(data[: len(data) - 40])
+    return torn, data, samples
+
+
+def test_a_live_file_read_half_way_through_a_frame_is_read_once_the_frame_is_whole(
+    tmp_path: Path,
+):
+    import threading
+
+    torn, data, samples = torn_copy(tmp_path)
+
+    def write_the_rest() -> None:  # the writer goes on
+        with open(torn, "ab") as sink:
+            sink.write(data[torn.stat().st_size :])
+
+    finish = threading.Timer(0.2, write_the_rest)
+    finish.start()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            got = read_raw_samples(torn)
+    finally:
+        finish.join()
+    assert [(s.key, s.payload) for s in got] == samples
+
+
+def test_a_file_torn_by_a_dead_writer_is_an_error_not_a_wait(tmp_path: Path):
+    import pytest
+
+    torn, _data, _samples = torn_copy(tmp_path)
+    with warnings.catch_warnings(), pytest.raises(RuntimeError, match="exceeds file size"):
+        warnings.simplefilter("ignore")
+        read_raw_samples(torn)
