@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import ClassVar
 
+from shared.cues import PlaceCue, TellingCue  # part of the schema (ChunkTree.place, .telling)
 from shared.phrase import Phrase  # noqa: F401 - part of the schema (Chunk.phrase)
 from shared.status import Status, Subtask  # noqa: F401 - part of the schema
 
@@ -93,39 +94,6 @@ class Chunk:
     # those words read once by the shared lexicon in the trial's home (the parser fills it;
     # None when not known: gold chunks, or a chunk tree written by hand)
     phrase: Phrase | None = None
-
-
-@dataclass(frozen=True, kw_only=True)
-class PlaceCue:
-    """One cue to where on its support the object lies, as the parser read it: "the left
-    end" (``toward`` left), "the end by the cooker" (``anchor`` the cooker's name), "the end
-    away from the fridge" (``away``), "up near the pillows" (``toward`` back). The reasoner
-    turns the cues into a point on each candidate's top (``GroundingCandidate.place_m``)."""
-
-    # left, right (as one faces the item's front), front, back (its own front and back: a
-    # bed's foot and head), near, far (from the robot), or "" when ``anchor`` says it
-    toward: str
-    anchor: str = ""  # a furniture name, a room id, "door", "corner" or "wall"; "" for none
-    away: bool = False  # the part away from ``anchor`` (or opposite ``toward``)
-    # the word for the part: end, side, half, edge or corner; "item": the cue tells which
-    # item is meant, the one by (or away from) ``anchor``, a door or a room's door ("the
-    # bedside table nearest the kitchen door"), not where on it
-    part: str = "end"
-    phrase: str = ""  # the words read
-    # the part is another item's, named so ("the little table at the end of the sofa, the end
-    # by the door"): it tells which candidate, the one nearest that part; "": the support's
-    item: str = ""
-
-
-@dataclass(frozen=True, kw_only=True)
-class TellingCue:
-    """A small object that tells the target item apart from others of its kind, as the
-    parser read it: "the table with the fruit bowl on it" (``negated`` False), "not the one
-    with the tissues on it", "the other one has a photo frame on it" (``negated`` True)."""
-
-    object: str  # the home's name of the object
-    negated: bool = False
-    phrase: str = ""  # the words read
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -427,21 +395,6 @@ class ErrorEvent(Message):
     detail: str = ""
 
 
-MESSAGE_TYPES: tuple[type[Message], ...] = (
-    Instruction,
-    TrialStart,
-    ChunkTree,
-    RdtChain,
-    VelocityCommand,
-    Odometry,
-    Percepts,
-    BehaviourState,
-    TrialEnd,
-    SensorSnapshot,
-    TrialRecord,
-    RecordingSaved,
-    GroundingQuery,
-    GroundingReply,
-    ErrorEvent,
-)
+# every top-level message above, in the order defined
+MESSAGE_TYPES: tuple[type[Message], ...] = tuple(Message.__subclasses__())
 BY_SCHEMA: dict[str, type[Message]] = {t.SCHEMA: t for t in MESSAGE_TYPES}
