@@ -73,6 +73,7 @@ class Lexicon:
     generic_objects: tuple[str, ...]
     continuers: Mapping[str, frozenset[str] | None]  # None: continues after any word
     shorthands: Mapping[str, str]
+    clipped: Mapping[str, str]
     split_contractions: Mapping[str, tuple[str, ...]]
     contraction_splits: Mapping[str, str]
     confusions: tuple[Confusion, ...]
@@ -313,6 +314,7 @@ def load_lexicon(path: str | Path = DEFAULT_LEXICON) -> Lexicon:
         generic_objects=tuple(r.strings("generic_objects", data.get("generic_objects"))),
         continuers=continuers,
         shorthands={str(k): str(v) for k, v in r.section("shorthands", dict).items()},
+        clipped={str(k): str(v) for k, v in r.section("clipped", dict).items()},
         split_contractions={
             str(k): tuple(r.strings(f"split_contractions: {k}", v)) for k, v in splits.items()
         },

@@ -72,6 +72,7 @@ def _label(cls: list[Clause]) -> list[Phrase]:
     arrived = False  # a perspective clause ("when you walk in") since the room was named
     item: Phrase | None = None  # the last furniture item a pronoun may refer back to
     referent: Phrase | None = None  # the item the object is said to be on ("on it")
+    held: Phrase | None = None  # the first item said to have an object on it
     before: dict[int, tuple[Phrase, tuple[bool, bool, bool]]] = {}  # the route's state
     for ci, clause in enumerate(cls):
         if clause.perspective:
@@ -188,7 +189,8 @@ def _label(cls: list[Clause]) -> list[Phrase]:
             it = next((q for q in reversed(named) if q.start < at), item_before)
         if it is not None and (back == "it" or (back == "there" and targets.existential(it))):
             referent = it
-    targets.choose(labelled, referent)
+        held = held or targets.holder(labelled, clause.toks)
+    targets.choose(labelled, referent, held)
     return labelled
 
 

@@ -269,6 +269,7 @@ def _perspective(c: Clause) -> list[Clause]:
         if _existential(body, j):
             break  # "before you get there" + "there's a small table"
         j += 1
+    j = _origin_end(body, j)
     nxt = body[j] if j < len(body) else None
     if nxt is not None and _subject_of_next(body, j):
         while j > 1 and body[j - 1].norm in V.DETERMINERS:
@@ -289,6 +290,26 @@ def _perspective(c: Clause) -> list[Clause]:
         Clause(body[:j], subordinate=True, perspective=True, after=c.after),
         Clause(rest, after=mark),
     ]
+
+
+def _origin_end(body: list[Tok], j: int) -> int:
+    """Past where the arrival comes from, when its clause ends there ("as you come in from
+    the dining room", "when you walk in from the hall"): part of the arrival. The words
+    after "from" are a short noun phrase (a room or a door: the start room is no mention),
+    naming no item and no direction."""
+    if j >= len(body) or body[j].norm not in V.ORIGIN_WORDS:
+        return j
+    k = j + 1
+    while k < len(body) and not body[k].punct:
+        t = body[k]
+        if t.in_mention in ("furniture", "object") or t.norm in V.DIRECTION_WORDS:
+            return j
+        k += 1
+    words = [t.norm for t in body[j + 1 : k] if t.norm not in V.DETERMINERS]
+    return k if 0 < len(words) <= ORIGIN_MAX_WORDS else j
+
+
+ORIGIN_MAX_WORDS = 3  # "from the hall", "from the dining room door"
 
 
 def _imagined(c: Clause, i: int) -> list[Clause]:

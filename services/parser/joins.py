@@ -16,8 +16,10 @@ from services.parser.phrases import Phrase
 
 def is_side(p: Phrase) -> bool:
     """A side phrase: "on your right", "to the left", "on the left-hand side" (also after a
-    degree: "slightly to the left")."""
+    degree or a lead: "slightly to the left", "over on the left", "off to the right")."""
     words = p.undegreed()
+    while len(words) > 1 and words[0] in V.SIDE_LEADS:
+        words = words[1:]
     return (
         not p.mentions
         and bool(words)

@@ -91,11 +91,32 @@ def landmark(p: Phrase) -> bool:
 
 
 def antecedent(p: Phrase) -> bool:
-    """A phrase a pronoun of support may refer back to: an item introduced, moved to or
-    named as a support; not a relation ("by the bed" qualifies the item before it)."""
+    """A phrase a pronoun of support may refer back to: an item introduced, moved to,
+    named as a support or said where it stands ("the chest of drawers is against the wall";
+    "sideboard's there"); not a relation ("by the bed" qualifies the item before it)."""
     if p.reference_only or not any(m[0] == "furniture" for m in p.mentions):
         return False
-    return landmark(p) or introduced(p) or (p.kind == "FURTP" and is_support(p.words()))
+    if landmark(p) or introduced(p) or (p.kind == "FURTP" and is_support(p.words())):
+        return True
+    return subject(p) or destination(p)
+
+
+def destination(p: Phrase) -> bool:
+    """An item a move ends at, its verb said before ("go about five feet, around the chair,
+    to the desk"; "over, with the bed on your right, to the nearer of the two bedside
+    tables"): "to" or "towards" before it, no relation ("next to", "close to")."""
+    h = head(p.words())
+    return bool(h) and h[-1] in V.DESTINATIONS and not set(h) & V.RELATION_WORDS
+
+
+def subject(p: Phrase) -> bool:
+    """A furniture item as a copula's subject, with no preposition: "the bed's", "the
+    chest of drawers is", "dresser will be"."""
+    words = p.words()
+    if p.lost or len(words) < 2 or words[-1] not in V.COPULAS:
+        return False
+    first = next((t for t in p.toks if t.norm not in V.DETERMINERS), None)
+    return first is not None and first.in_mention == "furniture"
 
 
 def refers_back(toks: list[Tok]) -> str:
@@ -132,6 +153,10 @@ def refers_back_at(toks: list[Tok]) -> tuple[str, int]:
             k += 1
         if part and k > j + 1 and k + 1 < n and toks[k].norm == "of":
             top, j = True, k  # "on the left side" + "of it": a part of the item
+        elif part and {t.norm for t in toks[j + 1 : k]} & ITEM_PARTS:
+            # "the pills are on the left end.", "on the end closest to you": a part said
+            # without its item, the one named before
+            return ends(k) or toks[k].norm in PART_QUALIFIERS
         if top and j < n and toks[j].norm == "of":
             j += 1
         pronoun = j < n and toks[j].norm in V.ANAPHORS
@@ -155,6 +180,75 @@ def refers_back_at(toks: list[Tok]) -> tuple[str, int]:
     return "", toks[-1].end if toks else 0
 
 
+def holder(labelled: list[Phrase], toks: list[Tok]) -> Phrase | None:
+    """The item said to have a small object on it, in a clause ("the little table at the
+    end of the sofa has the clicker on it", "is a bedside table with the wallet on it",
+    "the table at the back with my cup on it"): the support, whether the object is the one
+    fetched or one that tells the support apart. After "has" the holder is the clause's
+    subject, its first item; after "with" the item named last before it. Not a holder: one
+    denied ("not the one with the lamp on it", "the other one has a plant on it"), one passed
+    ("past the coffee table with the lamp on it") or one the object is by ("next to the
+    little table with my plant on it")."""
+    n = len(toks)
+    for i, t in enumerate(toks):
+        if t.norm not in HOLDING_HAS and t.norm not in HOLDING_WITH:
+            continue
+        k = next((k for k in range(i + 1, min(i + 1 + TELLING_REACH, n)) if _small(toks[k])), -1)
+        if k < 0 or any(toks[j].punct for j in range(i + 1, k)):
+            continue
+        j = k + max(toks[k].mention_len, 1)
+        on = j < n and toks[j].norm in V.ON_WORDS
+        if not on or not (j + 1 >= n or toks[j + 1].norm in V.ANAPHORS | {"top"}):
+            continue
+        before = [x.norm for x in toks[max(0, i - TELLING_REACH) : i] if not x.punct]
+        if set(before) & (V.NEGATIONS | HOLDING_OTHER) or t.norm in HOLDING_WITHOUT:
+            continue
+        items = [p for p in labelled if _names_item(p) and p.toks and p.toks[0].start < t.start]
+        items = [p for p in items if p.toks[0].start >= _clause_start(toks, i)]
+        if not items:
+            continue
+        got = items[0] if t.norm in HOLDING_HAS else items[-1]
+        if got.negated or got.reference_only or landmark(got):
+            continue
+        lead = _lead(got, first=t.norm in HOLDING_HAS)
+        if not lead & (V.RELATION_WORDS | V.PASSING | V.PASSING_VERBS):
+            return got
+    return None
+
+
+def _lead(p: Phrase, first: bool) -> set[str]:
+    """The words before the phrase's item (its first or its last), from its last copula
+    on: "next to the" of "next to the little table", "a" of "up by the headboard is a
+    nightstand" (a copula restarts: the nightstand is no relation's)."""
+    starts = [k for k, t in enumerate(p.toks) if t.mention and t.mention[0] == "furniture"]
+    before: list[str] = []
+    for t in p.toks[: starts[0] if first else starts[-1]]:
+        before = [] if t.norm in V.COPULAS else [*before, t.norm]
+    return set(before)
+
+
+def _small(t: Tok) -> bool:
+    return t.mention is not None and t.mention[0] == "object"
+
+
+def _names_item(p: Phrase) -> bool:
+    return any(m[0] == "furniture" for m in p.mentions)
+
+
+def _clause_start(toks: list[Tok], i: int) -> int:
+    """Where the sentence holding token ``i`` starts (a character)."""
+    k = i
+    while k > 0 and not (toks[k - 1].punct and toks[k - 1].norm in V.CLOSE_PUNCT):
+        k -= 1
+    return toks[k].start if toks else 0
+
+
+ITEM_PARTS = V.LEX.family("item_parts")  # parts only an item has: "the left end", "the top"
+PART_QUALIFIERS = V.LEX.family("part_qualifiers")  # "the end nearest the door"
+HOLDING_HAS = V.LEX.family("telling_has")
+HOLDING_WITH = V.LEX.family("telling_apart")
+HOLDING_WITHOUT = V.LEX.family("telling_without")
+HOLDING_OTHER = V.LEX.family("telling_other")
 TELLING_WORDS = V.LEX.family("telling_apart") | V.LEX.family("telling_has")
 TELLING_REACH = 4  # words from "with" (or "has") to the object's name, at most
 
@@ -169,11 +263,16 @@ def _telling(toks: list[Tok], c: int) -> bool:
     return any(toks[j].norm in TELLING_WORDS for j in range(max(0, k - TELLING_REACH), k))
 
 
-def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
+def choose(labelled: list[Phrase], referent: Phrase | None, held: Phrase | None = None) -> None:
     """Set the FURTP among the labelled phrases (see the module's docstring); ``referent``
-    is the item a pronoun of support refers back to, if any."""
+    is the item a pronoun of support refers back to, if any; ``held`` the item said to have
+    an object on it (:func:`holder`), the support unless the object is said to be on an
+    item ("it's on the bed ... the dresser with the plant on it is past the other side")."""
     furn = [p for p in labelled if p.kind in ("FURTP", "FURRP")]
     target = referent if referent is not None and referent in labelled else None
+    if target is None and held is not None and held in labelled:
+        on = [p for p in furn if p is not held and p.kind == "FURTP" and _on_support(p)]
+        target = None if on else held
     if target is None:
         target = _object_support(labelled)
     for rule in (
@@ -189,6 +288,11 @@ def choose(labelled: list[Phrase], referent: Phrase | None) -> None:
         p.kind = "FURRP"
     if target is not None:
         target.kind, target.motion = "FURTP", False
+
+
+def _on_support(p: Phrase) -> bool:
+    """A support phrase with "on" ("on the bed", "it's on top of the dresser")."""
+    return bool(set(head(p.words())) & V.ON_WORDS) and not p.reference_only
 
 
 def _passed(p: Phrase) -> bool:

@@ -12,6 +12,7 @@ import re
 from dataclasses import dataclass
 
 from services.parser import vocabulary as V
+from services.parser.disfluency import drop_false_starts, drop_fillers, tidy_commas
 from services.parser.spelling import Spelling, compound, lexicon
 
 _TOKEN = re.compile(r"\d+(?:st|nd|rd|th)\b|[A-Za-z]+|'[A-Za-z]+|\d+(?:\.\d+)?|[^\sA-Za-z\d]", re.I)
@@ -19,7 +20,7 @@ _APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'"})
 # marks setting an aside or a list apart, read as a comma: "the big bedroom \u2014 on the
 # nightstand", "main bedroom (door off kitchen), bedside table", "Book: ..."
 _ASIDES = str.maketrans(dict.fromkeys("\u2014\u2013():", ","))
-CLOSE_PUNCT = ".;!?"
+CLOSE_PUNCT = V.CLOSE_PUNCT
 LEFT_VERB = "left~"  # "I left it on the table": not a direction
 
 
@@ -53,7 +54,26 @@ def tokenize(text: str) -> list[Tok]:
                 punct=not (s[0].isalnum() or s[0] == "'"),
             )
         )
-    return toks
+    return _unclipped(toks)
+
+
+def _unclipped(toks: list[Tok]) -> list[Tok]:
+    """A word said clipped, its apostrophe right after it, is the word meant
+    (``V.CLIPPED``): "in front o' the settee" (of), "wi' the vase" (with), "livin' room"
+    (living: a word ending "in'" is its "ing" word); a plural's possessive ("the kids'
+    room") is left as it is."""
+    out: list[Tok] = []
+    for t in toks:
+        prev = out[-1] if out else None
+        if t.norm == "'" and prev is not None and prev.end == t.start and prev.norm.isalpha():
+            word = V.CLIPPED.get(prev.norm)
+            if word is None and prev.norm.endswith("in") and len(prev.norm) > 3:
+                word = prev.norm + "g"
+            if word is not None:
+                out[-1] = Tok(norm=word, start=prev.start, end=t.end)
+                continue
+        out.append(t)
+    return out
 
 
 def _respell(toks: list[Tok], lex: Spelling) -> list[Tok]:
@@ -135,9 +155,9 @@ def clean(toks: list[Tok], names: V.Names) -> list[Tok]:
     n = -1
     while n != len(toks):  # "i uh, think", "you you know know": a filler inside a filler
         n = len(toks)
-        toks = _drop_fillers(toks)
-    toks = _drop_false_starts(toks)
-    toks = _tidy_commas(toks)
+        toks = drop_fillers(toks)
+    toks = drop_false_starts(toks)
+    toks = tidy_commas(toks)
     return _disambiguate(toks)
 
 
@@ -170,130 +190,6 @@ def _opens_door(toks: list[Tok], k: int) -> bool:
     while k < len(toks) and toks[k].norm in V.DETERMINERS:
         k += 1
     return k < len(toks) and toks[k].norm in V.DOORS
-
-
-def _match(words: list[str], i: int, phrases: list[tuple[str, ...]]) -> int:
-    for phrase in phrases:
-        if tuple(words[i : i + len(phrase)]) == phrase:
-            return len(phrase)
-    return 0
-
-
-def _drop_fillers(toks: list[Tok]) -> list[Tok]:
-    """Fillers ("um", "you know", "like"), dashes and other marks go; so does the comma of
-    a filler's pause ("uh, the door"). A repair marker ("I mean", "no, sorry,") goes too and
-    flags the word after it, if that word can open a replacement (``_repair_marker``)."""
-    out: list[Tok] = []
-    words = [t.norm for t in toks]
-    i = 0
-    repair = False
-    while i < len(toks):
-        t = toks[i]
-        n = _match(words, i, V.FILLER_PHRASES)
-        r = _repair_marker(words, i, repair)
-        filler = t.norm in V.FILLERS and not (
-            t.norm == "like" and i + 1 < len(toks) and toks[i + 1].norm in V.ARTICLES
-        )
-        if n or r or filler:
-            repair = repair or bool(r)
-            i += max(n, r, 1)
-            if i < len(toks) and toks[i].norm == ",":
-                i += 1  # the filler's pause
-            continue
-        if t.punct and t.norm not in ".,;!?-":  # a dash marks a cut-off word: kept for now
-            i += 1
-            continue
-        if repair and (t.punct or t.norm not in V.NOT_A_REPAIR):
-            t.repair = not t.punct  # not across a sentence mark: "..., I mean. Go in"
-        repair = False
-        out.append(t)
-        i += 1
-    return out
-
-
-def _repair_marker(words: list[str], i: int, chained: bool) -> int:
-    """Length of a repair marker at ``i``, 0 if none: one of ``V.REPAIR_MARKERS``, or a
-    word that is one only in context: "no" before a pause, another marker, a determiner or
-    a side ("go left, no, right", "no your right"; not "the one with no lamp"); "wait"
-    before a pause; "actually" after a pause or another marker ("the desk, actually, the
-    dresser"; elsewhere a filler). ``chained``: a marker came right before."""
-    r = _match(words, i, V.REPAIR_MARKERS)
-    if r:
-        return r
-    w = words[i]
-    nxt = words[i + 1] if i + 1 < len(words) else ""
-    prev = words[i - 1] if i else ""
-    if w == "no" and (
-        nxt == "," or nxt in V.REPAIR_NO_BEFORE or _match(words, i + 1, V.REPAIR_MARKERS)
-    ):
-        return 1
-    if w == "wait" and nxt == ",":
-        return 1
-    if w == "actually" and (prev == "," or chained):
-        return 1
-    return 0
-
-
-def _drop_false_starts(toks: list[Tok]) -> list[Tok]:
-    """ "the, the table", "go- go forward", "on the- on the table", "bedr- bedroom": the first
-    copy goes, with the pause after it. Not across a sentence mark; "of you you'll see" keeps
-    both (object, then subject)."""
-    drop: set[int] = set()
-    words = [(k, t) for k, t in enumerate(toks) if not t.punct or t.norm in CLOSE_PUNCT]
-    for w in range(len(words)):
-        k, t = words[w]
-        if t.punct or k in drop:
-            continue
-        for n in (1, 2, 3):
-            a = words[w : w + n]
-            b = words[w + n : w + 2 * n]
-            if len(b) < n or any(x.punct for _, x in a + b):
-                break
-            if [x.norm for _, x in a] != [x.norm for _, x in b]:
-                continue
-            if n > 1 and a[0][1].norm in V.MOTION_VERBS:
-                continue  # "turn left turn left" may be two moves; "on the- on the" is not
-            prev = words[w - 1][1].norm if w else ""
-            after = words[w + 2][1].norm if w + 2 < len(words) else ""
-            if (
-                n == 1
-                and t.norm in V.SUBJECTS
-                and prev in V.PHRASE_STARTERS | {"of"}
-                and after in V.AUXILIARIES | V.FIND_VERBS
-            ):
-                continue  # "in front of you you'll see": object, then subject
-            drop.update(x for x, _ in a)
-            break
-    # a cut-off word: "bedr- bedroom"
-    for k in range(len(toks) - 2):
-        t, dash, nxt = toks[k], toks[k + 1], toks[k + 2]
-        if (
-            not t.punct
-            and dash.norm == "-"
-            and not nxt.punct
-            and len(t.norm) >= 2
-            and nxt.norm != t.norm
-            and nxt.norm.startswith(t.norm)
-        ):
-            drop.add(k)
-    out = []
-    for k, t in enumerate(toks):
-        if k in drop:
-            continue
-        if t.punct and t.norm in ",-" and k - 1 in drop:
-            drop.add(k)  # the pause after an abandoned word
-            continue
-        out.append(t)
-    return [t for t in out if not (t.punct and t.norm == "-")]
-
-
-def _tidy_commas(toks: list[Tok]) -> list[Tok]:
-    """A comma at the start or after another mark is noise."""
-    return [
-        t
-        for k, t in enumerate(toks)
-        if not (t.punct and t.norm == "," and (k == 0 or toks[k - 1].punct))
-    ]
 
 
 def _disambiguate(toks: list[Tok]) -> list[Tok]:

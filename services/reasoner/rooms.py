@@ -72,6 +72,7 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
         if (home.start is None or room != home.start.id)
         and not home.phrase(c).passing
         and not home.phrase(c).relation
+        and not _told_from(home, c)
     ]
     # "go through the kitchen into the dining room", "across the spare room to the door":
     # a room walked through is the way, as is one gone into before the route goes into
@@ -118,7 +119,7 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
         # room that can
         room = next(iter(holding))
         return room, f"the only room with a {target}"
-    for room, c in goals or named_rooms:
+    for room, c in goals or [(r, c) for r, c in named_rooms if not _told_from(home, c)]:
         return room, f"named in '{c.text}'"
     if walked[0]:
         return walked
@@ -164,13 +165,23 @@ def _walks(home: Home, seq: list[Chunk]) -> bool:
     return False
 
 
+def _told_from(home: Home, c: Chunk) -> bool:
+    """A room a place is told from, or away from ("the end furthest from the guest room",
+    "that's away from the hall"): "from" before it, and no way into it."""
+    words = (c.norm or c.text.lower()).split()
+    p = home.phrase(c)
+    return bool(set(words) & home.lex.family("origin_words")) and not (p.into or p.through)
+
+
 def _holds_kind(home: Home, room: str, target: str) -> bool:
     """The room holds an item of the target's name or of its kind's head word ("the
-    little table": a table), or the description names no support."""
+    little table": a table), or the description names no support. A kind's name is that
+    kind only ("coffee table" is not "table" where the home has coffee tables)."""
     if not target:
         return True
-    head = target.split()[-1]
-    return room in home.rooms_answering(target) or room in home.rooms_holding(head)
+    if any(f.category.lower() == target.lower() for f in home.world.furniture):
+        return room in home.rooms_holding(target)
+    return room in home.rooms_answering(target) or room in home.rooms_holding(target.split()[-1])
 
 
 def _says_where(p: Phrase) -> bool:

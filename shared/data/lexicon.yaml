@@ -136,6 +136,8 @@ words:
   support_prepositions: [on, upon, onto, atop, at, top]
   on_words: [on, upon, onto, atop]
   taken_from: ["off", from]  # "grab the vase off it"
+  destinations: [to, towards, toward, onto]  # "... to the desk": where a move ends
+  origin_words: [from]  # where an arrival comes from: "as you come in from the hall"
 
   # --- moves ---
   # A move naming left or right with one of these is a turn ("head right", "swing left").
@@ -199,7 +201,12 @@ words:
                       far, window, entrance, doorway, opening, archway]
   # Parts of an item the object may be on: "on the left side of it", "on the far end of that".
   support_parts: [top, side, end, corner, edge, middle, left, right, far, near, back, front,
-                  hand]
+                  hand, north, south, east, west]
+  # parts only an item has (a room has sides and corners too): "the pills are on the left
+  # end" is on the item named before
+  item_parts: [end, edge, top, middle, half]
+  part_qualifiers: [nearest, closest, nearer, closer, furthest, farthest, further, farther,
+                    toward, towards, by, near, away, next]
   # Where on its support the object lies (services/parser/places.py): "the left end of it",
   # "the end by the cooker", "the cooker end", "the end away from the fridge", "the end
   # that's pushed against the wall", "up near the pillows". A part word, the words that say
@@ -358,6 +365,7 @@ words:
   intensifier_blockers: [hand]
   entering_perspective: ["@entering", in]  # "as you come in", "when you walk through"
   side_prepositions: ["on", to]  # "on your right", "to the left"
+  side_leads: [over, "off", out, just, away]  # before a side: "over on the left", "off to the right"
   way_openers: ["@path_prepositions", in, inside]  # "and in the door", "and through it"
   ways_in: [in, inside]  # "in the door", "inside the doorway": the way in
   # a motion word that is a noun after an article and adjectives: "a sharp left turn"
@@ -450,7 +458,12 @@ continuers:
 # Words typed or heard for others, as they are meant.
 shorthands: {u: you, ur: your, thru: through, nxt: next, abt: about, approx: about, rm: room,
              bdrm: bedroom, bedrm: bedroom, rt: right, tbl: table, twds: towards,
-             str: straight}
+             str: straight, frae: from, fra: from, doon: down, oot: out, roon: round,
+             reet: right, ye: you}
+# Words said clipped, written with an apostrophe for the letters dropped ("in front o' the
+# settee", "the table wi' the vase", "t' hall"); a word ending "in'" is the "ing" word
+# ("livin' room").
+clipped: {o: of, wi: with, an: and, t: the, th: the, ter: to, ta: to, fer: for, no: not}
 split_contractions:  # typed without the apostrophe
   youll: [you, "'ll"]
   youre: [you, "'re"]

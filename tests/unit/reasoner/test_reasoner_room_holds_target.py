@@ -143,3 +143,28 @@ def test_on_it_is_the_item_said_to_be_there_not_one_named_after_it():
     )
     t = translate(text, BUNGALOW)
     assert (t.room, t.target) == ("bedroom", "nightstand")
+
+
+def test_a_kind_the_home_has_is_not_its_head_word():
+    """A route that takes no door ends in the start room only if that room holds the
+    support: the hallway's console table is a table, but no coffee table; the one room with
+    a coffee table is meant."""
+    t = translate(
+        "go straight along for a few metres and keep going, the mug is on the coffee table"
+    )
+    assert t.status == Status.RUNNING, t.message
+    assert t.room != "hallway" and t.target == "coffee table"
+    assert t.room in Home(FLAT).rooms_answering("coffee table")
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "my mug is on the end table by the couch, at the end that's away from the kitchen",
+        "the mug is on the end table, the end of the couch furthest from the kitchen",
+    ],
+)
+def test_a_room_a_place_is_told_away_from_is_not_the_goal(text):
+    t = translate(text)
+    assert t.status == Status.RUNNING, t.message
+    assert t.room == "living_room", t.message
