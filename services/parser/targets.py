@@ -4,12 +4,18 @@ In order of preference:
 
 1. the item a pronoun of support refers back to: "there's a small table by the bed, the
    glasses are on it", "walk over to the end table, it's sitting on top" (the last item
-   introduced, by "there is", "it's", a verb of seeing, a move to it or a support phrase,
-   before "on it", "on that", "on top", "on the one in the corner"; an item named after the
-   pronoun is not what it refers back to; "there" refers back only to an item introduced
-   by "there is", as it may point at a region: "go to the far corner, past the couch; it's
-   there"; the "on it" of an object telling an item apart, "not the one with the bowl on
-   it", is no pronoun of the fetched object's support);
+   introduced, by "there is", "it's", a verb of seeing, a move to it, a support phrase, a
+   copula it is the subject of ("the chest of drawers is against the wall") or "to" after a
+   move ("..., around the chair, to the desk"), before "on it", "on that", "on top", "on
+   the one in the corner", or a part said without its item ("the pills are on the left
+   end"); an item named after the pronoun is not what it refers back to; "there" refers
+   back only to an item introduced by "there is", as it may point at a region: "go to the
+   far corner, past the couch; it's there"; the "on it" of an object telling an item
+   apart, "not the one with the bowl on it", is no pronoun of the fetched object's
+   support);
+   then an item said to have an object on it ("the little table at the end of the sofa
+   has the clicker on it", "a bedside table with the wallet on it"), unless the object is
+   said to be on an item ("on the bed");
 2. the object's own support, the support phrase right after the object phrase ("the statue's
    on the little table", "you'll find the mug on the desk"), over an item named before it
    ("over to the armchair, and the statue's on the little table next to it");

@@ -72,7 +72,7 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
         if (home.start is None or room != home.start.id)
         and not home.phrase(c).passing
         and not home.phrase(c).relation
-        and not _told_from(home, c)
+        and not _told_from(home, c, text)
     ]
     # "go through the kitchen into the dining room", "across the spare room to the door":
     # a room walked through is the way, as is one gone into before the route goes into
@@ -119,7 +119,7 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
         # room that can
         room = next(iter(holding))
         return room, f"the only room with a {target}"
-    for room, c in goals or [(r, c) for r, c in named_rooms if not _told_from(home, c)]:
+    for room, c in goals or [(r, c) for r, c in named_rooms if not _told_from(home, c, text)]:
         return room, f"named in '{c.text}'"
     if walked[0]:
         return walked
@@ -165,12 +165,18 @@ def _walks(home: Home, seq: list[Chunk]) -> bool:
     return False
 
 
-def _told_from(home: Home, c: Chunk) -> bool:
-    """A room a place is told from, or away from ("the end furthest from the guest room",
-    "that's away from the hall"): "from" before it, and no way into it."""
-    words = (c.norm or c.text.lower()).split()
-    p = home.phrase(c)
-    return bool(set(words) & home.lex.family("origin_words")) and not (p.into or p.through)
+def _told_from(home: Home, c: Chunk, text: str) -> bool:
+    """A room a place is told away from ("the end furthest from the guest room", "that's
+    away from the hall"): "from" after a word of distance (``away_from`` in the lexicon),
+    in the chunk or right before it; not where the object is brought from ("bring the mug
+    back from the guest room")."""
+    before = text[max(0, c.start - 40) : c.start].lower().split()[-1:] if text else []
+    words = [*before, *(c.norm or c.text.lower()).split()]
+    lex = home.lex
+    return any(
+        w in lex.family("origin_words") and k > 0 and words[k - 1] in lex.family("away_from")
+        for k, w in enumerate(words)
+    )
 
 
 def _holds_kind(home: Home, room: str, target: str) -> bool:

@@ -138,6 +138,9 @@ words:
   taken_from: ["off", from]  # "grab the vase off it"
   destinations: [to, towards, toward, onto]  # "... to the desk": where a move ends
   origin_words: [from]  # where an arrival comes from: "as you come in from the hall"
+  # before "from": a place told by its distance from a room, not in it ("the end furthest
+  # from the kitchen", "away from the hall")
+  away_from: [away, furthest, farthest, further, farther, opposite, across, far]
 
   # --- moves ---
   # A move naming left or right with one of these is a turn ("head right", "swing left").

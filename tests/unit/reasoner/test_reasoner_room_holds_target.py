@@ -168,3 +168,9 @@ def test_a_room_a_place_is_told_away_from_is_not_the_goal(text):
     t = translate(text)
     assert t.status == Status.RUNNING, t.message
     assert t.room == "living_room", t.message
+
+
+def test_the_room_the_object_is_brought_from_is_the_goal():
+    t = translate("could you bring my mug back from the living room? it's on the table")
+    assert t.status == Status.RUNNING, t.message
+    assert t.room == "living_room", t.message
