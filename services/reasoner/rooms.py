@@ -16,6 +16,7 @@ hold it, the one room that has such an item is.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import replace
 
 from services.reasoner.home import Home
@@ -166,17 +167,20 @@ def _walks(home: Home, seq: list[Chunk]) -> bool:
 
 
 def _told_from(home: Home, c: Chunk, text: str) -> bool:
-    """A room a place is told away from ("the end furthest from the guest room", "that's
-    away from the hall"): "from" after a word of distance (``away_from`` in the lexicon),
-    in the chunk or right before it; not where the object is brought from ("bring the mug
-    back from the guest room")."""
-    before = text[max(0, c.start - 40) : c.start].lower().split()[-1:] if text else []
-    words = [*before, *(c.norm or c.text.lower()).split()]
-    lex = home.lex
-    return any(
-        w in lex.family("origin_words") and k > 0 and words[k - 1] in lex.family("away_from")
-        for k, w in enumerate(words)
+    """A room a place is told from, not the goal: "the end furthest from the guest room",
+    "that's away from the hall", "if you're looking in from the hall door"; but for the room
+    the object is brought from ("bring the mug back from the guest room": a verb of
+    fetching before "from" in its sentence)."""
+    words = (c.norm or c.text.lower()).split()
+    origin = home.lex.family("origin_words")
+    if not set(words) & origin:
+        return False
+    sentence = re.split(r"[.;!?]", text[: c.start].lower())[-1] if text else ""
+    before = (
+        re.findall(r"[a-z]+", sentence)
+        + words[: words.index(next(w for w in words if w in origin))]
     )
+    return not set(before) & home.lex.family("brought_from")
 
 
 def _holds_kind(home: Home, room: str, target: str) -> bool:

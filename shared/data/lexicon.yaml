@@ -138,9 +138,9 @@ words:
   taken_from: ["off", from]  # "grab the vase off it"
   destinations: [to, towards, toward, onto]  # "... to the desk": where a move ends
   origin_words: [from]  # where an arrival comes from: "as you come in from the hall"
-  # before "from": a place told by its distance from a room, not in it ("the end furthest
-  # from the kitchen", "away from the hall")
-  away_from: [away, furthest, farthest, further, farther, opposite, across, far]
+  # verbs of fetching: a room named after "from" in their sentence is where the object is
+  # ("bring the mug back from the guest room"), not a room a place is told from
+  brought_from: [bring, fetch, get, grab, collect, take, pick, retrieve, fetched, brought]
 
   # --- moves ---
   # A move naming left or right with one of these is a turn ("head right", "swing left").

@@ -174,3 +174,21 @@ def test_the_room_the_object_is_brought_from_is_the_goal():
     t = translate("could you bring my mug back from the living room? it's on the table")
     assert t.status == Status.RUNNING, t.message
     assert t.room == "living_room", t.message
+
+
+@pytest.mark.parametrize(
+    "text,told_from",
+    [
+        ("the end furthest from the kitchen", True),
+        ("in the back corner if you're looking in from the kitchen", True),
+        ("bring the mug back from the kitchen", False),
+        ("could you fetch my glasses from the kitchen", False),
+    ],
+)
+def test_a_room_after_from_is_the_goal_only_for_a_verb_of_fetching(text, told_from):
+    from services.reasoner.rooms import _told_from
+    from shared.schema import Chunk
+
+    start = text.index("from the kitchen")
+    chunk = Chunk(type="ORMTP", text="from the kitchen", start=start, end=len(text), norm="")
+    assert _told_from(Home(FLAT), chunk, text) is told_from
