@@ -192,7 +192,7 @@ eval-reasoner: $(STAMP)
 # Whole fetches on the natural descriptions of scenarios/examples/ and examples/homes/ (in
 # one process), in the paper's home and every home a record names.
 NATURAL ?= $(wildcard scenarios/examples/*.jsonl scenarios/examples/homes/*.jsonl)
-EVERY_HOME = scenarios/homes:scenarios/homes/generated:scenarios/homes/heldout:scenarios/homes/heldout/generated:scenarios/homes/heldout/generated3:scenarios/homes/heldout/generated4:scenarios/homes/heldout/generated5:scenarios/homes/heldout/generated6:scenarios/homes/heldout/generated8:scenarios/homes/heldout/generated9:scenarios/homes/heldout/generated10:scenarios/homes/heldout/generated11:scenarios/homes/heldout/generated12:scenarios/homes/heldout/generated13:scenarios/homes/heldout/generated14:scenarios/homes/heldout/generated15:scenarios/homes/heldout/generated16:scenarios/homes/heldout/generated17:scenarios/homes/heldout/generated18
+EVERY_HOME = scenarios/homes:scenarios/homes/generated:scenarios/homes/heldout:scenarios/homes/heldout/generated:scenarios/homes/heldout/generated3:scenarios/homes/heldout/generated4:scenarios/homes/heldout/generated5:scenarios/homes/heldout/generated6:scenarios/homes/heldout/generated8:scenarios/homes/heldout/generated9:scenarios/homes/heldout/generated10:scenarios/homes/heldout/generated11:scenarios/homes/heldout/generated12:scenarios/homes/heldout/generated13:scenarios/homes/heldout/generated14:scenarios/homes/heldout/generated15:scenarios/homes/heldout/generated16:scenarios/homes/heldout/generated17:scenarios/homes/heldout/generated18:scenarios/homes/heldout/generated19
 ## eval-natural: whole fetches on the natural descriptions (in one process)
 eval-natural: $(STAMP)
 	@for f in $(NATURAL); do \

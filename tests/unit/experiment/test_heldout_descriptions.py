@@ -42,6 +42,7 @@ HOMES = ":".join(
         "heldout/generated16",
         "heldout/generated17",
         "heldout/generated18",
+        "heldout/generated19",
     )
 )
 WORLDS = Worlds(homes=HOMES)
@@ -49,11 +50,8 @@ BAR = {"paper": 0.80, "verified": 0.90}
 SETS = sorted(p.relative_to(EXAMPLES).as_posix() for p in EXAMPLES.rglob("*.jsonl"))
 SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.md)
     ("homes/generated_test3.jsonl", "paper"): "held out, first run 23/45 (51%); now 34/45",
-    ("homes/generated_test4.jsonl", "paper"): (
-        "held out, first run 50/84 (60%); a development set since, now 67/84"
-    ),
     ("homes/generated_test16.jsonl", "paper"): (
-        "held out, first run 89/126 (71%); a development set since, now 96/126"
+        "held out, first run 89/126 (71%); a development set since, now 99/126"
     ),
     ("homes/generated_test17.jsonl", "paper"): (
         "held out, first run 82/114 (72%); a development set since, now 90/114"

@@ -59,6 +59,7 @@ SEEDED = {
     "generated16": (16, 4),
     "generated17": (17, 4),
     "generated18": (18, 4),
+    "generated19": (19, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
