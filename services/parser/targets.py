@@ -210,7 +210,7 @@ def holder(labelled: list[Phrase], toks: list[Tok]) -> Phrase | None:
         if set(before) & (V.NEGATIONS | HOLDING_OTHER) or t.norm in HOLDING_WITHOUT:
             continue
         items = [p for p in labelled if _names_item(p) and p.toks and p.toks[0].start < t.start]
-        items = [p for p in items if p.toks[0].start >= _clause_start(toks, i)]
+        items = [p for p in items if p.toks[0].start >= _sentence_start(toks, i)]
         if not items:
             continue
         got = items[0] if t.norm in HOLDING_HAS else items[-1]
@@ -241,7 +241,7 @@ def _names_item(p: Phrase) -> bool:
     return any(m[0] == "furniture" for m in p.mentions)
 
 
-def _clause_start(toks: list[Tok], i: int) -> int:
+def _sentence_start(toks: list[Tok], i: int) -> int:
     """Where the sentence holding token ``i`` starts (a character)."""
     k = i
     while k > 0 and not (toks[k - 1].punct and toks[k - 1].norm in V.CLOSE_PUNCT):
