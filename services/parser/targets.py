@@ -32,6 +32,7 @@ item of an imagined viewpoint ("if you sat in the recliner": ``Phrase.reference_
 
 from __future__ import annotations
 
+from services.parser import telling
 from services.parser import vocabulary as V
 from services.parser.phrases import Phrase
 from services.parser.tokens import Tok
@@ -93,14 +94,14 @@ def existential(p: Phrase) -> bool:
 
 def landmark(p: Phrase) -> bool:
     """A move to a furniture item: "walk towards the dresser", "go past the desk chair"."""
-    return p.motion and any(m[0] == "furniture" for m in p.mentions)
+    return p.motion and _names_item(p)
 
 
 def antecedent(p: Phrase) -> bool:
     """A phrase a pronoun of support may refer back to: an item introduced, moved to,
     named as a support or said where it stands ("the chest of drawers is against the wall";
     "sideboard's there"); not a relation ("by the bed" qualifies the item before it)."""
-    if p.reference_only or not any(m[0] == "furniture" for m in p.mentions):
+    if p.reference_only or not _names_item(p):
         return False
     if landmark(p) or introduced(p) or (p.kind == "FURTP" and is_support(p.words())):
         return True
@@ -197,26 +198,27 @@ def holder(labelled: list[Phrase], toks: list[Tok]) -> Phrase | None:
     little table with my plant on it")."""
     n = len(toks)
     for i, t in enumerate(toks):
-        if t.norm not in HOLDING_HAS and t.norm not in HOLDING_WITH:
+        if t.norm not in telling.HAS and t.norm not in telling.TELLING:
             continue
-        k = next((k for k in range(i + 1, min(i + 1 + TELLING_REACH, n)) if _small(toks[k])), -1)
+        reach = range(i + 1, min(i + 1 + telling.REACH, n))
+        k = next((k for k in reach if telling.names_object(toks[k])), -1)
         if k < 0 or any(toks[j].punct for j in range(i + 1, k)):
             continue
         j = k + max(toks[k].mention_len, 1)
         on = j < n and toks[j].norm in V.ON_WORDS
         if not on or not (j + 1 >= n or toks[j + 1].norm in V.ANAPHORS | {"top"}):
             continue
-        before = [x.norm for x in toks[max(0, i - TELLING_REACH) : i] if not x.punct]
-        if set(before) & (V.NEGATIONS | HOLDING_OTHER) or t.norm in HOLDING_WITHOUT:
+        before = [x.norm for x in toks[max(0, i - telling.REACH) : i] if not x.punct]
+        if set(before) & (V.NEGATIONS | telling.OTHER) or t.norm in telling.WITHOUT:
             continue
         items = [p for p in labelled if _names_item(p) and p.toks and p.toks[0].start < t.start]
         items = [p for p in items if p.toks[0].start >= _sentence_start(toks, i)]
         if not items:
             continue
-        got = items[0] if t.norm in HOLDING_HAS else items[-1]
+        got = items[0] if t.norm in telling.HAS else items[-1]
         if got.negated or got.reference_only or landmark(got):
             continue
-        lead = _lead(got, first=t.norm in HOLDING_HAS)
+        lead = _lead(got, first=t.norm in telling.HAS)
         if not lead & (V.RELATION_WORDS | V.PASSING | V.PASSING_VERBS):
             return got
     return None
@@ -233,10 +235,6 @@ def _lead(p: Phrase, first: bool) -> set[str]:
     return set(before)
 
 
-def _small(t: Tok) -> bool:
-    return t.mention is not None and t.mention[0] == "object"
-
-
 def _names_item(p: Phrase) -> bool:
     return any(m[0] == "furniture" for m in p.mentions)
 
@@ -251,12 +249,7 @@ def _sentence_start(toks: list[Tok], i: int) -> int:
 
 ITEM_PARTS = V.LEX.family("item_parts")  # parts only an item has: "the left end", "the top"
 PART_QUALIFIERS = V.LEX.family("part_qualifiers")  # "the end nearest the door"
-HOLDING_HAS = V.LEX.family("telling_has")
-HOLDING_WITH = V.LEX.family("telling_apart")
-HOLDING_WITHOUT = V.LEX.family("telling_without")
-HOLDING_OTHER = V.LEX.family("telling_other")
-TELLING_WORDS = V.LEX.family("telling_apart") | V.LEX.family("telling_has")
-TELLING_REACH = 4  # words from "with" (or "has") to the object's name, at most
+TELLING_WORDS = telling.TELLING | telling.HAS
 
 
 def _telling(toks: list[Tok], c: int) -> bool:
@@ -266,7 +259,7 @@ def _telling(toks: list[Tok], c: int) -> bool:
     k = c
     while k > 0 and toks[k - 1].in_mention == "object":
         k -= 1
-    return any(toks[j].norm in TELLING_WORDS for j in range(max(0, k - TELLING_REACH), k))
+    return any(toks[j].norm in TELLING_WORDS for j in range(max(0, k - telling.REACH), k))
 
 
 def choose(labelled: list[Phrase], referent: Phrase | None, held: Phrase | None = None) -> None:

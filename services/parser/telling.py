@@ -37,7 +37,7 @@ def read_telling(toks: list[Tok], supports: frozenset[str] = frozenset()) -> lis
         if other is not None and toks[other].mention[1] not in supports:
             continue
         k = next(
-            (k for k in range(i + 1, min(i + 1 + REACH, len(toks))) if _object(toks[k])),
+            (k for k in range(i + 1, min(i + 1 + REACH, len(toks))) if names_object(toks[k])),
             None,
         )
         if k is None or any(toks[j].punct for j in range(i + 1, k)):
@@ -53,5 +53,6 @@ def read_telling(toks: list[Tok], supports: frozenset[str] = frozenset()) -> lis
     return out
 
 
-def _object(t: Tok) -> bool:
+def names_object(t: Tok) -> bool:
+    """The token opens a small object's name."""
     return t.mention is not None and t.mention[0] == "object"

@@ -172,15 +172,12 @@ def _told_from(home: Home, c: Chunk, text: str) -> bool:
     the object is brought from ("bring the mug back from the guest room": a verb of
     fetching before "from" in its sentence)."""
     words = (c.norm or c.text.lower()).split()
-    origin = home.lex.family("origin_words")
-    if not set(words) & origin:
+    at = next((k for k, w in enumerate(words) if w in home.lex.family("origin_words")), -1)
+    if at < 0:
         return False
-    sentence = re.split(r"[.;!?]", text[: c.start].lower())[-1] if text else ""
-    before = (
-        re.findall(r"[a-z]+", sentence)
-        + words[: words.index(next(w for w in words if w in origin))]
-    )
-    return not set(before) & home.lex.family("brought_from")
+    sentence = re.split(r"[.;!?]", text[: c.start].lower())[-1]
+    before = {*re.findall(r"[a-z]+", sentence), *words[:at]}
+    return not before & home.lex.family("brought_from")
 
 
 def _holds_kind(home: Home, room: str, target: str) -> bool:

@@ -6,8 +6,9 @@ words said clipped or in a regional form.
 
 import pytest
 
+from services.parser import targets as T
 from services.parser.tokens import tokenize
-from tests.unit.parser.chunkutil import chunks, cleaned
+from tests.unit.parser.chunkutil import chunks, cleaned, marked
 
 
 def targets(text):
@@ -81,10 +82,19 @@ def test_a_part_said_without_its_item_is_the_part_of_the_item_moved_to():
     assert targets(text) == ["to the desk"], chunks(text)
 
 
-def test_a_room_side_said_without_an_item_is_no_part_of_one():
-    """ "on the left side" may be a room's: only an item's own parts (end, top, edge)."""
-    text = "walk over to the dresser and look around, the mug is on the left side."
-    assert "on the left side" not in " ".join(targets(text))
+@pytest.mark.parametrize(
+    "text,back",
+    [
+        ("the mug is on the left end.", "it"),
+        ("the mug is on the end closest to you.", "it"),
+        ("the mug is on the top, in the middle.", "it"),
+        # "on the left side" may be a room's: only an item's own parts (end, top, edge)
+        ("the mug is on the left side.", ""),
+        ("the mug is on the far side.", ""),
+    ],
+)
+def test_only_an_items_own_part_said_alone_refers_back_to_an_item(text, back):
+    assert T.refers_back(marked(text)) == back
 
 
 def test_the_item_a_move_ends_at_is_what_on_that_one_refers_back_to():

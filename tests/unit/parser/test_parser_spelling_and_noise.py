@@ -11,37 +11,7 @@ from hypothesis import strategies as st
 from services.parser import vocabulary as V
 from services.parser.chunker import chunk_text
 from services.parser.tokens import clean, lexicon, tokenize
-from shared.world import load_world
-
-NAMES = V.Names.from_world(load_world())
-
-
-def flat(chunks, depth=0):
-    out = []
-    for c in chunks:
-        out.append((depth, c.type, c.text))
-        out.extend(flat(c.children, depth + 1))
-    return out
-
-
-def chunks(text):
-    r = chunk_text(text, NAMES)
-    assert r.ok, r.message
-    return [(t, x) for _, t, x in flat(r.chunks)]
-
-
-def tree(text):
-    return flat(chunk_text(text, NAMES).chunks)
-
-
-def moves(text):
-    """Motion chunks the reasoner would walk: ORMRP/IRMRP opening with a motion verb."""
-    return [
-        x
-        for t, x in chunks(text)
-        if t in ("ORMRP", "IRMRP") and x.split()[0].lower() in V.MOTION_VERBS
-    ]
-
+from tests.unit.parser.chunkutil import NAMES, chunks, tree
 
 # 8. misspellings ----------------------------------------------------------------------------
 

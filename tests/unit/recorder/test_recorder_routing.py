@@ -5,9 +5,11 @@ from __future__ import annotations
 import shutil
 import subprocess
 import sys
+import threading
 import warnings
 from pathlib import Path
 
+import pytest
 from rerun.chunk import RrdReader
 
 from services.recorder.finalise import claim, finalise_unfinished, has_footer
@@ -181,8 +183,6 @@ def torn_copy(tmp_path: Path) -> tuple[Path, bytes, list]:
 def test_a_live_file_read_half_way_through_a_frame_is_read_once_the_frame_is_whole(
     tmp_path: Path,
 ):
-    import threading
-
     torn, data, samples = torn_copy(tmp_path)
 
     def write_the_rest() -> None:  # the writer goes on
@@ -201,8 +201,6 @@ def test_a_live_file_read_half_way_through_a_frame_is_read_once_the_frame_is_who
 
 
 def test_a_file_torn_by_a_dead_writer_is_an_error_not_a_wait(tmp_path: Path):
-    import pytest
-
     torn, _data, _samples = torn_copy(tmp_path)
     with warnings.catch_warnings(), pytest.raises(RuntimeError, match="exceeds file size"):
         warnings.simplefilter("ignore")
