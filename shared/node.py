@@ -41,7 +41,7 @@ IDLE_S = 30.0  # wall time after which a node forgets a robot it has heard nothi
 SWEEP_S = 1.0  # how often it looks (a timer of the Zenoh runtime)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Ros2Sample:
     """A sample for a ROS 2 topic: its CDR payload and, for rmw_zenoh, the attachment."""
 

@@ -27,7 +27,7 @@ class CliError(FetchError):
     """A mistake a user can make, as one line: what is wrong and how to fix it."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class MeshInfo:
     """What a background mesh was started with (its pid file), or the defaults."""
 

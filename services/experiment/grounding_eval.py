@@ -100,7 +100,7 @@ def misleading(gold: dict) -> bool:
     return bool(gold.get("frame_ambiguous")) and bool(other - set(gold.get("referents") or []))
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class Outcome:
     id: str
     kind: str  # UNAMBIGUOUS, SEVERAL or FRAME (the corpus's classes)
@@ -137,7 +137,13 @@ def evaluate(
     t = translator.translate(chunks, record["text"])
     kind, mis = kind_of(gold), misleading(gold)
     if t.status != Status.RUNNING or t.room != gold["room"]:
-        return Outcome(record["id"], kind, mis, t.status, t.room == gold["room"])
+        return Outcome(
+            id=record["id"],
+            kind=kind,
+            misleading=mis,
+            status=t.status,
+            room_ok=t.room == gold["room"],
+        )
     entry = world.entry_pose(t.room)
     current = walk(world, t, entry) if t.instruction_kind == "dynamic" else None
     room = world.room(t.room)
@@ -148,11 +154,11 @@ def evaluate(
     frames = ("intrinsic", "relative") if g.ambiguous else ("intrinsic",)
     tied = {cid for fr in frames for cid in g.tied(fr)}
     return Outcome(
-        record["id"],
-        kind,
-        mis,
-        t.status,
-        True,
+        id=record["id"],
+        kind=kind,
+        misleading=mis,
+        status=t.status,
+        room_ok=True,
         intrinsic_ok=top_i == target,
         relative_ok=top_r == target,
         flagged=g.ambiguous,

@@ -20,7 +20,7 @@ LANDMARKS = ("goal", "none", "path")
 INSTRUCTIONS = ("how", "where")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Row:
     table: str
     row: str
@@ -91,7 +91,7 @@ def build(
     for c, pred in cols:
         pct, k, m = _pct(records, pred)
         cells.append("-" if not m else f"{pct:.1f} ({k}/{m})")
-        rows.append(Row("success_pct", "ours", c, pct))
+        rows.append(Row(table="success_pct", row="ours", column=c, value=pct))
     md.append("| ours | " + " | ".join(cells) + " |\n")
 
     def by(key: str, values: Iterable[str], metric: str, recs: list[dict]):
@@ -109,8 +109,8 @@ def build(
             f"{_fmt(P.PATH_LENGTH_M['robot'][lm])} | {_fmt(ours[lm])} |"
         )
         rows += [
-            Row("path_length_m", lm, "mean", ours[lm][0]),
-            Row("path_length_m", lm, "sd", ours[lm][1]),
+            Row(table="path_length_m", row=lm, column="mean", value=ours[lm][0]),
+            Row(table="path_length_m", row=lm, column="sd", value=ours[lm][1]),
         ]
     md.append("")
 
@@ -120,7 +120,7 @@ def build(
     md.append("| instruction | paper (both groups) | ours |\n|---|---|---|")
     for i in INSTRUCTIONS:
         md.append(f"| {i} | {_fmt(P.PATH_LENGTH_HOW_WHERE_M[i])} | {_fmt(hw[i])} |")
-        rows.append(Row("path_length_how_where_m", i, "mean", hw[i][0]))
+        rows.append(Row(table="path_length_how_where_m", row=i, column="mean", value=hw[i][0]))
     md.append("")
 
     # Table V: spin by landmark
@@ -132,7 +132,7 @@ def build(
             f"| {lm} | {_fmt(P.SPIN_PCT['human'][lm])} | "
             f"{_fmt(P.SPIN_PCT['robot'][lm])} | {_fmt(spin[lm])} |"
         )
-        rows.append(Row("spin_pct", lm, "mean", spin[lm][0]))
+        rows.append(Row(table="spin_pct", row=lm, column="mean", value=spin[lm][0]))
     md.append("")
 
     # Table VI: stop by instruction
@@ -144,7 +144,7 @@ def build(
             f"| {i} | {_fmt(P.STOP_PCT['human'][i])} | {_fmt(P.STOP_PCT['robot'][i])} "
             f"| {_fmt(stop[i])} |"
         )
-        rows.append(Row("stop_pct", i, "mean", stop[i][0]))
+        rows.append(Row(table="stop_pct", row=i, column="mean", value=stop[i][0]))
     md.append("")
 
     # SPL
@@ -168,7 +168,7 @@ def build(
             else math.nan
         )
         cells.append("-" if math.isnan(value) else f"{value:.3f}")
-        rows.append(Row("spl", "ours", c, value))
+        rows.append(Row(table="spl", row="ours", column=c, value=value))
     md.append("| ours | " + " | ".join(cells) + " |\n")
 
     # failures

@@ -108,7 +108,7 @@ def _overlap(a: Node, b: Node) -> bool:
     return a[1] < b[2] and b[1] < a[2]
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class ErrorPattern:
     kind: str  # type, boundary, missing, spurious, nesting
     detail: str  # "FURTP->FURRP", "FURTP: starts late", ...
@@ -132,9 +132,8 @@ def classify_errors(pred: list[Any], gold: list[Any], text: str) -> list[ErrorPa
         if same_span:
             p = same_span[0]
             used[p] += 1
-            out.append(
-                ErrorPattern("type", f"{g[0]}->{p[0]}", text[g[1] : g[2]], text[p[1] : p[2]])
-            )
+            gold, pred = text[g[1] : g[2]], text[p[1] : p[2]]
+            out.append(ErrorPattern(kind="type", detail=f"{g[0]}->{p[0]}", gold=gold, pred=pred))
             continue
         near = [
             p
@@ -149,11 +148,8 @@ def classify_errors(pred: list[Any], gold: list[Any], text: str) -> list[ErrorPa
                 how.append("starts early" if p[1] < g[1] else "starts late")
             if p[2] != g[2]:
                 how.append("ends early" if p[2] < g[2] else "ends late")
-            out.append(
-                ErrorPattern(
-                    "boundary", f"{g[0]}: {', '.join(how)}", text[g[1] : g[2]], text[p[1] : p[2]]
-                )
-            )
+            detail, gold, pred = f"{g[0]}: {', '.join(how)}", text[g[1] : g[2]], text[p[1] : p[2]]
+            out.append(ErrorPattern(kind="boundary", detail=detail, gold=gold, pred=pred))
             continue
         over = [p for p in unmatched_p.elements() if _overlap(p, g)]
         detail = (
@@ -161,21 +157,24 @@ def classify_errors(pred: list[Any], gold: list[Any], text: str) -> list[ErrorPa
         )
         out.append(
             ErrorPattern(
-                "missing", detail, text[g[1] : g[2]], " | ".join(text[p[1] : p[2]] for p in over)
+                kind="missing",
+                detail=detail,
+                gold=text[g[1] : g[2]],
+                pred=" | ".join(text[p[1] : p[2]] for p in over),
             )
         )
     for p in (unmatched_p - used).elements():
         if not any(_overlap(p, g) for g in g_nodes):
-            out.append(ErrorPattern("spurious", p[0], "", text[p[1] : p[2]]))
+            out.append(ErrorPattern(kind="spurious", detail=p[0], gold="", pred=text[p[1] : p[2]]))
     if not unmatched_g and not unmatched_p and Counter(edges(pred)) != Counter(edges(gold)):
-        out.append(ErrorPattern("nesting", "same chunks, other parents"))
+        out.append(ErrorPattern(kind="nesting", detail="same chunks, other parents"))
     return out
 
 
 # --- evaluation ------------------------------------------------------------------------------
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class RecordResult:
     id: str
     text: str
@@ -193,7 +192,7 @@ class RecordResult:
         return prf(self.tp, self.n_pred, self.n_gold)[2]
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class Figures:
     records: int
     gold: int
@@ -211,7 +210,16 @@ class Figures:
         n_gold = sum(r.n_gold for r in results)
         p, rc, f = prf(tp, n_pred, n_gold)
         acc = sum(r.tree_ok for r in results) / len(results) if results else 0.0
-        return cls(len(results), n_gold, n_pred, tp, p, rc, f, acc)
+        return cls(
+            records=len(results),
+            gold=n_gold,
+            predicted=n_pred,
+            tp=tp,
+            precision=p,
+            recall=rc,
+            f1=f,
+            tree_accuracy=acc,
+        )
 
 
 def evaluate_record(record: dict[str, Any], names: Names, withheld: bool = False) -> RecordResult:
@@ -222,16 +230,16 @@ def evaluate_record(record: dict[str, Any], names: Names, withheld: bool = False
     tags = {k: record.get(k) for k in ("instruction", "landmark", "age", "addressee")}
     tags["noise"] = sorted({n.split(":")[0] for n in record.get("noise", [])})
     return RecordResult(
-        record["id"],
-        text,
-        tp,
-        n_pred,
-        n_gold,
-        tree_equal(pred, gold),
-        pred,
-        gold,
-        classify_errors(pred, gold, text),
-        tags,
+        id=record["id"],
+        text=text,
+        tp=tp,
+        n_pred=n_pred,
+        n_gold=n_gold,
+        tree_ok=tree_equal(pred, gold),
+        pred=pred,
+        gold=gold,
+        errors=classify_errors(pred, gold, text),
+        tags=tags,
     )
 
 

@@ -17,7 +17,7 @@ from shared.schema import Status
 ARRIVAL_STATUSES = frozenset({Status.ARRIVED, Status.SUCCEEDED, Status.TARGET_NOT_IN_VIEW})
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Verdict:
     success: bool
     status: str
@@ -36,17 +36,21 @@ def judge(
     in_view = bool(target_object) and target_object in objects_in_view
     if end_status in ARRIVAL_STATUSES:
         if in_view:
-            return Verdict(True, Status.SUCCEEDED, f"{target_object} in view on {target_on}")
+            return Verdict(
+                success=True,
+                status=Status.SUCCEEDED,
+                message=f"{target_object} in view on {target_on}",
+            )
         where = f" at {chosen_furniture}" if chosen_furniture else ""
         return Verdict(
-            False,
-            Status.TARGET_NOT_IN_VIEW,
-            f"arrived{where} but the {target_object} is not in view",
+            success=False,
+            status=Status.TARGET_NOT_IN_VIEW,
+            message=f"arrived{where} but the {target_object} is not in view",
         )
     seen = "in view" if in_view else "not in view"
     detail = f": {end_message}" if end_message else ""
     return Verdict(
-        False,
-        end_status,
-        f"trial ended with status {end_status}{detail} (the {target_object} is {seen})",
+        success=False,
+        status=end_status,
+        message=f"trial ended with status {end_status}{detail} (the {target_object} is {seen})",
     )

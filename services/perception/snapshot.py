@@ -45,7 +45,7 @@ TARGET = (0, 0, 220)
 OBJECT = (160, 60, 160)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Caption:
     """What the caption says (the outcome comes from :mod:`services.perception.outcome`)."""
 

@@ -40,7 +40,7 @@ SAMPLE_INSET_M = 0.02
 """Distance of the outermost samples from the footprint's edges."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class View:
     """One evaluation of the rule at a pose: per-point and per-item results."""
 

@@ -67,7 +67,7 @@ SHORTCUT = 0.3  # a route's goal seen with this score ends the moves early
 TOLD_OFF_SHARE = 0.2  # paper mode: an item whose score falls below this share is told off
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class Outcome:
     status: str
     message: str
@@ -160,9 +160,11 @@ class FetchBehaviour(Route, Search, Approach, Motions):
         except StopIteration as stop:
             self.outcome = stop.value
         except QueryError as exc:  # the reasoner did not answer: say so, never guess
-            self.outcome = Outcome(Status.ABORTED, f"grounding failed: {exc}")
+            self.outcome = Outcome(status=Status.ABORTED, message=f"grounding failed: {exc}")
         except (UnknownId, GroundingRefused) as exc:  # the chain names what this home lacks
-            self.outcome = Outcome(Status.UNGROUNDED, f"this home has no such place: {exc}")
+            self.outcome = Outcome(
+                status=Status.UNGROUNDED, message=f"this home has no such place: {exc}"
+            )
         self.view.subtask, self.view.behaviour = Subtask.DONE, "stopped"
         return (0.0, 0.0)
 
@@ -186,12 +188,18 @@ class FetchBehaviour(Route, Search, Approach, Motions):
     def _run(self) -> Generator[Command, None, Outcome]:
         chain = self.chain
         if chain.status != Status.RUNNING:
-            return Outcome(chain.status, chain.message or "the description was not understood")
+            return Outcome(
+                status=chain.status, message=chain.message or "the description was not understood"
+            )
         room = self.world.room(chain.room)
         self._set(Subtask.ENTER_ROOM, "move_to", f"door of {room.id}")
         entry = yield from self._enter(room)
         if entry is None:
-            return Outcome(Status.UNREACHABLE, f"no path into the {room.id}", room.id)
+            return Outcome(
+                status=Status.UNREACHABLE,
+                message=f"no path into the {room.id}",
+                target_room=room.id,
+            )
         self.coverage = Coverage(
             room.bounds,
             list(self.world.walls),
@@ -263,14 +271,19 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                 if self.mode == "verified":
                     continue
                 return Outcome(
-                    Status.UNREACHABLE, f"no viewpoint of {fid} could be reached", room.id, fid
+                    status=Status.UNREACHABLE,
+                    message=f"no viewpoint of {fid} could be reached",
+                    target_room=room.id,
+                    target_furniture=fid,
                 )
             why = f"facing {fid}: " + "; ".join(reasons) + note
             if self.mode != "verified":
                 seen_more = (self.map_version, len(self.memory.objects)) != seen_at_choice
                 if seen_more and self._outranked(room, target, entry, current, fid, chosen, tried):
                     continue  # what it saw since, on the way or on it, puts another first
-                return Outcome(Status.ARRIVED, why, room.id, fid)
+                return Outcome(
+                    status=Status.ARRIVED, message=why, target_room=room.id, target_furniture=fid
+                )
             if not self._object_on(fid):
                 item = self.memory.furniture[fid]
                 yield from self._look_again(item, lambda fid=fid: self._object_on(fid))
@@ -280,7 +293,10 @@ class FetchBehaviour(Route, Search, Approach, Motions):
                     yield from self._face(math.atan2(o.y_m - self.pose[1], o.x_m - self.pose[0]))
                     yield from self._bring_into_view(o)
                 return Outcome(
-                    Status.ARRIVED, f"{self.object} confirmed on {fid}; {why}", room.id, fid
+                    status=Status.ARRIVED,
+                    message=f"{self.object} confirmed on {fid}; {why}",
+                    target_room=room.id,
+                    target_furniture=fid,
                 )
 
     def _outranked(
@@ -305,15 +321,15 @@ class FetchBehaviour(Route, Search, Approach, Motions):
             what = f"the {self.object}" if self.object else f"a {target}"
             seen = f" (tried {', '.join(sorted(tried))})" if tried else ""
             return Outcome(
-                Status.NO_TARGET_FOUND,
-                f"no {target} holding {what} matching "
+                status=Status.NO_TARGET_FOUND,
+                message=f"no {target} holding {what} matching "
                 f"the description was found in the {room.id}{seen}",
-                room.id,
+                target_room=room.id,
             )
         return Outcome(
-            Status.NO_TARGET_FOUND,
-            f"the {self.object} was on none of {', '.join(sorted(tried))}",
-            room.id,
+            status=Status.NO_TARGET_FOUND,
+            message=f"the {self.object} was on none of {', '.join(sorted(tried))}",
+            target_room=room.id,
         )
 
     def _other_top(self, room: Room, tried: set[str]) -> str | None:

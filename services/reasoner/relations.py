@@ -58,7 +58,7 @@ PROBE_LINES = 8  # lines sampled across the overlap of two footprints, per direc
 FIT_GAP_M, MIN_PROBE_HALF_M = 0.1, 0.05  # a probe beside a reference: see fitted()
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, kw_only=True, eq=False)
 class Probes:
     """Squares of side ``2 * half_m`` centred at ``x_m``, ``y_m`` (arrays): table-like items
     imagined at points, scored by the degree functions below one value per probe. Next to

@@ -17,7 +17,7 @@ may say outside any chunk: a stated frame, a viewer imagined in a seat, a missin
 
 from __future__ import annotations
 
-from dataclasses import KW_ONLY, dataclass, field, replace
+from dataclasses import dataclass, field, replace
 
 from services.reasoner import discourse, nodes, notes, rooms, routes
 from services.reasoner.home import Home
@@ -31,13 +31,12 @@ DEFAULT_TARGET = UNNAMED_TARGET
 SIDE_GAP_CHARS = 8  # the most characters between an item and the side said of it ("just ")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Translation:
-    """A translated description; ``status`` and ``message`` may be given by position."""
+    """A translated description."""
 
     status: str
     message: str
-    _: KW_ONLY
     instruction_kind: str = "static"
     room: str = ""
     object: str = ""
@@ -134,7 +133,7 @@ class Translator:
         home = self.home
         seq = preorder(chunks)
         if not seq:
-            return Translation(Status.UNPARSEABLE, "no chunks to translate")
+            return Translation(status=Status.UNPARSEABLE, message="no chunks to translate")
         sources = [f"{c.type}: {c.text}" for c in seq]
         motions = [c for c in seq if c.type in routes.MOTION_CHUNKS and home.phrase(c).motion]
         kind = "dynamic" if motions else "static"
@@ -209,8 +208,10 @@ class Translator:
             said.append(f"'your' left and right are those of someone in the {imagined}")
         if frame and any(n.frame for n in found):
             said.append(f"the description states the {frame} frame")
+        status, message = self._checked(room, why, found, target_name)
         result = Translation(
-            *self._checked(room, why, found, target_name),
+            status=status,
+            message=message,
             instruction_kind=kind,
             room=room,
             object=obj_name,

@@ -21,7 +21,7 @@ ROOM_COLOR = (120, 140, 200)
 FURNITURE_COLOR = (200, 150, 90)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Display:
     """Robot and sensor sizes used to draw the robot (the world's, else the paper's)."""
 

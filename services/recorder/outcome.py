@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from shared.schema import RecordingSaved
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Problem:
     """An error the wiring reports as an ``ErrorEvent`` on ``fetch/<robot>/error/recorder``."""
 
@@ -18,7 +18,11 @@ class Problem:
     trial: str = ""
 
 
-@dataclass
+@dataclass(frozen=True, kw_only=True)
 class Outcome:
     problems: list[Problem] = field(default_factory=list)
     saved: list[RecordingSaved] = field(default_factory=list)
+
+    def problem(self, robot: str, key: str, error: str, detail: str, trial: str = "") -> None:
+        """Add a problem to report."""
+        self.problems.append(Problem(robot=robot, key=key, error=error, detail=detail, trial=trial))

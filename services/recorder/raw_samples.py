@@ -37,7 +37,7 @@ KEY, PAYLOAD, SIZE, SEQ, WALL = "key", "payload", "size_bytes", "arrival_seq", "
 TORN_FRAME_WAIT_S = 1.0  # how long a live file may take to go on with a frame half-written
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class RawSample:
     seq: int
     wall_s: float

@@ -36,7 +36,7 @@ from pathlib import Path
 from services.recorder.live import ViewerProbe
 from services.recorder.map_log import Display
 from services.recorder.message_log import log_message, saved_line
-from services.recorder.outcome import Outcome, Problem
+from services.recorder.outcome import Outcome
 from services.recorder.raw_samples import RAW_MAX_BYTES
 from services.recorder.recording_file import RecordingFile, recording_path
 from services.recorder.rerun_streams import free_closed_streams
@@ -120,7 +120,7 @@ class Recorder:
             robot, stream = keys.parse(key_expr)
         except ValueError as exc:
             robot, stream = UNKNOWN_ROBOT, ""
-            out.problems.append(Problem(robot, key_expr, "bad_key", str(exc)))
+            out.problem(robot, key_expr, "bad_key", str(exc))
         robot = robot or UNKNOWN_ROBOT
         quiet = is_error_stream(stream)  # never answer an error event with an error event
         msg = self._decode(key_expr, payload, robot, stream, out, quiet)
@@ -129,14 +129,12 @@ class Recorder:
         except Exception as exc:  # a file or logging fault must not stop the recorder
             log.exception("could not record %s", key_expr)
             if not quiet:
-                out.problems.append(
-                    Problem(
-                        robot,
-                        key_expr,
-                        "record_error",
-                        f"{type(exc).__name__}: {exc}",
-                        self._trial(robot),
-                    )
+                out.problem(
+                    robot,
+                    key_expr,
+                    "record_error",
+                    f"{type(exc).__name__}: {exc}",
+                    self._trial(robot),
                 )
         return out
 
@@ -156,19 +154,15 @@ class Recorder:
             if quiet:
                 log.warning("undecodable error event on %s: %s", key_expr, exc)
             else:
-                out.problems.append(
-                    Problem(robot, key_expr, "decode_error", str(exc), self._trial(robot))
-                )
+                out.problem(robot, key_expr, "decode_error", str(exc), self._trial(robot))
         except Exception as exc:  # the codec promises DecodeError; be safe anyway
             if not quiet:
-                out.problems.append(
-                    Problem(
-                        robot,
-                        key_expr,
-                        "decode_error",
-                        f"{type(exc).__name__}: {exc}",
-                        self._trial(robot),
-                    )
+                out.problem(
+                    robot,
+                    key_expr,
+                    "decode_error",
+                    f"{type(exc).__name__}: {exc}",
+                    self._trial(robot),
                 )
         return None
 
@@ -238,14 +232,12 @@ class Recorder:
         f.set_time(seq, self._sim_time(msg, robot, key_expr, f, out, quiet))
         f.log_raw(seq, wall_s, key_expr, payload)
         if len(payload) > RAW_MAX_BYTES and not quiet:
-            out.problems.append(
-                Problem(
-                    robot,
-                    key_expr,
-                    "raw_truncated",
-                    f"payload of {len(payload)} bytes stored as its first {RAW_MAX_BYTES}",
-                    f.trial,
-                )
+            out.problem(
+                robot,
+                key_expr,
+                "raw_truncated",
+                f"payload of {len(payload)} bytes stored as its first {RAW_MAX_BYTES}",
+                f.trial,
             )
         if msg is None:
             return
@@ -254,9 +246,7 @@ class Recorder:
         except Exception as exc:
             log.exception("could not log %s", key_expr)
             if not quiet:
-                out.problems.append(
-                    Problem(robot, key_expr, "log_error", f"{type(exc).__name__}: {exc}", f.trial)
-                )
+                out.problem(robot, key_expr, "log_error", f"{type(exc).__name__}: {exc}", f.trial)
 
     def _sim_time(
         self,
@@ -275,15 +265,13 @@ class Recorder:
         if math.isfinite(stamp) and abs(stamp) <= MAX_SIM_S:
             return stamp
         if not quiet:
-            out.problems.append(
-                Problem(
-                    robot,
-                    key_expr,
-                    "bad_stamp",
-                    f"stamp_s {stamp:g} is out of range (|stamp_s| <= {MAX_SIM_S:g}): "
-                    f"recorded at sim_time {f.last_sim_s:g} s",
-                    f.trial,
-                )
+            out.problem(
+                robot,
+                key_expr,
+                "bad_stamp",
+                f"stamp_s {stamp:g} is out of range (|stamp_s| <= {MAX_SIM_S:g}): "
+                f"recorded at sim_time {f.last_sim_s:g} s",
+                f.trial,
             )
         return None
 

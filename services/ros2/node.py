@@ -85,10 +85,12 @@ class Ros2Topics:
 
     def _sample(self, topic: str, payload: bytes) -> Ros2Sample:
         if self.form != keys.RMW_ZENOH:
-            return Ros2Sample(payload)
+            return Ros2Sample(payload=payload)
         seq = self._sequence[topic] = self._sequence.get(topic, 0) + 1
         gid = hashlib.sha256(self._keys[topic].encode()).digest()[: self._gid_bytes]
-        return Ros2Sample(payload, rmw_zenoh_attachment(seq, self._clock_ns(), gid))
+        return Ros2Sample(
+            payload=payload, attachment=rmw_zenoh_attachment(seq, self._clock_ns(), gid)
+        )
 
 
 class Ros2BridgeNode(Ros2Topics, Node):

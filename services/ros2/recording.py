@@ -19,7 +19,7 @@ from rerun.chunk import RrdReader
 RAW_ENTITIES = "/raw/**"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Sample:
     seq: int
     key: str

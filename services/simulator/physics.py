@@ -39,7 +39,7 @@ ROBOT_TYPE = 1  # pymunk collision types
 OBSTACLE_TYPE = 2
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class RobotState:
     """Ground-truth pose (world frame) and measured body-frame velocity."""
 

@@ -135,8 +135,12 @@ def test_empty_cases():
 
 
 def test_figures_are_micro_averaged():
-    a = ev.RecordResult("a", "", 1, 1, 1, True, [], [], [])
-    b = ev.RecordResult("b", "", 0, 1, 3, False, [], [], [])
+    a = ev.RecordResult(
+        id="a", text="", tp=1, n_pred=1, n_gold=1, tree_ok=True, pred=[], gold=[], errors=[]
+    )
+    b = ev.RecordResult(
+        id="b", text="", tp=0, n_pred=1, n_gold=3, tree_ok=False, pred=[], gold=[], errors=[]
+    )
     f = ev.Figures.of([a, b])
     assert (f.tp, f.predicted, f.gold) == (1, 2, 4)
     assert (f.precision, f.recall, f.tree_accuracy) == (0.5, 0.25, 0.5)

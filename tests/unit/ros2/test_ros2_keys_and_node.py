@@ -134,7 +134,7 @@ def test_bad_cdr_becomes_an_error_event_and_the_bridge_goes_on():
 def test_the_runtime_check_sends_declared_ros2_topics_to_their_keys():
     node = bridge(keys.RMW_ZENOH)
     spec = load_graph().node("ros2")
-    outs = [*node.on_odom(odometry(1, robot="robot1", trial="t")), ("tf", Ros2Sample(b"x"))]
+    outs = [*node.on_odom(odometry(1, robot="robot1", trial="t")), ("tf", Ros2Sample(payload=b"x"))]
     ready, errors = ros2_ready(spec, node, outs)
     assert [k for k, _, _ in ready] == [node.ros2_keys()["odom"]]
     assert ready[0][2] == rmw_zenoh_attachment(1, 123, ready[0][2][17:])
