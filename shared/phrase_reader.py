@@ -262,6 +262,14 @@ class PhraseReader:
             return sides[0][1] if sides else ""
         return min(sides, key=lambda s: min(abs(s[0] - d) for d in doors))[1]
 
+    def _bare_side(self, ws: list[str], sided: bool) -> bool:
+        """A side said alone: "on your left", "to the right-hand side of you", also after a
+        lead ("off to your left", "just to your right")."""
+        fam = self.lex.family
+        while len(ws) > 1 and ws[0] in fam("side_leads"):
+            ws = ws[1:]
+        return len(ws) <= 4 and sided and not set(ws) - fam("bare_side_words")
+
     def _roles(self, ws: list[str], directions: list[str], door_place: int) -> dict[str, bool]:
         """The roles of the words in a route or a description (the ``Phrase`` flags)."""
         fam, wset = self.lex.family, set(ws)
@@ -307,7 +315,7 @@ class PhraseReader:
             "to_end": self._to_end(ws),
             "ends_move": first in fam("until_words"),
             "keeping": bool(wset & fam("keeping_words")) or keep,
-            "bare_side": len(ws) <= 4 and sided and not wset - fam("bare_side_words"),
+            "bare_side": self._bare_side(ws, sided),
             "introduces": bool(ws) and (first == "there" or seen),
             "names_room": bool(fam("room_holding") & after_room),
             "named_part": _names_part(ws, fam("named_sides")),

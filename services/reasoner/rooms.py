@@ -1,6 +1,6 @@
 """Which room a description means (paper section III.D, step 2): the room it names (not
-one passed on the way or left, nor the start room, nor one walked through on the way to
-another, nor one that only tells where in another room: "the end nearest the hall"), else
+one passed on the way, left or waved off, nor the start room, nor one walked through on the
+way to another, nor one that only tells where in another room: "the end nearest the hall"), else
 the room the route's doors lead into, walked from the start
 (:mod:`services.reasoner.walker`), else, for a route that takes no door, the room it starts
 in, else the one room holding every furniture item it names, else the room the robot is in.
@@ -23,9 +23,11 @@ from services.reasoner.home import Home
 from services.reasoner.said import said_after
 from services.reasoner.walker import leaves, walk_route
 from shared.geometry import wrap_angle
+from shared.lexicon import words as lexicon_words
 from shared.schema import Chunk, Phrase
 
 ENTER_GAP = 4  # the most characters between a room named and the going in ("; go in")
+DISMISSAL_CHARS = 40  # how far after a room its dismissal is looked for ("..., skip that one")
 
 
 def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = False) -> str:
@@ -46,13 +48,25 @@ def room_on_side(home: Home, side: str, ordinal: int = 0, from_far_end: bool = F
     return next(rm for rm in doors[ordinal][1].between if start is None or rm != start.id)
 
 
-def _gone_into(home: Home, c: Chunk, seq: list[Chunk]) -> bool:
-    """The route goes into the room ``c`` names: its words go in ("into the study"), or
-    the next words said are the going in ("the dining room; go in")."""
+def _gone_into(home: Home, c: Chunk, seq: list[Chunk], text: str) -> bool:
+    """The route goes into the room ``c`` names: its words go in ("into the study"), the
+    next words said are the going in ("the dining room; go in"), or it names the room a door
+    just taken leads into ("go in the door behind you on your left, that's the spare room":
+    the last move before it in its sentence takes a door, and it opens with "that")."""
     if home.phrase(c).into or home.phrase(c).motion:
         return True
     after = said_after(c, seq)
-    return after is not None and home.phrase(after).entering and after.start - c.end <= ENTER_GAP
+    if after is not None and home.phrase(after).entering and after.start - c.end <= ENTER_GAP:
+        return True
+    sentence_start = max(text.rfind(m, 0, c.start) for m in ".;!?") + 1
+    moves = [d for d in seq if sentence_start <= d.start < c.start and home.phrase(d).motion]
+    words = (c.norm or c.text.lower()).split()
+    return (
+        bool(moves)
+        and home.phrase(max(moves, key=lambda d: d.start)).door
+        and bool(words)
+        and words[0] in home.lex.family("demonstratives")
+    )
 
 
 def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") -> tuple[str, str]:
@@ -66,7 +80,8 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     named_rooms = [(room, c) for c in seq if c.type == "ORMTP" for room in home.phrase(c).rooms]
     # the room the robot starts in is the way ("down the hall"), not the goal; nor is a
     # room passed on the way ("go past the family room door", "walk by the bedroom"), nor
-    # one a place is told by ("the end nearest the hall", "near the kitchen door")
+    # one a place is told by ("the end nearest the hall", "near the kitchen door"), nor one
+    # waved off ("that's the spare room, skip that one")
     goals = [
         (room, c)
         for room, c in named_rooms
@@ -74,17 +89,20 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
         and not home.phrase(c).passing
         and not home.phrase(c).relation
         and not _told_from(home, c, text)
+        and not _dismissed(home, c, text)
     ]
     # "go through the kitchen into the dining room", "across the spare room to the door":
     # a room walked through is the way, as is one gone into before the route goes into
     # another ("into the spare room, then the door on your left into the family room ...
     # into the study")
     goals.sort(key=lambda g: g[1].start)
-    into = [(room, c) for room, c in goals if _gone_into(home, c, seq)]
+    into = [(room, c) for room, c in goals if _gone_into(home, c, seq, text)]
     # a room walked along before another is named is the way too ("down hall ... lounge
     # door on your left. In")
     ways = {id(c) for _, c in goals[:-1] if home.phrase(c).through or home.phrase(c).path}
-    ways |= {id(c) for _, c in into[:-1]}
+    # ... and a room gone into before another is named ("out into the hall ... the kitchen's
+    # the door across ... in you go")
+    ways |= {id(c) for room, c in into if any(g.start > c.start and r != room for r, g in goals)}
     if goals:  # "the door to the spare room ... into the main bedroom": the way
         last_room, last = goals[-1]
         ways |= {
@@ -178,6 +196,15 @@ def _told_from(home: Home, c: Chunk, text: str) -> bool:
     sentence = re.split(r"[.;!?]", text[: c.start].lower())[-1]
     before = {*re.findall(r"[a-z]+", sentence), *words[:at]}
     return not before & home.lex.family("brought_from")
+
+
+def _dismissed(home: Home, c: Chunk, text: str) -> bool:
+    """The room is waved off by the words right after it: passed, not the goal ("the first
+    door on your left is the spare room, skip that one, the next one along is my bedroom")."""
+    after = lexicon_words(text[c.end : c.end + DISMISSAL_CHARS])
+    while after and after[0] in home.lex.family("dismissal_leads"):
+        after = after[1:]
+    return any(tuple(after[: len(p)]) == p for p in home.lex.phrase_family("dismissals"))
 
 
 def _holds_kind(home: Home, room: str, target: str) -> bool:

@@ -141,6 +141,8 @@ words:
   # verbs of fetching: a room named after "from" in their sentence is where the object is
   # ("bring the mug back from the guest room"), not a room a place is told from
   brought_from: [bring, fetch, get, grab, collect, take, pick, retrieve, fetched, brought]
+  # words that may come before a dismissal of the room just said ("..., so skip that one")
+  dismissal_leads: [and, but, so, now, just, oh, well, no]
 
   # --- moves ---
   # A move naming left or right with one of these is a turn ("head right", "swing left").
@@ -249,7 +251,8 @@ words:
   # between a door and the room it leads to: "the door to the hall", "the door in from the
   # spare room", "the door that goes into the kitchen"
   place_door_to: [to, into, in, from, of, for, the, that, goes]
-  # A side phrase of only these words: "on your left", "to the right-hand side of you".
+  # A side phrase of only these words, after any side lead: "on your left", "to the
+  # right-hand side of you", "off to your left".
   bare_side_words: [on, to, your, the, left, right, hand, side, of, you]
   # after a room's name: the side or wall of the room the robot is in that faces that room
   # ("the kitchen side of the bed", "near the lounge wall", "the hall end of the room")
@@ -441,6 +444,16 @@ phrases:
   # opens the phrase of its direction.
   slight: [slightly, a little, a bit, a little bit, a tad, a touch, just a little, just a bit,
            somewhat, a wee bit, a smidge]
+  # A room said and then waved off by the words right after it is passed, not the goal
+  # ("the first door on your left is the spare room, skip that one, the next one along is
+  # my bedroom"; "that's the study, not that one"). Matched on the words of the text
+  # (``shared.lexicon.words``), after any of ``dismissal_leads``.
+  dismissals: [leave that one, leave that, leave it, skip that one, skip that, skip it,
+               ignore that one, ignore that, ignore it, forget that one, forget that,
+               not that one, not that room, not that door, not in there, not there,
+               never mind that one, never mind that, miss that one, pass that one, pass it,
+               pass that, go past it, go past that one, walk past it, walk past that one,
+               do not go in there, do not go in that one, that is not it, not the one]
 
 # A starter that only continues the phrase before it when it follows one of these words
 # ("in front of", "next to", "to the right of", "across from"); [] = after any word.
@@ -571,7 +584,8 @@ furniture_relations:
           "at the right of", "right side of", "right-hand side of", "right hand side of",
           "right end of"]
   side: ["next to", "beside", "besides", "by", "near", "close to", "nearby", "alongside",
-         "not far from", "not too far from", "no distance from",
+         "not far from", "not too far from", "no distance from", "not far in from",
+         "not too far in from", "not far away from", "not far off",
          "at the side of", "at the end of", "at either end of", "against", "right by",
          "right next to", "by the side of", "adjacent to", "with", "closer to", "closest to",
          "nearer to", "nearer", "nearest to", "nearest", "up against", "up next to"]
@@ -596,6 +610,8 @@ region_phrases:
   back: ["across from the door", "opposite the door", "facing the door", "far from the door",
          "across the room from the door", "away from the door"]
   front: ["not far from the door", "not too far from the door", "no distance from the door",
+          "not far in from the door", "not too far in from the door", "just in from the door",
+          "a little way in from the door", "a bit in from the door",
           "door end", "doorway end", "door side", "doorway side"]
 
 # A region phrase naming no direction: the word that stands for one ("against the side

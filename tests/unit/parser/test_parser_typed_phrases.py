@@ -115,3 +115,11 @@ def test_a_negated_reference_is_typed_negated():
     # "not far from" is a relation of its own, not a negation of one
     near = _phrase("the fork is on the table not far from the couch", "FURRP")
     assert near.relation == "side" and not near.relation_negated
+    # ... also with "in" or "away" inside it ("not far in from the door")
+    for text in (
+        "the fork is on the table not far in from the couch",
+        "the fork is on the table not far away from the couch",
+    ):
+        near = _phrase(text, "FURRP")
+        assert near.relation == "side" and not near.relation_negated, text
+
