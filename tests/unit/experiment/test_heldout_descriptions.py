@@ -43,6 +43,7 @@ HOMES = ":".join(
         "heldout/generated17",
         "heldout/generated18",
         "heldout/generated19",
+        "heldout/generated20",
     )
 )
 WORLDS = Worlds(homes=HOMES)

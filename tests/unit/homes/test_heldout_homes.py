@@ -60,6 +60,7 @@ SEEDED = {
     "generated17": (17, 4),
     "generated18": (18, 4),
     "generated19": (19, 4),
+    "generated20": (20, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
