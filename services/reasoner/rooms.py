@@ -199,12 +199,22 @@ def _told_from(home: Home, c: Chunk, text: str) -> bool:
 
 
 def _dismissed(home: Home, c: Chunk, text: str) -> bool:
-    """The room is waved off by the words right after it: passed, not the goal ("the first
-    door on your left is the spare room, skip that one, the next one along is my bedroom")."""
+    """The room is waved off: by the words right after it ("the first door on your left is
+    the spare room, skip that one, the next one along is my bedroom"), or as what a door
+    turned down leads to, in a sentence that opens with a negation ("through the second
+    doorway. Not the first one, that is the spare room"). Passed, not the goal."""
     after = lexicon_words(text[c.end : c.end + DISMISSAL_CHARS])
     while after and after[0] in home.lex.family("dismissal_leads"):
         after = after[1:]
-    return any(tuple(after[: len(p)]) == p for p in home.lex.phrase_family("dismissals"))
+    if any(tuple(after[: len(p)]) == p for p in home.lex.phrase_family("dismissals")):
+        return True
+    sentence = lexicon_words(re.split(r"[.;!?]", text[: c.start])[-1])
+    words = (c.norm or c.text.lower()).split()
+    return (
+        bool(sentence and words)
+        and sentence[0] in home.lex.family("negations")
+        and words[0] in home.lex.family("demonstratives")
+    )
 
 
 def _holds_kind(home: Home, room: str, target: str) -> bool:

@@ -29,6 +29,14 @@ def test_a_room_waved_off_when_named_is_not_the_goal(dismissal):
     assert translate(text, FLAT).room == "living_room"
 
 
+def test_a_room_a_door_turned_down_leads_to_is_not_the_goal():
+    text = (
+        "go down the hall and take the second door on your left. Not the first one, that's"
+        " the study. The keys are on the table"
+    )
+    assert translate(text, FLAT).room == "living_room"
+
+
 def test_a_room_named_and_not_waved_off_stays_the_goal():
     text = "the first door on your left is the study, the keys are on the desk"
     assert translate(text, FLAT).room == "study"
