@@ -44,6 +44,7 @@ HOMES = ":".join(
         "heldout/generated18",
         "heldout/generated19",
         "heldout/generated20",
+        "heldout/generated21",
     )
 )
 WORLDS = Worlds(homes=HOMES)

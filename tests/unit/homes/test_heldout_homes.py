@@ -61,6 +61,7 @@ SEEDED = {
     "generated18": (18, 4),
     "generated19": (19, 4),
     "generated20": (20, 4),
+    "generated21": (21, 4),
 }
 GENERATED = {d: sorted((HELDOUT / d).glob("*.yaml")) for d in SEEDED}
 
