@@ -100,8 +100,8 @@ def choose_room(home: Home, seq: list[Chunk], text: str = "", target: str = "") 
     # a room walked along before another is named is the way too ("down hall ... lounge
     # door on your left. In")
     ways = {id(c) for _, c in goals[:-1] if home.phrase(c).through or home.phrase(c).path}
-    # ... and a room gone into before another is named ("out into the hall ... the kitchen's
-    # the door across ... in you go")
+    # ... and a room gone into before another is named ("through the door into the hall ...
+    # the kitchen's the door across ... in you go")
     ways |= {id(c) for room, c in into if any(g.start > c.start and r != room for r, g in goals)}
     if goals:  # "the door to the spare room ... into the main bedroom": the way
         last_room, last = goals[-1]
