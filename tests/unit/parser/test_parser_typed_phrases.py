@@ -122,4 +122,3 @@ def test_a_negated_reference_is_typed_negated():
     ):
         near = _phrase(text, "FURRP")
         assert near.relation == "side" and not near.relation_negated, text
-
