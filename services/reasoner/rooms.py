@@ -19,8 +19,8 @@ import math
 import re
 from dataclasses import replace
 
-from services.reasoner.home import Home
-from services.reasoner.said import said_after
+from services.reasoner.home import Home, reading
+from services.reasoner.said import said_after, sentence_before
 from services.reasoner.walker import leaves, walk_route
 from shared.geometry import wrap_angle
 from shared.lexicon import words as lexicon_words
@@ -58,9 +58,9 @@ def _gone_into(home: Home, c: Chunk, seq: list[Chunk], text: str) -> bool:
     after = said_after(c, seq)
     if after is not None and home.phrase(after).entering and after.start - c.end <= ENTER_GAP:
         return True
-    sentence_start = max(text.rfind(m, 0, c.start) for m in ".;!?") + 1
+    sentence_start = c.start - len(sentence_before(c, text))
     moves = [d for d in seq if sentence_start <= d.start < c.start and home.phrase(d).motion]
-    words = (c.norm or c.text.lower()).split()
+    words = reading(c).lower().split()
     return (
         bool(moves)
         and home.phrase(max(moves, key=lambda d: d.start)).door
@@ -189,11 +189,11 @@ def _told_from(home: Home, c: Chunk, text: str) -> bool:
     "that's away from the hall", "if you're looking in from the hall door"; but for the room
     the object is brought from ("bring the mug back from the guest room": a verb of
     fetching before "from" in its sentence)."""
-    words = (c.norm or c.text.lower()).split()
+    words = reading(c).lower().split()
     at = next((k for k, w in enumerate(words) if w in home.lex.family("origin_words")), -1)
     if at < 0:
         return False
-    sentence = re.split(r"[.;!?]", text[: c.start].lower())[-1]
+    sentence = sentence_before(c, text).lower()
     before = {*re.findall(r"[a-z]+", sentence), *words[:at]}
     return not before & home.lex.family("brought_from")
 
@@ -208,8 +208,8 @@ def _dismissed(home: Home, c: Chunk, text: str) -> bool:
         after = after[1:]
     if any(tuple(after[: len(p)]) == p for p in home.lex.phrase_family("dismissals")):
         return True
-    sentence = lexicon_words(re.split(r"[.;!?]", text[: c.start])[-1])
-    words = (c.norm or c.text.lower()).split()
+    sentence = lexicon_words(sentence_before(c, text))
+    words = reading(c).lower().split()
     return (
         bool(sentence and words)
         and sentence[0] in home.lex.family("negations")

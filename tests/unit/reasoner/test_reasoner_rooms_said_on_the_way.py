@@ -1,8 +1,9 @@
-"""Rooms a route names on its way to the goal room, in a home with no hallway (the bungalow:
-the robot in the living room facing north; the kitchen, then the spare room, lie through
-doors): a room waved off when it is named, a room a door just taken leads into ("go in the
-door on your left, that's the kitchen"), a room gone into before another is named, and an
-item of the way said on the robot's side."""
+"""Rooms a route names on its way to the goal room: a room waved off when it is named, a
+room a door just taken leads into ("go in the door on your left, that's the kitchen"), a
+room gone into before another is named, and an item of the way said on the robot's side.
+In two hand-written homes: the flat's east-west hallway, and the bungalow, with no hallway
+(the robot in the living room facing north; the kitchen, then the spare room, lie through
+doors)."""
 
 from __future__ import annotations
 
@@ -29,38 +30,46 @@ def test_a_room_waved_off_when_named_is_not_the_goal(dismissal):
     assert translate(text, FLAT).room == "living_room"
 
 
-def test_a_room_a_door_turned_down_leads_to_is_not_the_goal():
-    text = (
-        "go down the hall and take the second door on your left. Not the first one, that's"
-        " the study. The keys are on the table"
-    )
-    assert translate(text, FLAT).room == "living_room"
-
-
-def test_a_room_named_and_not_waved_off_stays_the_goal():
-    text = "the first door on your left is the study, the keys are on the desk"
-    assert translate(text, FLAT).room == "study"
-
-
-def test_a_room_a_door_just_taken_leads_into_is_the_way_to_a_room_gone_into_after_it():
-    text = (
-        "go in the door on your left, that's the kitchen. Then through the door at the back"
-        " into the spare room, the glasses are just on your right"
-    )
-    assert translate(text, BUNGALOW).room == "guest_room"
-
-
-def test_a_room_gone_into_before_another_is_named_is_the_way():
-    text = (
-        "go through the door into the kitchen. The spare room's the door across, a bit to"
-        " your right. In you go, and the glasses are on your left"
-    )
-    assert translate(text, BUNGALOW).room == "guest_room"
-
-
-def test_a_room_gone_into_stays_the_goal_when_the_next_room_only_tells_a_place():
-    text = "go into the kitchen, the glasses are on the counter by the spare room door"
-    assert translate(text, BUNGALOW).room == "kitchen"
+@pytest.mark.parametrize(
+    ("world", "text", "room"),
+    [
+        pytest.param(
+            FLAT,
+            "go down the hall and take the second door on your left. Not the first one,"
+            " that's the study. The keys are on the table",
+            "living_room",
+            id="the room a door turned down leads to is not the goal",
+        ),
+        pytest.param(
+            FLAT,
+            "the first door on your left is the study, the keys are on the desk",
+            "study",
+            id="a room named and not waved off stays the goal",
+        ),
+        pytest.param(
+            BUNGALOW,
+            "go in the door on your left, that's the kitchen. Then through the door at the"
+            " back into the spare room, the glasses are just on your right",
+            "guest_room",
+            id="a room a door just taken leads into is the way to one gone into after it",
+        ),
+        pytest.param(
+            BUNGALOW,
+            "go through the door into the kitchen. The spare room's the door across, a bit"
+            " to your right. In you go, and the glasses are on your left",
+            "guest_room",
+            id="a room gone into before another is named is the way",
+        ),
+        pytest.param(
+            BUNGALOW,
+            "go into the kitchen, the glasses are on the counter by the spare room door",
+            "kitchen",
+            id="a room gone into stays the goal when the next room only tells a place",
+        ),
+    ],
+)
+def test_the_goal_room_among_the_rooms_a_route_names(world, text, room):
+    assert translate(text, world).room == room
 
 
 @pytest.mark.parametrize("side", ["off to your left", "just to your left", "over on your left"])
