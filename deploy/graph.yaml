@@ -165,7 +165,6 @@ nodes:
     inputs:
       instruction: Instruction
       trial/start: TrialStart
-      odom: Odometry
       trial/end: TrialEnd
     outputs:
       trial/end: TrialEnd  # aborted, naming the service that died

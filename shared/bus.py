@@ -26,6 +26,16 @@ from shared import keys
 DEFAULT_ROUTER = "tcp/127.0.0.1:7447"
 ENV_ROUTER = "FETCH_ROUTER"
 ENV_ZENOH_CONFIG = "FETCH_ZENOH_CONFIG"
+# Zenoh does its network work on five thread pools (rx, tx, acc, net, app), so a sample
+# changes threads, often CPUs, several times on its way through a process. For a lock-step
+# mesh of small messages fewer pools are faster: receiving, accepting and the rest share the
+# application's pool, and only sending keeps its own. Sending must keep it: a task that
+# finds a link's queue full waits on its thread (congestion control BLOCK) for the sender to
+# empty it, so a sender on that same thread would never run. Every process of ours sets it
+# before its first session (Zenoh reads it then); a ZENOH_RUNTIME of the user's own is kept.
+ENV_ZENOH_RUNTIME = "ZENOH_RUNTIME"
+POOLS = "(rx: (handover: app), acc: (handover: app), net: (handover: app))"
+os.environ.setdefault(ENV_ZENOH_RUNTIME, POOLS)
 
 log = logging.getLogger("fetch.bus")
 

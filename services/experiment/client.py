@@ -4,7 +4,10 @@
 A trial ended ``aborted`` without a snapshot (the perception service died with it) is
 recorded ``END_GRACE_S`` after its end; an instruction the parser refuses (``busy``, or a
 bad one) ends the wait at once with the parser's reason. :meth:`MeshClient.run_retrying`
-runs an aborted trial once more under a new trial id, once the mesh is whole again."""
+runs an aborted trial once more under a new trial id, once the mesh is whole again.
+:meth:`MeshClient.run_ahead` leaves the wait for the trial's recording (its path goes into the
+record) to :meth:`MeshClient.recorded`, so a runner can start the robot's next trial while
+the recorder closes the last one's file."""
 
 from __future__ import annotations
 
@@ -26,6 +29,16 @@ END_GRACE_S = 2.0  # an aborted end's snapshot may never come (perception died w
 WHOLE_WAIT_S = 20.0  # how long a retry waits for every service to be alive again
 WAIT_POLL_S = 0.2  # how often a waiting trial looks at its odometry (stalls, deadline)
 ODOM_SUFFIX = "/" + keys.ODOM
+RECORDING_SUFFIX = "/" + keys.RECORDING
+RECORDING_WAIT_S = 10.0  # how long a trial's record waits for its recording's path
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class Recorded:
+    """A trial run and recorded (its record published), its recording's path to come."""
+
+    record: TrialRecord
+    watch: TrialWatch
 
 
 class MeshClient:
@@ -41,6 +54,7 @@ class MeshClient:
         self.session, self.robot, self.default_world = session, robot, default_world
         self.worlds = worlds
         self._watch: TrialWatch | None = None
+        self._awaiting: list[TrialWatch] = []  # trials recorded, their recording still to come
         self._end_at: float | None = None
         self._refused = ""
         self._lock = threading.Lock()
@@ -74,6 +88,11 @@ class MeshClient:
     def _on(self, sample: zenoh.Sample) -> None:
         key_expr = str(sample.key_expr)
         with self._changed:
+            if self._awaiting and key_expr.endswith(RECORDING_SUFFIX):
+                payload = sample.payload.to_bytes()
+                for watch in self._awaiting:  # each keeps only its own trial's
+                    watch.on_sample(key_expr, payload)
+                self._changed.notify_all()
             if self._watch is not None:
                 self._watch.on_sample(key_expr, sample.payload.to_bytes())
                 if self._watch.end is not None and self._end_at is None:
@@ -143,9 +162,18 @@ class MeshClient:
         self,
         req: TrialRequest,
         timeout_s: float = 120.0,
-        recording_wait_s: float = 10.0,
+        recording_wait_s: float = RECORDING_WAIT_S,
         stall_s: float = 15.0,
     ) -> TrialRecord:
+        """Run one trial: its record, with the path of its recording."""
+        return self.recorded(self.run_ahead(req, timeout_s, stall_s), recording_wait_s)
+
+    def run_ahead(
+        self, req: TrialRequest, timeout_s: float = 120.0, stall_s: float = 15.0
+    ) -> Recorded:
+        """Run one trial and publish its record; its recording's path is still to come
+        (:meth:`recorded`), so the robot's next trial need not wait for the recorder to
+        close this one's file."""
         world = req.world or self.default_world
         watch = TrialWatch(
             robot=self.robot,
@@ -187,16 +215,30 @@ class MeshClient:
         if lost:
             lost += self._missing_nodes()
         record = watch.record(req, world, time.monotonic() - t0, lost)
-        self._pubs[keys.TRIAL_RECORD].put(encode(record))
-        if not watch.refused:  # a refused instruction started no trial: nothing is recorded
-            self._wait(
-                watch, lambda: watch.recording is not None, recording_wait_s, recording_wait_s
-            )
-        if watch.recording is not None:
-            record = dataclasses.replace(record, recording=watch.recording.path)
         with self._lock:
             self._watch = None
-        return record
+            if not watch.refused:  # a refused instruction started no trial: no recording
+                self._awaiting.append(watch)
+        self._pubs[keys.TRIAL_RECORD].put(encode(record))
+        return Recorded(record=record, watch=watch)
+
+    def recorded(self, ran: Recorded, wait_s: float = RECORDING_WAIT_S) -> TrialRecord:
+        """The record of a trial :meth:`run_ahead` ran, with its recording's path once the
+        recorder has saved it (waiting up to ``wait_s``; without it, after that)."""
+        watch = ran.watch
+        if not watch.refused:
+            self._wait(watch, lambda: watch.recording is not None, wait_s, wait_s)
+        with self._lock:
+            if watch in self._awaiting:
+                self._awaiting.remove(watch)
+        if watch.recording is None:
+            return ran.record
+        return dataclasses.replace(ran.record, recording=watch.recording.path)
+
+    def ready(self, ran: Recorded) -> bool:
+        """Whether the recording of a trial :meth:`run_ahead` ran has come (or none will)."""
+        with self._lock:
+            return ran.watch.recording is not None or bool(ran.watch.refused)
 
     def alive(self) -> set[str]:
         try:
@@ -215,14 +257,15 @@ class MeshClient:
             time.sleep(0.2)
         return False
 
-    def run_retrying(self, req: TrialRequest, retries: int = 1, **kw) -> TrialRecord:
-        """``run(req)``; while it ends ``aborted`` (a fault), run it again under a new trial
-        id, up to ``retries`` times, once the mesh is whole; the record says so."""
-        record = self.run(req, **kw)
+    def run_retrying(self, req: TrialRequest, retries: int = 1, **kw) -> Recorded:
+        """``run_ahead(req)``; while it ends ``aborted`` (a fault), run it again under a new
+        trial id, up to ``retries`` times, once the mesh is whole; the record says so."""
+        ran = self.run_ahead(req, **kw)
         for n in range(1, retries + 1):
-            if record.status != Status.ABORTED:
+            if ran.record.status != Status.ABORTED:
                 break
+            self.recorded(ran)  # the aborted trial's recording, before its retry
             self.wait_whole()
             again = dataclasses.replace(req, trial=f"{req.trial_id}-retry{n}", retried=True)
-            record = self.run(again, **kw)
-        return record
+            ran = self.run_ahead(again, **kw)
+        return ran

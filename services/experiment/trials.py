@@ -1,6 +1,7 @@
 """Running a list of trials and writing their records: through the mesh, several robots at
 once (:func:`run_trials`), or on the in-memory bus in one process (:func:`run_in_process`);
-each record is one flushed line of trials.jsonl as it ends."""
+each record is one flushed line of trials.jsonl, written once the trial's recording is
+saved (through the mesh, while the robot already runs its next trial)."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from services.experiment.client import MeshClient
+from services.experiment.client import MeshClient, Recorded
 from services.experiment.inprocess import InMemoryMesh
 from services.experiment.watch import TrialRequest
 from shared.bus import open_client
@@ -46,22 +47,31 @@ def run_trials(
     try:
         with open(out_file, "a", encoding="utf-8") as out:
 
+            def write(rec: TrialRecord) -> None:
+                line = record_line(rec)
+                with lock:
+                    out.write(json.dumps(line, allow_nan=False) + "\n")
+                    out.flush()
+                    records.append(line)
+                    bar.update(1)
+                    bar.set_postfix(ok=sum(r["success"] for r in records))
+
             def worker(robot: str) -> None:
                 client = MeshClient(session, robot, default_world, worlds)
+                # a record is written once its recording is saved; the robot's next trial
+                # does not wait for that (the recorder closes the file meanwhile)
+                waiting: list[Recorded] = []
                 try:
                     while True:
                         try:
                             req = todo.get_nowait()
                         except queue.Empty:
-                            return
-                        rec = client.run_retrying(req, retries, timeout_s=timeout_s)
-                        line = record_line(rec)
-                        with lock:
-                            out.write(json.dumps(line, allow_nan=False) + "\n")
-                            out.flush()
-                            records.append(line)
-                            bar.update(1)
-                            bar.set_postfix(ok=sum(r["success"] for r in records))
+                            break
+                        waiting.append(client.run_retrying(req, retries, timeout_s=timeout_s))
+                        while waiting and client.ready(waiting[0]):
+                            write(client.recorded(waiting.pop(0)))
+                    for ran in waiting:
+                        write(client.recorded(ran))
                 finally:
                     client.close()
 

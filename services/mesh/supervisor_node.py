@@ -1,10 +1,12 @@
 """The supervisor's view of the bus (pure logic, no Zenoh): which trials are in flight, and
 their ends when a service dies.
 
-It follows every robot's instruction, trial start, odometry and end. When the supervisor
+It follows every robot's instruction, trial start and end, not its ticks (one odometry
+sample per tick would cost the mesh more than a rare end could use). When the supervisor
 (:mod:`services.mesh.supervise`) sees a service die, :meth:`SupervisorNode.service_died`
 ends every trial in flight ``aborted``, naming the service; a trial that starts while a
-service is down is ended the same way at once (it could not have run whole).
+service is down is ended the same way at once (it could not have run whole). Such an end
+carries no stamp (0 s): the runner's record takes the trial's time from its odometry.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from dataclasses import dataclass
 
 from shared import keys
 from shared.node import Node, Out
-from shared.schema import Instruction, Odometry, Status, TrialEnd, TrialStart
+from shared.schema import Instruction, Status, TrialEnd, TrialStart
 
 MAX_FLIGHTS = 4  # trials followed per robot
 MAX_OVER = 4096  # trials remembered as over
@@ -23,7 +25,6 @@ MAX_OVER = 4096  # trials remembered as over
 @dataclass
 class InFlight:
     trial: str
-    stamp_s: float = 0.0
     started: bool = True  # its trial/start was seen (not only its instruction)
 
 
@@ -73,12 +74,6 @@ class SupervisorNode(Node):
             return self._abort(robot, trial, f"the trial started while a service was down: {what}")
         return []
 
-    def on_odom(self, msg: Odometry) -> list[Out]:
-        fl = self.flights.get(msg.robot, {}).get(msg.trial)
-        if fl is not None:
-            fl.stamp_s = max(fl.stamp_s, msg.stamp_s)
-        return []
-
     def on_trial_end(self, msg: TrialEnd) -> list[Out]:
         if self.flights.get(msg.robot, {}).pop(msg.trial, None) is not None:
             self._over(msg.robot, msg.trial, False)
@@ -116,9 +111,7 @@ class SupervisorNode(Node):
         self._over(robot, trial, not fl.started)
         self.aborted += 1
         self.log.warning("%s: trial %s aborted: %s", robot, trial, message)
-        end = TrialEnd(
-            robot=robot, trial=trial, stamp_s=fl.stamp_s, status=Status.ABORTED, message=message
-        )
+        end = TrialEnd(robot=robot, trial=trial, status=Status.ABORTED, message=message)
         return [(keys.TRIAL_END, end)]
 
     def forget(self, robot: str) -> list[Out]:

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import os
+import signal
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import pyarrow as pa
@@ -11,6 +14,7 @@ import pytest
 from rerun.chunk import RrdReader
 
 from services.experiment.client import MeshClient
+from services.experiment.trials import run_trials
 from services.experiment.watch import TrialRequest
 from services.mesh.__main__ import wait_alive
 from services.mesh.processes import Launcher
@@ -152,3 +156,35 @@ def test_unparseable_description_ends_with_a_clear_status(session):
         client.close()
     assert rec.status == Status.UNPARSEABLE and not rec.success
     assert "no spatial chunk" in rec.message and rec.path_length_m == 0.0
+
+
+def test_a_robots_next_trial_does_not_wait_for_the_recorder_to_save_the_last(mesh, tmp_path):
+    """The runner starts a robot's next trial while the recorder still has the last one's
+    file to save: with the recorder stopped, both trials run; once it runs again, both
+    records get their recordings."""
+    router, launcher = mesh
+    recorder = launcher.procs["recorder"]
+    reqs = [TrialRequest(id=f"ahead{n}", scenario="fork", text=FIG1) for n in (1, 2)]
+    watcher = open_client(router=router)
+    ends = Collector(watcher, keys.key("robot1", keys.TRIAL_END))
+    done: list[list[dict]] = []
+    runner = threading.Thread(
+        target=lambda: done.append(
+            run_trials(router, "two_room_home", reqs, 1, tmp_path / "t.jsonl", 90, False)
+        )
+    )
+    os.kill(recorder.pid, signal.SIGSTOP)
+    try:
+        runner.start()
+        both_ran = wait_for(lambda: len(ends.samples) == 2, timeout=60)
+    finally:
+        os.kill(recorder.pid, signal.SIGCONT)
+        runner.join(60)
+        ends.close()
+        watcher.close()
+    assert both_ran, "the second trial waited for the first one's recording"
+    assert done, "the runner did not finish"
+    assert [r["id"] for r in done[0]] == ["ahead1", "ahead2"]
+    for r in done[0]:
+        assert r["success"], r["message"]
+        assert Path(r["recording"]).name == f"robot1-{r['id']}-fork.rrd"

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from services.mesh.supervisor_node import SupervisorNode
 from shared.schema import Instruction, Status, TrialEnd
-from tests.factories import odometry, trial_start
+from tests.factories import trial_start
 
 
 def ends(out) -> list[TrialEnd]:
@@ -15,13 +15,12 @@ def ends(out) -> list[TrialEnd]:
 def test_a_death_ends_every_trial_in_flight_aborted_naming_the_service():
     n = SupervisorNode()
     n.on_trial_start(trial_start(trial="t1"))
-    n.on_odom(odometry(42, trial="t1"))
     n.on_trial_start(trial_start(robot="r2", trial="u1"))
     n.on_trial_end(TrialEnd(robot="r2", trial="u1", status=Status.SUCCEEDED, message=""))
     [end] = ends(n.service_died("planner", "killed by signal 9"))
     assert (end.robot, end.trial, end.status) == ("r1", "t1", Status.ABORTED)
     assert "planner service died (killed by signal 9)" in end.message
-    assert end.stamp_s == odometry(42).stamp_s  # not later than the trial has run
+    assert end.stamp_s == 0.0  # no stamp: the supervisor follows no ticks
     assert ends(n.service_died("planner", "again")) == []  # nothing left in flight
 
 

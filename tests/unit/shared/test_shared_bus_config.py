@@ -1,6 +1,10 @@
 """Every Zenoh configuration the project opens: multicast scouting off, loopback endpoints."""
 
 import json
+import os
+import socket
+import subprocess
+import sys
 
 import pytest
 
@@ -61,3 +65,45 @@ def test_config_endpoints_reads_lists_and_per_mode_maps(tmp_path, monkeypatch):
         "tcp/127.0.0.1:7002",
         "tcp/127.0.0.1:7003",
     ]
+
+
+THREADS = """
+import collections, os, time
+from shared.bus import make_config
+import zenoh
+a = zenoh.open(make_config("peer", listen=["tcp/127.0.0.1:{port}"]))
+b = zenoh.open(make_config("peer", connect=["tcp/127.0.0.1:{port}"]))
+time.sleep(0.5)  # the link between the two is up, with its rx and tx tasks
+pools = collections.Counter(
+    open(f"/proc/self/task/{{t}}/comm").read().strip().rsplit("-", 1)[0]
+    for t in os.listdir("/proc/self/task")
+)
+print(" ".join(sorted(pools)))
+b.close()
+a.close()
+"""
+
+
+def _zenoh_pools(port: int, env: dict) -> set[str]:
+    out = subprocess.run(
+        [sys.executable, "-c", THREADS.format(port=port)],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=30,
+        check=True,
+    )
+    return set(out.stdout.split())
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/task"), reason="needs /proc")
+def test_every_process_runs_zenoh_on_two_thread_pools_unless_the_user_sets_its_own():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    env = {k: v for k, v in os.environ.items() if k != "ZENOH_RUNTIME"}
+    ours = _zenoh_pools(port, env)
+    assert {"app", "tx"} <= ours and not ours & {"rx", "acc", "net"}
+    # a ZENOH_RUNTIME of the user's own is kept: Zenoh's own pools (rx, tx, ...) come back
+    theirs = _zenoh_pools(port, {**env, "ZENOH_RUNTIME": "(app: (worker_threads: 2))"})
+    assert {"rx", "tx"} <= theirs
