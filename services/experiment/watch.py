@@ -85,6 +85,7 @@ class TrialWatch:
     refused: str = ""  # why the parser refused this trial's instruction ("" = it did not)
     world: World | None = None  # the trial's home (poses are checked against its map)
     ticks: set[int] = field(default_factory=set)
+    latest: Odometry | None = None  # the odometry of the highest tick kept
     pending: list[tuple[str, Message]] = field(default_factory=list)  # judged again later
 
     def on_sample(self, key_expr: str, payload: bytes) -> None:
@@ -125,6 +126,8 @@ class TrialWatch:
         if isinstance(msg, Odometry):
             self.odom.append(msg)
             self.ticks.add(msg.tick)
+            if self.latest is None or msg.tick > self.latest.tick:
+                self.latest = msg
         elif isinstance(msg, TrialEnd):
             self.end = msg
         elif isinstance(msg, SensorSnapshot):
@@ -135,7 +138,7 @@ class TrialWatch:
             self.recording = msg
 
     def _last(self) -> Odometry | None:
-        return max(self.odom, key=lambda o: o.tick) if self.odom else None
+        return self.latest
 
     def _refusal(self, msg) -> str:
         """Why a sample of this trial is not kept ('' when it is)."""
@@ -188,7 +191,7 @@ class TrialWatch:
         return self.snapshot is not None or bool(self.refused)
 
     def last_tick(self) -> int | None:
-        return max((o.tick for o in self.odom), default=None)
+        return self.latest.tick if self.latest is not None else None
 
     def record(self, req: TrialRequest, world: str, wall_s: float, lost: str = "") -> TrialRecord:
         """The trial's record: the snapshot's verdict, or ``aborted`` with ``lost`` (why no
