@@ -96,11 +96,13 @@ format: $(STAMP)
 # ROS2_NAMESPACE=<ns>, ROS_DOMAIN_ID=<id>, ROS2_ROBOT=<robot id>.
 ROS2_UP = $(if $(filter robot,$(ROS2)),--with ros2_robot --without simulator,$(if $(ROS2),--with ros2))
 ## up: start the mesh in the background (PORT=7447 WORLD=... HOMES=... SCENARIO=fork;
-##     ROBOTS=N|names (auto: robot1), SERVICES=, ROUTER_CONFIG=, ZENOH_CONFIG= (docs/hosts.md), SECURE=1, ROS2=1|robot)
+##     ROBOTS=N|names (auto: robot1), SERVICES=, ROUTER_CONFIG=, ZENOH_CONFIG= (docs/hosts.md), SECURE=1, ROS2=1|robot,
+##     PLACEMENT=off: no process placed on a core)
 up: $(STAMP) $(UP_NEEDS)
 	$(CLI) mesh up $(BUS) --port $(PORT) $(if $(SERVICES),--only "$(SERVICES)") \
 	  $(if $(ROUTER_CONFIG),--router-config $(ROUTER_CONFIG)) \
-	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) --robots $(UP_ROBOTS) $(UP_SECURE) $(ROS2_UP)
+	  --world $(WORLD) --homes $(HOMES) --scenario $(SCENARIO) --robots $(UP_ROBOTS) $(UP_SECURE) $(ROS2_UP) \
+	  $(if $(PLACEMENT),--placement $(PLACEMENT))
 
 ## down: stop the mesh
 down: $(STAMP)

@@ -12,6 +12,8 @@
 # {world} the default home's world file, {homes} a folder of further world files,
 # {scenario} the default scenario, {recordings} the recording folder, {robots} the robots the
 # mesh serves ("robot1,robot2", "4" for robot1..robot4, "" for any robot).
+# `lockstep: true` marks the nodes of the lock-step loop of a robot's ticks: while one robot
+# runs, the mesh's supervisor puts them and the router on one core (services/mesh/placement.py).
 format: fetch-graph/1
 
 router:
@@ -50,6 +52,7 @@ nodes:
     module: services.planner
     node: services.planner.node:PlannerNode
     launch: true
+    lockstep: true  # on the lock-step loop of a robot's ticks
     args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--robots", "{robots}"]
     inputs:
       trial/start: TrialStart
@@ -68,6 +71,7 @@ nodes:
     module: services.simulator
     node: services.simulator.node:SimulatorNode
     launch: true
+    lockstep: true  # on the lock-step loop of a robot's ticks
     args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--robots", "{robots}"]
     inputs:
       trial/start: TrialStart
@@ -82,6 +86,7 @@ nodes:
     module: services.perception
     node: services.perception.node:PerceptionNode
     launch: true
+    lockstep: true  # on the lock-step loop of a robot's ticks
     args: ["--router", "{router}", "--world", "{world}", "--homes", "{homes}", "--robots", "{robots}"]
     inputs:
       trial/start: TrialStart

@@ -35,6 +35,8 @@ class NodeSpec:
     node: str  # ``package.module:Class`` of the pure node ("" for an external client)
     launch: bool
     args: tuple[str, ...]
+    # on the lock-step loop of a robot's ticks (services/mesh/placement.py)
+    lockstep: bool = False
     inputs: dict[str, str]  # stream -> message type name (or "raw")
     outputs: dict[str, str]
     queryables: dict[str, tuple[str, str]]  # stream -> (request, reply) type names
@@ -187,6 +189,7 @@ def load_graph(path: Path = DEFAULT_GRAPH) -> Graph:
             module=str(item.get("module", "")),
             node=str(item.get("node", "")),
             launch=bool(item.get("launch", False)),
+            lockstep=bool(item.get("lockstep", False)),
             args=tuple(str(a) for a in item.get("args") or []),
             inputs=_streams(path, f"{where}.inputs", item.get("inputs"), False),
             outputs=_streams(path, f"{where}.outputs", item.get("outputs"), False),

@@ -128,6 +128,13 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--no-progress", action="store_true")
     p.add_argument(
+        "--placement",
+        choices=("auto", "off"),
+        default="auto",
+        help="the mesh's cores: auto puts a lone robot's lock-step loop on one core "
+        "(README, Benchmarks); off leaves every process to the kernel",
+    )
+    p.add_argument(
         "--in-process",
         action="store_true",
         help="run the mesh's nodes in this process on the in-memory bus, without Zenoh",
@@ -219,6 +226,7 @@ def main(argv: list[str] | None = None) -> int:
             homes=args.homes or None,
             env=env,
             robots=str(robots.count),  # robot1..robotN, the robots the runner uses
+            placement=args.placement == "auto",
         )
         launcher.start()
         supervisor = Supervisor(launcher)

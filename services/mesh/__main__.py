@@ -167,6 +167,7 @@ def supervise(args: argparse.Namespace, p: Plan) -> int:
         extra=tuple(args.extra),
         without=tuple(args.without),
         robots=args.robots,
+        placement=args.placement == "auto",
     )
     launcher.supervisor_pid = os.getpid()
     launcher.start([s for s in launcher.expected() if s in p.services])
@@ -216,6 +217,13 @@ def _up_options(up: argparse.ArgumentParser) -> None:
         default="1",
         help="the robots the mesh serves: N (robot1..robotN, default 1) or names joined "
         "with ','; '' for any robot",
+    )
+    up.add_argument(
+        "--placement",
+        choices=("auto", "off"),
+        default="auto",
+        help="auto (default): while one robot runs, its lock-step loop and the router share "
+        "one core and the other services have the rest; off: the kernel places every process",
     )
 
 

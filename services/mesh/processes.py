@@ -90,6 +90,7 @@ class Launcher:
         extra: tuple[str, ...] = (),
         without: tuple[str, ...] = (),
         robots: str = "",
+        placement: bool = True,
     ) -> None:
         self.run_dir = Path(run_dir)
         # per process name, variables added to its environment (the secure profile gives
@@ -105,9 +106,14 @@ class Launcher:
             "robots": ",".join(sorted(self.robots)) if self.robots else "",
         }
         self.configs = {"zenoh_config": zenoh_config, "router_config": router_config}
+        graph = graph or load_graph()
         self.router, self.services = mesh_processes(
-            graph or load_graph(), extra, without, **self.configs, **self.values
+            graph, extra, without, **self.configs, **self.values
         )
+        # the processes of the lock-step loop, and whether a supervisor may place them on one
+        # core while one robot runs (services/mesh/placement.py)
+        self.lockstep = frozenset(n.id for n in graph.nodes if n.lockstep)
+        self.placement = placement
         self.with_router = with_router
         self.procs: dict[str, subprocess.Popen] = {}
         self.supervisor_pid: int | None = None  # the process supervising these, if any

@@ -9,7 +9,9 @@ built, waiting for a word on stdin: see ``shared.runtime.ENV_STANDBY``), or star
 that keeps dying soon after its start (a crash loop) waits ``BACKOFF_S`` doubled on each
 further quick death, up to ``BACKOFF_MAX_S``. Through a :class:`SupervisorNode` on the bus it
 ends every trial in flight ``aborted``, naming the service that died (after a router restart,
-once the services are back, so that the end reaches them).
+once the services are back, so that the end reaches them). It also places the processes on
+cores by the robots in flight (:mod:`services.mesh.placement`): a lone robot's lock-step loop
+on one core, the rest on the others; every process on every core once two robots run.
 
 The mesh's own supervisor, not a general one (supervisord, circus): see docs/faults.md.
 """
@@ -23,6 +25,7 @@ from dataclasses import dataclass, field
 
 import zenoh
 
+from services.mesh.placement import LOOP, ROUTER, SPREAD, Placement, set_affinity, usable_cpus
 from services.mesh.processes import Launcher
 from services.mesh.supervisor_node import SupervisorNode
 from shared import keys
@@ -73,6 +76,10 @@ class Supervisor:
         self._threads: list[threading.Thread] = []
         self._lock = threading.Lock()
         self._tokens = None  # the liveliness subscriber (_follow_tokens)
+        self.placement = Placement(cpus=usable_cpus(), loop=launcher.lockstep | {ROUTER})
+        self.mode = SPREAD  # the placement mode in force (what was applied)
+        self._calm_since: float | None = time.monotonic()  # at most one robot in flight since
+        self._placed: dict[str, tuple[int, str]] = {}  # process -> (pid, mode) applied
 
     def _services(self) -> list[str]:
         """The services this supervisor started (a subset, with ``up --only``)."""
@@ -128,6 +135,36 @@ class Supervisor:
                 if w.restart_at is not None and now >= w.restart_at:
                     self._restart(w)
             self._check_tokens(now)
+            if self.launcher.placement and self.placement.places:
+                self._place(now)
+
+    # --- placement ---------------------------------------------------------------------------
+    def _place(self, now: float) -> None:
+        """Keep every process on the cores of the mode the robots in flight call for (a
+        restarted process, with its new pid, is placed too)."""
+        in_flight = self.node.robots_in_flight()
+        if in_flight >= 2:
+            self._calm_since = None
+        elif self._calm_since is None:
+            self._calm_since = now
+        mode = self.placement.mode(in_flight, self.mode, self._calm_since, now)
+        if mode != self.mode:
+            self.mode = mode
+            if mode == LOOP:
+                loop = sorted(n for n in self.launcher.procs if n in self.placement.loop)
+                log.info(
+                    "one robot in flight: %s on core %s, the others on %s",
+                    ", ".join(loop),
+                    self.placement.cores(ROUTER, LOOP)[0],
+                    ",".join(map(str, self.placement.cores("", LOOP))),
+                )
+            else:
+                log.info("%d robots in flight: every process on every core", in_flight)
+        for name, proc in list(self.launcher.procs.items()):
+            if self._placed.get(name) == (proc.pid, mode) or proc.poll() is not None:
+                continue
+            if set_affinity(proc.pid, self.placement.cores(name, mode)):
+                self._placed[name] = (proc.pid, mode)
 
     def _died(self, w: Watched, code: int, now: float) -> None:
         quick = now - w.started < QUICK_DEATH_S

@@ -79,6 +79,10 @@ class SupervisorNode(Node):
             self._over(msg.robot, msg.trial, False)
         return []
 
+    def robots_in_flight(self) -> int:
+        """How many robots have a trial in flight (read from another thread: a copy)."""
+        return sum(1 for flights in list(self.flights.values()) if flights)
+
     def service_died(self, service: str, detail: str) -> list[Out]:
         """End every trial in flight ``aborted``, naming ``service``; it stays marked down
         until :meth:`service_back`."""
