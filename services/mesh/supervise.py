@@ -153,7 +153,7 @@ class Supervisor:
             if mode == LOOP:
                 loop = sorted(n for n in self.launcher.procs if n in self.placement.loop)
                 log.info(
-                    "one robot in flight: %s on core %s, the others on %s",
+                    "at most one robot in flight: %s on core %s, the others on %s",
                     ", ".join(loop),
                     self.placement.cores(ROUTER, LOOP)[0],
                     ",".join(map(str, self.placement.cores("", LOOP))),
