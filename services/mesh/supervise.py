@@ -152,11 +152,12 @@ class Supervisor:
             self.mode = mode
             if mode == LOOP:
                 loop = sorted(n for n in self.launcher.procs if n in self.placement.loop)
+                cpus = self.placement.cpus
                 log.info(
-                    "at most one robot in flight: %s on core %s, the others on %s",
+                    "at most one robot in flight: %s on core %d, the others on %s",
                     ", ".join(loop),
-                    self.placement.cores(ROUTER, LOOP)[0],
-                    ",".join(map(str, self.placement.cores("", LOOP))),
+                    cpus[0],
+                    ",".join(map(str, cpus[1:])),
                 )
             else:
                 log.info("%d robots in flight: every process on every core", in_flight)

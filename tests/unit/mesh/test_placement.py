@@ -17,10 +17,7 @@ from services.mesh.placement import (
     set_affinity,
     usable_cpus,
 )
-from services.mesh.supervisor_node import SupervisorNode
 from shared.graph import load_graph
-from shared.schema import Instruction, Status, TrialEnd
-from tests.factories import trial_start
 
 LOOP_NAMES = frozenset({"router", "simulator", "perception", "planner"})
 
@@ -54,19 +51,6 @@ def test_two_robots_in_flight_spread_at_once_and_one_goes_back_to_the_loop_after
     assert p.mode(0, LOOP, 10.0, 10.0) == LOOP  # stays
     assert p.mode(2, LOOP, None, 20.0) == SPREAD  # at once
     assert p.mode(1, SPREAD, None, 20.0) == SPREAD  # calm has not begun
-
-
-def test_the_supervisor_node_counts_robots_with_a_trial_in_flight():
-    n = SupervisorNode()
-    assert n.robots_in_flight() == 0
-    n.on_instruction(Instruction(robot="r1", trial="t1", text="x"))
-    n.on_trial_start(trial_start(trial="t1"))
-    n.on_trial_start(trial_start(robot="r2", trial="u1"))
-    assert n.robots_in_flight() == 2
-    n.on_trial_end(TrialEnd(robot="r2", trial="u1", status=Status.SUCCEEDED, message=""))
-    assert n.robots_in_flight() == 1
-    n.forget("r1")
-    assert n.robots_in_flight() == 0
 
 
 @pytest.mark.skipif(not usable_cpus(), reason="this platform cannot place threads")

@@ -43,3 +43,16 @@ def test_a_refused_second_instruction_does_not_hide_the_running_trial():
     n.on_instruction(Instruction(robot="r1", trial="second", text="x"))
     trials = {e.trial for e in ends(n.service_died("simulator", "exit code 1"))}
     assert "t1" in trials
+
+
+def test_the_supervisor_node_counts_robots_with_a_trial_in_flight():
+    n = SupervisorNode()
+    assert n.robots_in_flight() == 0
+    n.on_instruction(Instruction(robot="r1", trial="t1", text="x"))
+    n.on_trial_start(trial_start(trial="t1"))
+    n.on_trial_start(trial_start(robot="r2", trial="u1"))
+    assert n.robots_in_flight() == 2
+    n.on_trial_end(TrialEnd(robot="r2", trial="u1", status=Status.SUCCEEDED, message=""))
+    assert n.robots_in_flight() == 1
+    n.forget("r1")
+    assert n.robots_in_flight() == 0
