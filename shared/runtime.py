@@ -2,11 +2,14 @@
 
 A process runs one node (or a few sharing one session): the runtime subscribes to exactly
 the node's declared inputs (``deploy/graph.yaml``), declares its queryables, a liveliness
-token ``fetch/@alive/<node id>``, and one publisher per key it sends on, and refuses to
-publish a stream the graph does not declare for the node (an error event instead). A node
-with ROS 2 topics in the graph file (the ROS 2 bridge) is also subscribed to the keys it
-names for its ROS 2 inputs (samples from other sessions only) and publishes its
-:class:`~shared.node.Ros2Sample` outputs, with their attachments, on its ROS 2 keys.
+token ``fetch/@alive/<node id>``, and one publisher per key it sends on for a robot of the
+mesh's list and per ROS 2 key (any other key, of a robot name the mesh was not given, is put
+without one: Zenoh keeps a little memory for every key a publisher was ever declared on,
+undeclared or not, so forged names would grow the process), and refuses to publish a stream
+the graph does not declare for the node (an error event instead). A node with ROS 2 topics
+in the graph file (the ROS 2 bridge) is also subscribed to the keys it names for its ROS 2
+inputs (samples from other sessions only) and publishes its :class:`~shared.node.Ros2Sample`
+outputs, with their attachments, on its ROS 2 keys.
 
 Zenoh callbacks only enqueue ``(key, payload)``; the process's main thread takes samples
 from that one queue in arrival order and calls :func:`shared.node.dispatch`, so a node's
@@ -102,6 +105,7 @@ class Runtime:
             if robots is not None:
                 node.served = robots
             self.nodes.append((spec, node))
+        self._served = robots
         self.name = name or self.nodes[0][0].id
         self._router, self._config_file = router, config_file
         self._namespace = namespace  # every key under this prefix on the wire (shared.bus)
@@ -130,21 +134,42 @@ class Runtime:
                 raise QueryError(str(exc)) from None
         raise QueryError(f"{key_expr}: no reply within {timeout_s} s (is the node up?)")
 
-    def _put(self, key_expr: str, payload: bytes, attachment: bytes | None = None) -> None:
+    def _put(
+        self, key_expr: str, payload: bytes, attachment: bytes | None = None, keep: bool = False
+    ) -> None:
+        """Send on ``key_expr``, through its publisher if it has one or should (``keep``, or
+        a key of a robot of the mesh's list), else with a plain put that leaves nothing."""
+        assert self.session is not None
         pub = self._publishers.get(key_expr)
         if pub is None:
-            assert self.session is not None
+            if not (keep or self._of_a_served_robot(key_expr)):
+                self.session.put(
+                    key_expr,
+                    payload,
+                    attachment=attachment,
+                    congestion_control=zenoh.CongestionControl.BLOCK,
+                )
+                return
             pub = self._publishers[key_expr] = self.session.declare_publisher(
                 key_expr, congestion_control=zenoh.CongestionControl.BLOCK
             )
         pub.put(payload, attachment=attachment)
+
+    def _of_a_served_robot(self, key_expr: str) -> bool:
+        if self._served is None:
+            return False
+        try:
+            robot, _stream = keys.parse(key_expr)
+        except ValueError:
+            return False
+        return robot in self._served
 
     def _send(self, spec: NodeSpec, node: Node, outs) -> None:
         ros2, errors = ros2_ready(spec, node, outs)
         for key_expr, payload in checked(spec, node, [*outs, *errors]):
             self._put(key_expr, payload)
         for key_expr, payload, attachment in ros2:
-            self._put(key_expr, payload, attachment)
+            self._put(key_expr, payload, attachment, keep=True)
 
     # --- callbacks (network threads): enqueue only ------------------------------------------
     def _on_sample(self, spec: NodeSpec, node: Node) -> Callable[[zenoh.Sample], None]:

@@ -9,10 +9,16 @@ One view per kind of data, so metres and pixels never share a view:
 - ``behaviour and trial``: the planner's behaviour states, the trial's lifecycle lines, the
   instruction and error events, as a log;
 - ``speed (m/s)`` and ``turn rate (rad/s)``: commanded and measured, as plots.
+
+Every view and container has the same id in every recording (:func:`stable_ids`): rerun
+names a blueprint's parts by entity paths made of those ids and keeps every entity path it
+has seen for the life of the process, so fresh random ids per file would grow the recorder
+by about 5 kB per file for good.
 """
 
 from __future__ import annotations
 
+import uuid
 from collections.abc import Callable
 from pathlib import Path
 
@@ -21,10 +27,11 @@ import rerun.blueprint as rrb
 from rerun import bindings
 from rerun.recording_stream import RecordingStream
 
-from services.recorder.rerun_streams import free_closed_streams
+from services.recorder.rerun_streams import forget_time, free_closed_streams
 from shared.world import World
 
 MARGIN_M = 0.5
+ID_NAMESPACE = uuid.uuid5(uuid.NAMESPACE_URL, "fetch-robot/recording-blueprint")
 
 
 def map_bounds(world: World) -> tuple[list[float], list[float]]:
@@ -76,12 +83,22 @@ def recording_blueprint(world: World | None) -> rrb.Blueprint:
         row_shares=[2, 1, 1],
     )
     return rrb.Blueprint(
-        rrb.Horizontal(the_map, right, column_shares=[3, 2]),
+        stable_ids(rrb.Horizontal(the_map, right, column_shares=[3, 2])),
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
         rrb.TimePanel(state="collapsed"),
         auto_views=False,
     )
+
+
+def stable_ids(part: rrb.Container | rrb.View, place: str = "root") -> rrb.Container | rrb.View:
+    """Give ``part`` and everything in it ids from their place in the layout (the same in
+    every blueprint of that shape) instead of rerun's random ones; returns ``part``."""
+    part.id = uuid.uuid5(ID_NAMESPACE, place)
+    if isinstance(part, rrb.Container):
+        for i, child in enumerate(part.contents):
+            stable_ids(child, f"{place}/{i}")
+    return part
 
 
 def _with_blueprint(
@@ -103,6 +120,7 @@ def _with_blueprint(
         blueprint.to_blueprint()._log_to_stream(stream)
         use(stream.memory_recording().storage)
     finally:
+        forget_time(stream)
         stream.disconnect()
         del stream
         free_closed_streams()

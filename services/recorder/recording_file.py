@@ -25,7 +25,7 @@ from services.recorder.blueprint import recording_blueprint, save_with_blueprint
 from services.recorder.live import LiveStream, ViewerProbe
 from services.recorder.map_log import Display, log_map
 from services.recorder.raw_samples import Row, send_raw_batch
-from services.recorder.rerun_streams import free_closed_streams
+from services.recorder.rerun_streams import forget_time, free_closed_streams
 from services.recorder.tick_columns import SEQ, SIM_TIME, TickColumns, log_tick_styles
 from shared.world import World
 
@@ -213,6 +213,8 @@ class RecordingFile:
             self.rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
         finally:
             self.closed = True
+            for rec in self.streams():
+                forget_time(rec)
             self.rec.disconnect()
             if self.live is not None:
                 self.live.close()

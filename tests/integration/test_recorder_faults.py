@@ -223,14 +223,16 @@ def test_fake_robots_are_forgotten_after_the_idle_time(
             before,
             after,
         )
-        # the memory of 200 open files (about 1 MB each) is given back once they are closed:
-        # what stays is a small part of it (docs/recordings.md has the figures)
+        # the memory of 200 open files (about 1 MB each) is given back once they are closed,
+        # and nothing builds up from one burst to the next: 600 names leave well under the
+        # 1.5 MB each 200 once left (docs/recordings.md has the figures)
         for a, peak in zip(after, peaks, strict=True):
             assert a.rss_mb < before.rss_mb + 0.25 * (peak.rss_mb - before.rss_mb), (
                 before,
                 peak,
                 a,
             )
+        assert after[-1].rss_mb - before.rss_mb < 2.0, (before, after)
         for path in out_dir.glob("fake_again*.rrd"):  # each closed with its footer
             assert len(RrdReader(path).store()) > 0, path
         assert proc.poll() is None
