@@ -92,6 +92,7 @@ class Killer:
                 if self.stop.wait(0.05):
                     return
             pid = self.mesh.info()["pids"][name]
+            at = self.records()
             t0 = time.monotonic()
             os.kill(pid, signal.SIGKILL)
             back = None
@@ -106,7 +107,7 @@ class Killer:
                 time.sleep(0.02)
             self.back[name] = back
             shown = f"back in {back:.2f} s" if back is not None else "NOT back within 30 s"
-            print(f"killed {name} (pid {pid}) at record {self.records()}: {shown}", flush=True)
+            print(f"killed {name} (pid {pid}) after record {at}: {shown}", flush=True)
 
     def close(self) -> None:
         self._sub.undeclare()

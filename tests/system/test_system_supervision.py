@@ -37,7 +37,7 @@ def test_every_service_killed_in_turn_comes_back_and_every_trial_is_recorded_onc
     assert figures["lost"] == "0" and figures["succeeded"] == "12/12", out
     assert figures["restarts"] == "6", out  # each of the six services once
     for name in ("parser", "reasoner", "planner", "simulator", "perception", "recorder"):
-        assert re.search(rf"killed {name} \(pid \d+\) at record \d+: back in", out), out
+        assert re.search(rf"killed {name} \(pid \d+\) after record \d+: back in", out), out
     # a trial in flight when its service died was aborted, then run again and recorded once
     assert int(figures["retried"]) >= 1 and figures["aborted"] == figures["retried"], out
     recs = [
