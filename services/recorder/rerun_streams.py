@@ -1,14 +1,14 @@
 """Freeing the Rerun streams the recorder has closed.
 
-rerun also keeps each stream's position on its timelines per thread, keyed by the stream,
-after the stream is gone (about 0.7 kB each): :func:`forget_time` clears it, on the thread
-that set it, before a stream is dropped (what then stays is a few hundred bytes).
-
 rerun keeps a dropped ``RecordingStream`` (its batcher and sink threads, its buffers) until
 ``flush_and_cleanup_orphaned_recordings`` runs, which ``rr.init`` does and nothing else
 in the SDK: one left per trial file would add two threads and about 1 MB per trial for the
 life of the process. That call flushes every stream first, a live one too, which may fail
 when a viewer has gone away: it is never fatal.
+
+rerun also keeps each stream's position on its timelines per thread, keyed by the stream,
+after the stream is gone (about 0.7 kB each): :func:`forget_time` clears it, on the thread
+that set it, before a stream is dropped (what then stays is a few hundred bytes).
 """
 
 from __future__ import annotations

@@ -6,11 +6,19 @@ fetches in paper mode (object withheld) and 90% in verified mode (object named).
 system does not reach yet is marked as such (a strict xfail that names the shortfall), so a
 change that brings it over the bar says so. How each set was made and used:
 ``scenarios/examples/README.md``.
+
+The fetches are independent and each runs on a fresh in-memory mesh, so a set's fetches are
+spread over one worker process per CPU (started fresh, not forked from the test process).
 """
 
 from __future__ import annotations
 
+import itertools
 import json
+import multiprocessing
+import os
+from collections.abc import Iterator
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -61,6 +69,21 @@ SHORT = {  # (set, mode): the shortfall, as measured (scenarios/examples/README.
 }
 
 
+@pytest.fixture(scope="module")
+def pool() -> Iterator[ProcessPoolExecutor]:
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=os.cpu_count() or 1, mp_context=context) as workers:
+        yield workers
+
+
+def fetch(r: dict, mode: str) -> str:
+    """One description fetched in its home: ``""`` when it succeeds, else why not."""
+    world = WORLDS.get(r.get("world", ""))
+    asked = world.scenario(r["scenario"]).target.object if mode == "verified" else ""
+    trial = run_local(world, r["scenario"], r["text"], mode, max_sim_s=200.0, asked=asked)
+    return "" if trial.success else f"{r['id']}: {trial.status} ({trial.message})"
+
+
 def records(name: str) -> list[dict]:
     return [json.loads(line) for line in (EXAMPLES / name).read_text().splitlines() if line]
 
@@ -74,15 +97,9 @@ def cases():
 
 
 @pytest.mark.parametrize("name,mode", list(cases()))
-def test_natural_descriptions_are_fetched(name, mode):
+def test_natural_descriptions_are_fetched(name, mode, pool):
     recs = records(name)
     assert len({r["id"] for r in recs}) == len(recs)
-    failed = []
-    for r in recs:
-        world = WORLDS.get(r.get("world", ""))
-        asked = world.scenario(r["scenario"]).target.object if mode == "verified" else ""
-        trial = run_local(world, r["scenario"], r["text"], mode, max_sim_s=200.0, asked=asked)
-        if not trial.success:
-            failed.append(f"{r['id']}: {trial.status} ({trial.message})")
+    failed = [why for why in pool.map(fetch, recs, itertools.repeat(mode), chunksize=2) if why]
     share = 1.0 - len(failed) / len(recs)
     assert share >= BAR[mode], f"{share:.0%} < {BAR[mode]:.0%}\n" + "\n".join(failed)
