@@ -14,7 +14,6 @@
 
 from __future__ import annotations
 
-import itertools
 import os
 import signal
 import statistics
@@ -169,6 +168,9 @@ def test_a_standby_recorder_leaves_the_live_recorders_files_alone_until_it_takes
             stop_process(standby)
 
 
+BURSTS = 6  # of 200 fake robot names, after a first one
+
+
 def fake_robot_samples(n: int, tag: str) -> list[tuple[str, bytes]]:
     from tests.factories import odometry
 
@@ -180,7 +182,7 @@ def fake_robot_samples(n: int, tag: str) -> list[tuple[str, bytes]]:
     return out
 
 
-@pytest.mark.timeout(600)  # four bursts of 200 robots, each waited out past the idle time
+@pytest.mark.timeout(900)  # seven bursts of 200 robots, each waited out past the idle time
 def test_fake_robots_are_forgotten_after_the_idle_time(
     router: str, client: zenoh.Session, tmp_path: Path
 ):
@@ -214,11 +216,11 @@ def test_fake_robots_are_forgotten_after_the_idle_time(
         publish("warm")  # what the first files cost once (imports, caches)
         before = settle(start.fds)
         after, peaks = [], []
-        for burst in range(3):
+        for burst in range(BURSTS):
             publish(f"again{burst}")  # 200 files written: the recorder held each robot
             peaks.append(process_stats(proc.pid))
             after.append(settle(before.fds))
-        assert [a.fds for a in after] == [before.fds] * 3
+        assert [a.fds for a in after] == [before.fds] * BURSTS
         # never more threads (Zenoh's runtime retires an idle helper thread of its own after
         # about 10 s, so one fewer may be seen)
         assert all(before.threads - 1 <= a.threads <= before.threads for a in after), (
@@ -227,8 +229,8 @@ def test_fake_robots_are_forgotten_after_the_idle_time(
         )
         # the memory of 200 open files (about 1 MB each) is given back once they are closed,
         # and nothing builds up from one burst to the next: each 200 names once left about
-        # 1.5 MB for good; the median of the three bursts' rises (each moves by about 0.5 MB
-        # either way as the allocators go) stays under 1 MB (docs/recordings.md has figures)
+        # 1.5 MB for good. A burst's level moves by about 0.5 MB either way as the allocators
+        # go, so the rise per burst is the slope fitted over all of them (docs/recordings.md)
         for a, peak in zip(after, peaks, strict=True):
             assert a.rss_mb < before.rss_mb + 0.25 * (peak.rss_mb - before.rss_mb), (
                 before,
@@ -236,8 +238,8 @@ def test_fake_robots_are_forgotten_after_the_idle_time(
                 a,
             )
         levels = [before.rss_mb] + [a.rss_mb for a in after]
-        rises = [b - a for a, b in itertools.pairwise(levels)]
-        assert statistics.median(rises) < 1.0, (before, after)
+        rise = statistics.linear_regression(range(len(levels)), levels).slope
+        assert rise < 0.8, (rise, levels)
         for path in out_dir.glob("fake_again*.rrd"):  # each closed with its footer
             assert len(RrdReader(path).store()) > 0, path
         assert proc.poll() is None
