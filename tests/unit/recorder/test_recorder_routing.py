@@ -10,8 +10,10 @@ import warnings
 from pathlib import Path
 
 import pytest
+import rerun.blueprint as rrb
 from rerun.chunk import RrdReader
 
+from services.recorder.blueprint import recording_blueprint
 from services.recorder.finalise import claim, finalise_unfinished, has_footer
 from services.recorder.raw_samples import read_raw_samples
 from services.recorder.rerun_log import PENDING_S, Recorder
@@ -208,18 +210,14 @@ def test_a_file_torn_by_a_dead_writer_is_an_error_not_a_wait(tmp_path: Path):
 
 
 def blueprint_ids(part) -> list[str]:
-    import rerun.blueprint as rrb
-
     children = part.contents if isinstance(part, rrb.Container) else []
     return [str(part.id), *(i for child in children for i in blueprint_ids(child))]
 
 
-def test_every_recording_names_its_views_alike_so_rerun_keeps_no_new_paths(tmp_path: Path):
+def test_every_recording_names_its_views_alike_so_rerun_keeps_no_new_paths():
     """rerun keeps every entity path it has seen for good: a blueprint's views and containers
     (``view/<id>``, ``container/<id>``) carry the same ids in every recording, whatever the
     home, rather than fresh random ones per file."""
-    from services.recorder.blueprint import recording_blueprint
-
     first = blueprint_ids(recording_blueprint(WORLD).root_container)
     assert len(first) == len(set(first)) >= 10  # every view and container, each its own id
     assert blueprint_ids(recording_blueprint(WORLD).root_container) == first
