@@ -139,9 +139,9 @@ class Runtime:
     ) -> None:
         """Send on ``key_expr``, through its publisher if it has one or should (``keep``, or
         a key of a robot of the mesh's list), else with a plain put that leaves nothing."""
-        assert self.session is not None
         pub = self._publishers.get(key_expr)
         if pub is None:
+            assert self.session is not None
             if not (keep or self._of_a_served_robot(key_expr)):
                 self.session.put(
                     key_expr,

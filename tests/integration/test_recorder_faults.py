@@ -9,7 +9,7 @@
   killed one, it finishes what the dead one left open.
 - 200 fake robot names open 200 files; once the idle time (``--idle-s``) has passed they
   are closed and forgotten: file descriptors and threads back where they were, and memory
-  no higher burst after burst.
+  not building up burst after burst (the rise per burst, fitted over six, under 0.8 MB).
 """
 
 from __future__ import annotations
